@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(sdgfrac VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SDGFRAC_WITH_MPI "Open MPI dispatch for campaigns" ON)
+option(SDGFRAC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SDGFRAC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SdgfracDependencies)
+include(SdgfracVersion)
+
+# Every library of the project sees include/ and the generated version header.
+add_library(sdgfrac_options INTERFACE)
+target_include_directories(sdgfrac_options INTERFACE
+  ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_options(sdgfrac_options INTERFACE -Wall -Wextra -Wno-unused-parameter)
+target_compile_features(sdgfrac_options INTERFACE cxx_std_20)
+
+add_subdirectory(engine)
+add_subdirectory(driver)
+add_subdirectory(analysis)
+
+if(SDGFRAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SDGFRAC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

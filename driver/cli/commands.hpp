@@ -1,0 +1,13 @@
+#pragma once
+// Each subcommand registers itself on the CLI11 app and sets the action that
+// main() runs after parsing. Actions return the exit status.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace sdgfrac::cli {
+
+using Action = std::function<int()>;
+
+void register_mesh_command(CLI::App& app, Action& action);
+
+}  // namespace sdgfrac::cli

@@ -1,0 +1,84 @@
+#include "sdgfrac/common/units.hpp"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+namespace sdgfrac {
+
+namespace {
+
+struct Unit {
+  std::string_view symbol;
+  Dimension dimension;
+  double to_si;
+};
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+constexpr std::array units{
+    Unit{"m", Dimension::length, 1.0},          Unit{"cm", Dimension::length, 1e-2},
+    Unit{"mm", Dimension::length, 1e-3},        Unit{"um", Dimension::length, 1e-6},
+    Unit{"s", Dimension::time, 1.0},            Unit{"ms", Dimension::time, 1e-3},
+    Unit{"us", Dimension::time, 1e-6},          Unit{"ns", Dimension::time, 1e-9},
+    Unit{"Pa", Dimension::stress, 1.0},         Unit{"kPa", Dimension::stress, 1e3},
+    Unit{"MPa", Dimension::stress, 1e6},        Unit{"GPa", Dimension::stress, 1e9},
+    Unit{"kg/m^3", Dimension::density, 1.0},    Unit{"kg/m3", Dimension::density, 1.0},
+    Unit{"m^2", Dimension::area, 1.0},          Unit{"m2", Dimension::area, 1.0},
+    Unit{"cm^2", Dimension::area, 1e-4},        Unit{"mm^2", Dimension::area, 1e-6},
+    Unit{"J/m^2", Dimension::energy_per_area, 1.0},
+    Unit{"J/m2", Dimension::energy_per_area, 1.0},
+    Unit{"deg", Dimension::angle, deg},         Unit{"rad", Dimension::angle, 1.0},
+};
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+const char* dimension_name(Dimension d) {
+  switch (d) {
+    case Dimension::dimensionless: return "dimensionless";
+    case Dimension::length: return "length";
+    case Dimension::time: return "time";
+    case Dimension::stress: return "stress";
+    case Dimension::density: return "density";
+    case Dimension::area: return "area";
+    case Dimension::energy_per_area: return "energy per area";
+    case Dimension::angle: return "angle";
+  }
+  return "?";
+}
+
+std::optional<double> parse_quantity(std::string_view text, Dimension d) {
+  text = trim(text);
+  if (text.empty()) return std::nullopt;
+  double number = 0.0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (*first == '+') ++first;
+  auto [end, ec] = std::from_chars(first, last, number);
+  if (ec != std::errc{} || !std::isfinite(number)) return std::nullopt;
+  std::string_view suffix = trim(std::string_view(end, static_cast<size_t>(last - end)));
+  if (suffix.empty()) return number;
+  for (const Unit& u : units)
+    if (u.symbol == suffix) {
+      if (u.dimension != d) return std::nullopt;
+      return number * u.to_si;
+    }
+  return std::nullopt;
+}
+
+std::string accepted_units(Dimension d) {
+  std::string list;
+  for (const Unit& u : units)
+    if (u.dimension == d) list += (list.empty() ? "" : ", ") + std::string(u.symbol);
+  return list.empty() ? "a plain number" : list + " (or a plain SI number)";
+}
+
+}  // namespace sdgfrac

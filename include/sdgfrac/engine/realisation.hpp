@@ -1,0 +1,93 @@
+#pragma once
+// The engine's one entry point (DESIGN §1): a pure function of its inputs.
+// Same spec => bit-identical result, whatever the scheduling around it.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/mesh/mesh.hpp"
+
+namespace sdgfrac {
+
+inline constexpr double not_computed = std::numeric_limits<double>::quiet_NaN();
+
+/// Per-perforation metrics (DESIGN §6).
+struct PerforationMetrics {
+  int index = 0;
+  bool active = false;
+  double fracture_length = 0.0;         ///< fully damaged (D >= 0.99) length connected to the tip [m]
+  double radial_reach = 0.0;            ///< farthest crack point from the wellbore centre minus radius [m]
+  double activation_time = not_computed; ///< time the growth reached L_act [s]
+};
+
+/// Metrics of DESIGN §6. Values the engine does not compute (yet) are NaN.
+struct Metrics {
+  int active_perforations = 0;
+  int crack_count = 0;
+  int microcracks = 0;
+  int branching_events = 0;
+  double fracture_length = 0.0;          ///< total length of edges with D >= 0.99 [m]
+  double damage_weighted_length = 0.0;   ///< sum of D * length over crack edges [m]
+  double radial_reach = 0.0;             ///< [m]
+  double breakdown_pressure = not_computed;  ///< p(t) at the first activation [Pa]
+  double input_work = not_computed;      ///< [J/m]
+  double kinetic_energy = not_computed;  ///< at the end [J/m]
+  double strain_energy = not_computed;   ///< at the end, relative to the initial state [J/m]
+  double dissipated_energy = not_computed;
+  double energy_balance_error = not_computed;  ///< |W - K - U - D| / W
+  double weakest_strength = not_computed;  ///< min over vertices of s_bar [Pa]
+  std::int64_t tents = 0;
+  std::int64_t tetrahedra = 0;
+  std::int64_t triangles = 0;            ///< of the space mesh
+  double simulated_time = 0.0;           ///< [s]
+  double wall_time = 0.0;                ///< [s]
+  std::vector<PerforationMetrics> perforations;
+};
+
+/// Scalar metrics as (name, value) pairs in a fixed order, for stores and JSON.
+std::vector<std::pair<std::string, double>> named_metrics(const Metrics& metrics);
+
+/// The crack network at the end of the run: crack edges of the space mesh.
+struct CrackNetwork {
+  std::vector<std::array<int, 2>> edges;  ///< vertex pairs
+  std::vector<double> damage;             ///< mean D over the edge's quadrature points
+  std::vector<double> opening;            ///< mean normal displacement jump [m]
+  std::vector<int> perforation;           ///< perforation the edge connects to, -1 for microcracks
+};
+
+struct EnergySample {
+  double time = 0, input_work = 0, kinetic = 0, strain = 0, dissipated = 0;
+};
+
+struct RealisationResult {
+  Metrics metrics;
+  mesh::Mesh mesh;                         ///< the space mesh at the end
+  std::vector<double> vertex_strength;     ///< s_bar per vertex [Pa]
+  CrackNetwork cracks;
+  std::vector<EnergySample> energy_history;
+};
+
+/// Receives progress and may stop a run (wall-time limits, cancellation).
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  /// Called now and then with the front's lowest time and tents done so far.
+  virtual void progress(double simulated_time, std::int64_t tents) {}
+  /// Return false to stop the run: run_realisation then throws RunAborted.
+  virtual bool keep_going() { return true; }
+};
+
+struct RunAborted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs one realisation. Throws InputError for an invalid spec, RunAborted
+/// when the observer stops it, std::runtime_error for a failed run (NaN).
+RealisationResult run_realisation(const RealisationSpec& spec, Observer* observer = nullptr);
+
+}  // namespace sdgfrac

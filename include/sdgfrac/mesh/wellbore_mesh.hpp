@@ -1,0 +1,43 @@
+#pragma once
+// The paper's domain (Fig. 3): a square with a circular wellbore at its centre
+// and straight perforations from the wall, meshed with CGAL's constrained
+// Delaunay mesher and graded from h_min near the wellbore and perforation tips
+// to h_max at the outer boundary.
+#include <cstdint>
+
+#include "sdgfrac/mesh/mesh.hpp"
+
+namespace sdgfrac::mesh {
+
+struct WellboreGeometry {
+  double domain_size = 2.0;          ///< side of the square domain [m]
+  double wellbore_radius = 0.1;      ///< [m] (not given by the paper)
+  int perforation_count = 4;         ///< at equal phasing (90 deg for 4)
+  double perforation_length = 0.1;   ///< from the wall to the tip [m] (not given by the paper)
+  double perforation_angle = 0.0;    ///< direction of the first perforation [rad], 0 = +x
+};
+
+struct MeshOptions {
+  double h_min = 0.01;               ///< edge length at the wellbore wall and perforation tips [m]
+  double h_max = 0.08;               ///< edge length at the outer boundary [m]
+  double grading_length = 0.0;       ///< distance over which h grows from h_min to h_max; 0 = up to the boundary
+  double min_angle_deg = 25.0;       ///< smallest triangle angle [deg]
+  std::uint64_t perturbation_seed = 0;  ///< 0: no perturbation; otherwise seeds random Steiner points
+  double perturbation_density = 0.3; ///< random Steiner points per local cell h^2 when perturbed
+};
+
+/// Checks the geometry and options; throws InputError naming the option
+/// ("mesh.h_min", "geometry.wellbore_radius", ...) and value.
+void validate(const WellboreGeometry& geometry, const MeshOptions& options);
+
+/// Target edge length h(x) at a point: h_min at the wall and tips, linear
+/// growth with distance, h_max far away.
+double target_edge_length(const WellboreGeometry& geometry, const MeshOptions& options, const Point& x);
+
+/// Meshes the domain. Deterministic: identical inputs give identical meshes.
+Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options);
+
+/// Direction (unit vector) of perforation k.
+Point perforation_direction(const WellboreGeometry& geometry, int k);
+
+}  // namespace sdgfrac::mesh

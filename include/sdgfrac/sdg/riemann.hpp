@@ -1,0 +1,38 @@
+#pragma once
+// Riemann solutions on an edge (paper §2.1.1, DESIGN §8), in the edge's local
+// frame: component 0 along the spatial normal n (pointing from side + to
+// side -), component 1 along the tangent. Pure functions of the traces.
+#include <Eigen/Core>
+
+namespace sdgfrac::sdg {
+
+/// Interior traces of one side of an edge, in the local frame.
+struct RiemannSide {
+  Eigen::Vector2d traction;   ///< s = sigma n (n from + to -), local components
+  Eigen::Vector2d velocity;   ///< v, local components
+  Eigen::Vector2d impedance;  ///< Z^1 = rho c_d (normal), Z^2 = rho c_s (tangent), eq. (2)
+};
+
+/// Target values: the traction s* acting on the edge and the velocity each side sees.
+struct RiemannTarget {
+  Eigen::Vector2d traction;
+  Eigen::Vector2d velocity_plus;
+  Eigen::Vector2d velocity_minus;
+};
+
+/// Bonded / contact-stick solution, eq. (3), with (3a) in its dimensionally
+/// correct form (DESIGN §8): s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-),
+/// v* = (s- - s+)/(Z+ + Z-) + (Z+ v+ + Z- v-)/(Z+ + Z-), per component.
+RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus);
+
+/// Separation solution, eq. (4): s* = S, v*± = v± ± (S - s±)/Z±, per component.
+RiemannTarget separation_target(const RiemannSide& plus, const RiemannSide& minus,
+                                const Eigen::Vector2d& prescribed_traction);
+
+/// One-sided versions for a domain boundary (side + is the interior):
+/// prescribed traction S (eq. (4) for one side), and a bonded contact with a
+/// given exterior state (absorbing far field: the exterior is the in-situ state).
+RiemannTarget boundary_traction_target(const RiemannSide& interior, const Eigen::Vector2d& prescribed_traction);
+RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior);
+
+}  // namespace sdgfrac::sdg

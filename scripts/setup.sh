@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Install what sdgfrac needs to build, test and report, from Debian packages.
+# Idempotent: installs only the packages that are missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libgsl-dev libhdf5-dev hdf5-tools
+  libopenmpi-dev openmpi-bin
+  libsqlite3-dev sqlite3
+  libtomlplusplus-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3-numpy python3-matplotlib python3-h5py
+)
+if [ "${SDGFRAC_WITH_BROWSER:-0}" = 1 ]; then
+  packages+=(chromium)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,30 @@
+# One GoogleTest executable per area, made of the .cpp files of its folder.
+function(sdgfrac_test_area area)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(test_${area} ${_src})
+  target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(test_${area} PRIVATE
+    SDGFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SDGFRAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    SDGFRAC_PYTHON="${SDGFRAC_PYTHON}")
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+sdgfrac_test_area(common sdgfrac_common)
+sdgfrac_test_area(mesh sdgfrac_mesh)
+sdgfrac_test_area(sdg sdgfrac_sdg)
+sdgfrac_test_area(fracture sdgfrac_fracture)
+sdgfrac_test_area(engine sdgfrac_engine)
+sdgfrac_test_area(driver sdgfrac_driver)
+sdgfrac_test_area(analysis sdgfrac_analysis)
+
+# Command-line tests run the installed executable (bad input, exit codes, files).
+file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${_cli_tests})
+  get_filename_component(_name ${script} NAME_WE)
+  add_test(NAME cli.${_name} COMMAND bash ${script} $<TARGET_FILE:sdgfrac> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${_name} PROPERTIES TIMEOUT 900 ENVIRONMENT "SDGFRAC_PYTHON=${SDGFRAC_PYTHON}")
+endforeach()

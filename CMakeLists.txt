@@ -16,6 +16,7 @@ option(SDGFRAC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SdgfracDependencies)
 include(SdgfracVersion)
+include(SdgfracLibrary)
 
 # Every library of the project sees include/ and the generated version header.
 add_library(sdgfrac_options INTERFACE)

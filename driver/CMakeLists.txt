@@ -1,19 +1,15 @@
 # The campaign driver: spec parsing, sampling, scheduling (serial / threads /
 # MPI), the SQLite + HDF5 store, and the command line.
-file(GLOB _driver_src CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
-add_library(sdgfrac_driver STATIC ${_driver_src})
-target_link_libraries(sdgfrac_driver PUBLIC sdgfrac_engine sdgfrac_analysis PkgConfig::TOMLPP SQLite::SQLite3)
+set(_d ${CMAKE_CURRENT_SOURCE_DIR})
+sdgfrac_glob_library(sdgfrac_driver SOURCES_FROM ${_d}/spec ${_d}/campaign ${_d}/store
+  LINKS sdgfrac_engine sdgfrac_analysis PkgConfig::TOMLPP SQLite::SQLite3)
 if(SDGFRAC_WITH_MPI)
   target_link_libraries(sdgfrac_driver PUBLIC MPI::MPI_CXX)
   target_compile_definitions(sdgfrac_driver PUBLIC SDGFRAC_WITH_MPI=1)
 endif()
 
-file(GLOB _cli_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+file(GLOB _cli_src CONFIGURE_DEPENDS ${_d}/cli/*.cpp)
 add_executable(sdgfrac ${_cli_src})
 target_link_libraries(sdgfrac PRIVATE sdgfrac_driver CLI11::CLI11)
 set_target_properties(sdgfrac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_compile_definitions(sdgfrac PRIVATE
-  SDGFRAC_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis")
+target_compile_definitions(sdgfrac PRIVATE SDGFRAC_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis")

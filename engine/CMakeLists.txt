@@ -1,13 +1,8 @@
-# The engine: layers depend downwards only (realisation -> fracture, sdg -> mesh -> common).
+# The engine: layers depend downwards only (realisation -> fracture -> sdg -> mesh -> common).
 # Each layer is one library made of the .cpp files of its folder.
-function(sdgfrac_layer name dir)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
-  add_library(${name} STATIC ${_src})
-  target_link_libraries(${name} PUBLIC sdgfrac_options ${ARGN})
-endfunction()
-
-sdgfrac_layer(sdgfrac_common common Eigen3::Eigen sdgfrac_hdf5 Threads::Threads)
-sdgfrac_layer(sdgfrac_mesh mesh sdgfrac_common CGAL::CGAL)
-sdgfrac_layer(sdgfrac_sdg sdg sdgfrac_mesh)
-sdgfrac_layer(sdgfrac_fracture fracture sdgfrac_sdg GSL::gsl)
-sdgfrac_layer(sdgfrac_engine realisation sdgfrac_fracture)
+set(_e ${CMAKE_CURRENT_SOURCE_DIR})
+sdgfrac_glob_library(sdgfrac_common SOURCES_FROM ${_e}/common LINKS Eigen3::Eigen sdgfrac_hdf5 Threads::Threads)
+sdgfrac_glob_library(sdgfrac_mesh SOURCES_FROM ${_e}/mesh LINKS sdgfrac_common CGAL::CGAL)
+sdgfrac_glob_library(sdgfrac_sdg SOURCES_FROM ${_e}/sdg LINKS sdgfrac_mesh)
+sdgfrac_glob_library(sdgfrac_fracture SOURCES_FROM ${_e}/fracture LINKS sdgfrac_sdg GSL::gsl)
+sdgfrac_glob_library(sdgfrac_engine SOURCES_FROM ${_e}/realisation LINKS sdgfrac_fracture)

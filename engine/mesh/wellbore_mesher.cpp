@@ -1,0 +1,256 @@
+// The wellbore domain meshed with CGAL's constrained Delaunay mesher (Mesh_2),
+// graded by target_edge_length() and with a minimum-angle bound.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_criteria_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "sdgfrac/mesh/wellbore_mesh.hpp"
+
+namespace sdgfrac::mesh {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<Kernel>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
+using CgalPoint = CDT::Point;
+
+/// Mesh criteria: sin^2 of the smallest angle above a bound, and longest edge
+/// below the local target size h(x) at the triangle's centroid. Same scheme
+/// as CGAL's Delaunay_mesh_size_criteria_2, with a size field instead of a
+/// constant bound.
+class GradedCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
+ public:
+  using Base = CGAL::Delaunay_mesh_criteria_2<CDT>;
+
+  GradedCriteria(double squared_sine_bound, const WellboreGeometry& g, const MeshOptions& m)
+      : Base(squared_sine_bound), geometry_(&g), options_(&m) {}
+
+  struct Quality : std::pair<double, double> {  // (squared min sine, squared size ratio)
+    Quality() = default;
+    Quality(double sine, double size) : std::pair<double, double>(sine, size) {}
+    double sine() const { return first; }
+    double size() const { return second; }
+    bool operator<(const Quality& q) const {  // this is refined before q
+      if (size() > 1) return q.size() > 1 ? size() > q.size() : true;
+      if (q.size() > 1) return false;
+      return sine() < q.sine();
+    }
+  };
+
+  class Is_bad {
+   public:
+    Is_bad(double bound, const WellboreGeometry* g, const MeshOptions* m) : bound_(bound), g_(g), m_(m) {}
+
+    CGAL::Mesh_2::Face_badness operator()(const Quality& q) const {
+      if (q.size() > 1) return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      return q.sine() < bound_ ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+
+    CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& fh, Quality& q) const {
+      const CgalPoint& pa = fh->vertex(0)->point();
+      const CgalPoint& pb = fh->vertex(1)->point();
+      const CgalPoint& pc = fh->vertex(2)->point();
+      double l[3] = {CGAL::to_double(CGAL::squared_distance(pb, pc)),
+                     CGAL::to_double(CGAL::squared_distance(pc, pa)),
+                     CGAL::to_double(CGAL::squared_distance(pa, pb))};
+      std::sort(l, l + 3);
+      Point centroid((pa.x() + pb.x() + pc.x()) / 3, (pa.y() + pb.y() + pc.y()) / 3);
+      double h = target_edge_length(*g_, *m_, centroid);
+      q.second = l[2] / (h * h);
+      if (q.size() > 1) {
+        q.first = 1;
+        return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      }
+      double area2 = 2 * CGAL::to_double(CGAL::area(pa, pb, pc));
+      q.first = area2 * area2 / (l[2] * l[1]);  // sin^2 of the angle between the two longest edges
+      return q.sine() < bound_ ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+
+   private:
+    double bound_;
+    const WellboreGeometry* g_;
+    const MeshOptions* m_;
+  };
+
+  Is_bad is_bad_object() const { return Is_bad(this->bound(), geometry_, options_); }
+
+ private:
+  const WellboreGeometry* geometry_;
+  const MeshOptions* options_;
+};
+
+/// An input constraint segment and what it represents.
+struct Constraint {
+  Point a, b;
+  EdgeTag tag;
+  int perforation;
+};
+
+/// The boundary and perforation segments, subdivided at about h(x).
+std::vector<Constraint> input_constraints(const WellboreGeometry& g, const MeshOptions& m,
+                                          std::vector<Point>& tips, std::vector<Point>& roots) {
+  std::vector<Constraint> out;
+  const double half = g.domain_size / 2;
+  const Point corner[4] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
+  for (int s = 0; s < 4; ++s) {
+    Point a = corner[s], b = corner[(s + 1) % 4];
+    int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / m.h_max)));
+    for (int i = 0; i < n; ++i)
+      out.push_back({a + (b - a) * (double(i) / n), a + (b - a) * (double(i + 1) / n), EdgeTag::outer_boundary, -1});
+  }
+  // Wall: a polygon inscribed in the circle, with a vertex at every perforation root.
+  int per = std::max(g.perforation_count, 1);
+  int n = static_cast<int>(std::ceil(2 * std::numbers::pi * g.wellbore_radius / m.h_min / per)) * per;
+  std::vector<Point> wall(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    double angle = g.perforation_angle + 2 * std::numbers::pi * i / n;
+    wall[static_cast<std::size_t>(i)] = g.wellbore_radius * Point(std::cos(angle), std::sin(angle));
+  }
+  for (int i = 0; i < n; ++i)
+    out.push_back({wall[static_cast<std::size_t>(i)], wall[static_cast<std::size_t>((i + 1) % n)],
+                   EdgeTag::wellbore_wall, -1});
+  for (int k = 0; k < g.perforation_count; ++k) {
+    Point root = wall[static_cast<std::size_t>(k * (n / per))];
+    Point tip = (g.wellbore_radius + g.perforation_length) * perforation_direction(g, k);
+    roots.push_back(root);
+    tips.push_back(tip);
+    int pieces = std::max(1, static_cast<int>(std::ceil(g.perforation_length / m.h_min)));
+    for (int i = 0; i < pieces; ++i)
+      out.push_back({root + (tip - root) * (double(i) / pieces), root + (tip - root) * (double(i + 1) / pieces),
+                     EdgeTag::perforation, k});
+  }
+  return out;
+}
+
+/// Which input constraint an output constrained edge (p, q) lies on.
+const Constraint* owning_constraint(const std::vector<Constraint>& constraints, const Point& p, const Point& q) {
+  const Constraint* best = nullptr;
+  double best_distance = 1e300;
+  for (const Constraint& c : constraints) {
+    Point d = c.b - c.a;
+    double len2 = d.squaredNorm();
+    auto distance = [&](const Point& x) {
+      double s = std::clamp((x - c.a).dot(d) / len2, 0.0, 1.0);
+      return (x - (c.a + s * d)).norm();
+    };
+    double dist = std::max(distance(p), distance(q));
+    if (dist < best_distance) {
+      best_distance = dist;
+      best = &c;
+    }
+  }
+  return best;
+}
+
+/// Random Steiner points with density proportional to 1/h(x)^2, outside the
+/// hole and away from the constraints (mesh perturbation for mesh-bias studies).
+std::vector<Point> perturbation_points(const WellboreGeometry& g, const MeshOptions& m) {
+  std::vector<Point> points;
+  if (m.perturbation_seed == 0 || m.perturbation_density <= 0) return points;
+  std::mt19937_64 stream(m.perturbation_seed);
+  auto uniform = [&stream] { return (stream() >> 11) * 0x1.0p-53; };
+  const double half = g.domain_size / 2;
+  // Expected number: density * integral of 1/h^2 over the domain, by a coarse quadrature.
+  double expected = 0;
+  const int cells = 200;
+  const double cell = g.domain_size / cells;
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j) {
+      Point x(-half + (i + 0.5) * cell, -half + (j + 0.5) * cell);
+      if (x.norm() < g.wellbore_radius) continue;
+      double h = target_edge_length(g, m, x);
+      expected += cell * cell / (h * h);
+    }
+  const std::size_t wanted = static_cast<std::size_t>(m.perturbation_density * expected);
+  const double h_min2 = m.h_min * m.h_min;
+  while (points.size() < wanted) {
+    Point x(-half + g.domain_size * uniform(), -half + g.domain_size * uniform());
+    double accept = uniform();
+    double h = target_edge_length(g, m, x);
+    if (accept > h_min2 / (h * h)) continue;  // rejection: density ~ 1/h^2
+    if (x.norm() < g.wellbore_radius + 0.5 * h) continue;
+    if (half - std::max(std::abs(x.x()), std::abs(x.y())) < 0.5 * h) continue;
+    bool near_perforation = false;
+    for (int k = 0; k < g.perforation_count; ++k) {
+      Point dir = perforation_direction(g, k);
+      double s = std::clamp(x.dot(dir), g.wellbore_radius, g.wellbore_radius + g.perforation_length);
+      near_perforation |= (x - s * dir).norm() < 0.5 * h;
+    }
+    if (!near_perforation) points.push_back(x);
+  }
+  return points;
+}
+
+}  // namespace
+
+Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options) {
+  validate(geometry, options);
+  std::vector<Point> tips, roots;
+  const std::vector<Constraint> constraints = input_constraints(geometry, options, tips, roots);
+
+  CDT cdt;
+  for (const Constraint& c : constraints)
+    cdt.insert_constraint(CgalPoint(c.a.x(), c.a.y()), CgalPoint(c.b.x(), c.b.y()));
+  for (const Point& x : perturbation_points(geometry, options)) cdt.insert(CgalPoint(x.x(), x.y()));
+
+  const double sine = std::sin(options.min_angle_deg * std::numbers::pi / 180);
+  GradedCriteria criteria(sine * sine, geometry, options);
+  CGAL::Delaunay_mesher_2<CDT, GradedCriteria> mesher(cdt, criteria);
+  const std::list<CgalPoint> seeds{CgalPoint(0, 0)};  // inside the hole: not meshed
+  mesher.set_seeds(seeds.begin(), seeds.end(), /*mark=*/false);
+  mesher.refine_mesh();
+
+  Mesh mesh;
+  std::map<CDT::Vertex_handle, int> index;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (!f->is_in_domain()) continue;
+    std::array<int, 3> tri{};
+    for (int i = 0; i < 3; ++i) {
+      auto v = f->vertex(i);
+      auto [it, inserted] = index.try_emplace(v, static_cast<int>(mesh.vertices.size()));
+      if (inserted) mesh.vertices.emplace_back(v->point().x(), v->point().y());
+      tri[static_cast<std::size_t>(i)] = it->second;
+    }
+    mesh.triangles.push_back(tri);  // CGAL faces are counter-clockwise
+  }
+
+  std::vector<TaggedEdge> tagged;
+  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    if (!cdt.is_constrained(*e)) continue;
+    auto va = e->first->vertex(CDT::cw(e->second)), vb = e->first->vertex(CDT::ccw(e->second));
+    auto ia = index.find(va), ib = index.find(vb);
+    if (ia == index.end() || ib == index.end()) continue;
+    const Constraint* c = owning_constraint(constraints, mesh.vertices[static_cast<std::size_t>(ia->second)],
+                                            mesh.vertices[static_cast<std::size_t>(ib->second)]);
+    tagged.push_back({ia->second, ib->second, c->tag, c->perforation});
+  }
+  build_topology(mesh, tagged);
+
+  auto find_vertex = [&mesh](const Point& x) {
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+      if ((mesh.vertices[v] - x).norm() < 1e-12) return static_cast<int>(v);
+    throw std::logic_error("mesher lost an input vertex");
+  };
+  for (const Point& tip : tips) {
+    int v = find_vertex(tip);
+    mesh.perforation_tips.push_back(v);
+    mesh.vertex_tags[static_cast<std::size_t>(v)] |= vertex_perforation_tip;
+  }
+  for (const Point& root : roots) mesh.perforation_roots.push_back(find_vertex(root));
+  return mesh;
+}
+
+}  // namespace sdgfrac::mesh

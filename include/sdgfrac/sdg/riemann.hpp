@@ -35,4 +35,10 @@ RiemannTarget separation_target(const RiemannSide& plus, const RiemannSide& minu
 RiemannTarget boundary_traction_target(const RiemannSide& interior, const Eigen::Vector2d& prescribed_traction);
 RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior);
 
+/// Energy dissipated per unit edge length and time by the facet terms of the
+/// discrete scheme for a target (s*, v*±) against traces (s±, v±):
+/// (s* - s+).(v*+ - v+) - (s* - s-).(v*- - v-). For targets that satisfy the
+/// characteristic relations of both sides it equals Z+|v*+ - v+|^2 + Z-|v*- - v-|^2 >= 0.
+double interface_dissipation(const RiemannSide& plus, const RiemannSide& minus, const RiemannTarget& target);
+
 }  // namespace sdgfrac::sdg

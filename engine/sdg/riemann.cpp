@@ -1,0 +1,63 @@
+// Riemann solutions on an edge (paper §2.1.1, DESIGN §8). All formulas act
+// per component i of the local frame (i = 0 normal, i = 1 tangent), with the
+// characteristic values s - Z v carried into the edge from side + and s + Z v
+// from side - (n points from + to -).
+#include "sdgfrac/sdg/riemann.hpp"
+
+namespace sdgfrac::sdg {
+
+RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus) {
+  RiemannTarget target;
+  for (int i = 0; i < 2; ++i) {
+    const double zp = plus.impedance[i], zm = minus.impedance[i];
+    const double sum = zp + zm;
+    // s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-): eq. (3a), corrected (DESIGN §8)
+    target.traction[i] = (zm * plus.traction[i] + zp * minus.traction[i]) / sum +
+                         zp * zm * (minus.velocity[i] - plus.velocity[i]) / sum;
+    // v* = (s- - s+)/(Z+ + Z-) + (Z+ v+ + Z- v-)/(Z+ + Z-): eq. (3b)
+    const double v = (minus.traction[i] - plus.traction[i]) / sum +
+                     (zp * plus.velocity[i] + zm * minus.velocity[i]) / sum;
+    target.velocity_plus[i] = v;
+    target.velocity_minus[i] = v;
+  }
+  return target;
+}
+
+RiemannTarget separation_target(const RiemannSide& plus, const RiemannSide& minus,
+                                const Eigen::Vector2d& prescribed_traction) {
+  RiemannTarget target;
+  for (int i = 0; i < 2; ++i) {
+    target.traction[i] = prescribed_traction[i];  // s* = S, eq. (4a)
+    // v*± = v± ± (S - s±)/Z±, eq. (4b)
+    target.velocity_plus[i] = plus.velocity[i] + (prescribed_traction[i] - plus.traction[i]) / plus.impedance[i];
+    target.velocity_minus[i] = minus.velocity[i] - (prescribed_traction[i] - minus.traction[i]) / minus.impedance[i];
+  }
+  return target;
+}
+
+RiemannTarget boundary_traction_target(const RiemannSide& interior, const Eigen::Vector2d& prescribed_traction) {
+  RiemannTarget target;
+  for (int i = 0; i < 2; ++i) {
+    target.traction[i] = prescribed_traction[i];  // s* = S, eq. (4a)
+    target.velocity_plus[i] =
+        interior.velocity[i] + (prescribed_traction[i] - interior.traction[i]) / interior.impedance[i];  // eq. (4b), side +
+  }
+  target.velocity_minus = target.velocity_plus;  // no exterior body: the one velocity of the edge
+  return target;
+}
+
+RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior) {
+  // Bonded contact with the exterior state (eq. (3)): the outgoing
+  // characteristic s - Z v leaves without reflection, the incoming one is
+  // the exterior's s + Z v.
+  return bonded_target(interior, exterior);
+}
+
+double interface_dissipation(const RiemannSide& plus, const RiemannSide& minus, const RiemannTarget& target) {
+  // Energy the DG facet terms remove per unit area and time (DESIGN §8):
+  // (s* - s+).(v*+ - v+) on side + and -(s* - s-).(v*- - v-) on side -.
+  return (target.traction - plus.traction).dot(target.velocity_plus - plus.velocity) -
+         (target.traction - minus.traction).dot(target.velocity_minus - minus.velocity);
+}
+
+}  // namespace sdgfrac::sdg

@@ -18,8 +18,8 @@ struct WellboreGeometry {
 };
 
 struct MeshOptions {
-  double h_min = 0.01;               ///< edge length at the wellbore wall and perforation tips [m]
-  double h_max = 0.08;               ///< edge length at the outer boundary [m]
+  double h_min = 0.0125;               ///< edge length at the wellbore wall and perforation tips [m]
+  double h_max = 0.1;                ///< edge length at the outer boundary [m]
   double grading_length = 0.0;       ///< distance over which h grows from h_min to h_max; 0 = up to the boundary
   double min_angle_deg = 25.0;       ///< smallest triangle angle [deg]
   std::uint64_t perturbation_seed = 0;  ///< 0: no perturbation; otherwise seeds random Steiner points

@@ -1,0 +1,124 @@
+#include "sdgfrac/store/bulk.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "sdgfrac/io/hdf5_file.hpp"
+
+namespace sdgfrac::store {
+
+namespace fs = std::filesystem;
+
+std::string bulk_file_name(std::int64_t realisation_id) {
+  return "bulk/realisation_" + std::to_string(realisation_id) + ".h5";
+}
+
+namespace {
+
+void check_sizes(const BulkData& b) {
+  const std::size_t n = b.vertices.size() / 2, k = b.crack_edges.size() / 2;
+  const bool ok = b.vertices.size() % 2 == 0 && b.triangles.size() % 3 == 0 && b.edge_vertices.size() % 2 == 0 &&
+                  b.edge_tags.size() == b.edge_vertices.size() / 2 && (b.strength.empty() || b.strength.size() == n) &&
+                  b.crack_edges.size() % 2 == 0 && b.crack_damage.size() == k && b.crack_opening.size() == k &&
+                  b.crack_perforation.size() == k && b.energy_input_work.size() == b.energy_time.size() &&
+                  b.energy_kinetic.size() == b.energy_time.size() && b.energy_strain.size() == b.energy_time.size() &&
+                  b.energy_dissipated.size() == b.energy_time.size();
+  if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
+}
+
+std::string dataitem(const std::string& h5, const std::string& path, std::size_t rows, std::size_t cols,
+                     const char* type) {
+  std::ostringstream s;
+  s << "<DataItem Format=\"HDF\" NumberType=\"" << type << "\" Precision=\"" << (std::string(type) == "Int" ? 4 : 8)
+    << "\" Dimensions=\"" << rows;
+  if (cols) s << " " << cols;
+  s << "\">" << h5 << ":" << path << "</DataItem>";
+  return s.str();
+}
+
+}  // namespace
+
+std::string xdmf_text(const std::string& h5, const BulkData& b) {
+  const std::size_t n = b.vertices.size() / 2, m = b.triangles.size() / 3, e = b.edge_vertices.size() / 2,
+                    k = b.crack_edges.size() / 2;
+  const std::string geometry = "<Geometry GeometryType=\"XY\">" + dataitem(h5, "/mesh/vertices", n, 2, "Float") +
+                               "</Geometry>";
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
+  x << "<Grid Name=\"mesh\" GridType=\"Uniform\">\n";
+  x << "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" << m << "\">"
+    << dataitem(h5, "/mesh/triangles", m, 3, "Int") << "</Topology>\n"
+    << geometry << "\n";
+  if (!b.strength.empty())
+    x << "<Attribute Name=\"strength\" AttributeType=\"Scalar\" Center=\"Node\">"
+      << dataitem(h5, "/strength", n, 0, "Float") << "</Attribute>\n";
+  x << "</Grid>\n";
+  if (e > 0) {
+    x << "<Grid Name=\"edges\" GridType=\"Uniform\">\n";
+    x << "<Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << e << "\">"
+      << dataitem(h5, "/mesh/edge_vertices", e, 2, "Int") << "</Topology>\n"
+      << geometry << "\n";
+    x << "<Attribute Name=\"edge_tag\" AttributeType=\"Scalar\" Center=\"Cell\">"
+      << dataitem(h5, "/mesh/edge_tags", e, 0, "Int") << "</Attribute>\n";
+    x << "</Grid>\n";
+  }
+  if (k > 0) {
+    x << "<Grid Name=\"cracks\" GridType=\"Uniform\">\n";
+    x << "<Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << k << "\">"
+      << dataitem(h5, "/cracks/edges", k, 2, "Int") << "</Topology>\n"
+      << geometry << "\n";
+    x << "<Attribute Name=\"damage\" AttributeType=\"Scalar\" Center=\"Cell\">"
+      << dataitem(h5, "/cracks/damage", k, 0, "Float") << "</Attribute>\n";
+    x << "<Attribute Name=\"opening\" AttributeType=\"Scalar\" Center=\"Cell\">"
+      << dataitem(h5, "/cracks/opening", k, 0, "Float") << "</Attribute>\n";
+    x << "<Attribute Name=\"perforation\" AttributeType=\"Scalar\" Center=\"Cell\">"
+      << dataitem(h5, "/cracks/perforation", k, 0, "Int") << "</Attribute>\n";
+    x << "</Grid>\n";
+  }
+  x << "</Domain>\n</Xdmf>\n";
+  return x.str();
+}
+
+std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,
+                       const BulkData& b) {
+  check_sizes(b);
+  const std::string rel = bulk_file_name(realisation_id);
+  const fs::path final_path = store_dir / rel;
+  fs::create_directories(final_path.parent_path());
+  const fs::path tmp = fs::path(final_path.string() + ".partial");
+  {
+    io::Hdf5File f(tmp, io::Hdf5File::Mode::create_truncate);
+    const std::size_t n = b.vertices.size() / 2, m = b.triangles.size() / 3, e = b.edge_vertices.size() / 2,
+                      k = b.crack_edges.size() / 2, t = b.energy_time.size();
+    f.write("/mesh/vertices", std::span<const double>(b.vertices), {n, 2});
+    f.write("/mesh/triangles", std::span<const std::int32_t>(b.triangles), {m, 3});
+    f.write("/mesh/edge_vertices", std::span<const std::int32_t>(b.edge_vertices), {e, 2});
+    f.write("/mesh/edge_tags", std::span<const std::int32_t>(b.edge_tags), {e});
+    f.write("/strength", std::span<const double>(b.strength), {b.strength.size()});
+    f.write("/cracks/edges", std::span<const std::int32_t>(b.crack_edges), {k, 2});
+    f.write("/cracks/damage", std::span<const double>(b.crack_damage), {k});
+    f.write("/cracks/opening", std::span<const double>(b.crack_opening), {k});
+    f.write("/cracks/perforation", std::span<const std::int32_t>(b.crack_perforation), {k});
+    f.write("/energy/time", std::span<const double>(b.energy_time), {t});
+    f.write("/energy/input_work", std::span<const double>(b.energy_input_work), {t});
+    f.write("/energy/kinetic", std::span<const double>(b.energy_kinetic), {t});
+    f.write("/energy/strain", std::span<const double>(b.energy_strain), {t});
+    f.write("/energy/dissipated", std::span<const double>(b.energy_dissipated), {t});
+    f.write_attribute("/", "realisation_id", static_cast<double>(realisation_id));
+    f.write_attribute("/", "design_point_id", static_cast<double>(design_point_id));
+  }
+  fs::rename(tmp, final_path);
+  const std::string h5_name = final_path.filename().string();
+  const fs::path xdmf = final_path.parent_path() / (final_path.stem().string() + ".xdmf");
+  const fs::path xdmf_tmp = fs::path(xdmf.string() + ".partial");
+  {
+    std::ofstream out(xdmf_tmp);
+    out << xdmf_text(h5_name, b);
+    if (!out) throw std::runtime_error("cannot write " + xdmf_tmp.string());
+  }
+  fs::rename(xdmf_tmp, xdmf);
+  return rel;
+}
+
+}  // namespace sdgfrac::store

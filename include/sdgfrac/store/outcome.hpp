@@ -1,0 +1,58 @@
+#pragma once
+// What one finished (or failed) realisation adds to the store: its metrics,
+// per-perforation rows and, when the campaign keeps them, the bulk arrays of
+// the store contract (docs/store.md). An Outcome is plain data so that it can
+// be sent from an MPI worker rank to rank 0 (encode / decode).
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sdgfrac/engine/realisation.hpp"
+
+namespace sdgfrac::store {
+
+/// Bulk arrays of one realisation, flat row-major, in the store's HDF5 layout.
+struct BulkData {
+  std::vector<double> vertices;             ///< N x 2
+  std::vector<std::int32_t> triangles;      ///< M x 3
+  std::vector<std::int32_t> edge_vertices;  ///< E x 2
+  std::vector<std::int32_t> edge_tags;      ///< E: 0 interior, 1 outer, 2 wellbore wall, 3 perforation
+  std::vector<double> strength;             ///< N [Pa]
+  std::vector<std::int32_t> crack_edges;    ///< K x 2
+  std::vector<double> crack_damage;         ///< K
+  std::vector<double> crack_opening;        ///< K [m]
+  std::vector<std::int32_t> crack_perforation;  ///< K, -1 microcrack
+  std::vector<double> energy_time, energy_input_work, energy_kinetic, energy_strain, energy_dissipated;
+};
+
+/// The bulk arrays of an engine result.
+BulkData bulk_from_result(const RealisationResult& result);
+
+struct PerforationRow {
+  int perforation = 0;
+  bool active = false;
+  double fracture_length = 0, radial_reach = 0, activation_time = 0;  ///< NaN = not computed (NULL)
+};
+
+struct Outcome {
+  std::int64_t realisation_id = 0;
+  bool ok = false;
+  std::string failure_reason;  ///< empty when ok
+  std::string host;
+  int rank = 0;
+  std::string started_at, finished_at;  ///< ISO 8601 UTC
+  double wall_time = 0;                 ///< [s], measured by the driver around run_realisation
+  std::vector<std::pair<std::string, double>> metrics;  ///< named_metrics order; empty when failed
+  std::vector<PerforationRow> perforations;
+  std::optional<BulkData> bulk;
+};
+
+/// Byte encoding for MPI messages (same architecture on every rank).
+std::vector<char> encode(const Outcome& outcome);
+/// Throws std::runtime_error on a truncated or malformed buffer.
+Outcome decode(std::span<const char> bytes);
+
+}  // namespace sdgfrac::store

@@ -1,0 +1,90 @@
+// Contact modes of a crack interface and the macroscopic targets (5).
+#include "sdgfrac/fracture/contact.hpp"
+
+#include <cmath>
+
+namespace sdgfrac::fracture {
+
+const char* to_string(ContactMode mode) {
+  switch (mode) {
+    case ContactMode::bonded: return "bonded";
+    case ContactMode::separation: return "separation";
+    case ContactMode::contact_stick: return "contact-stick";
+    case ContactMode::contact_slip: return "contact-slip";
+  }
+  return "?";
+}
+
+RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& minus,
+                                  const Eigen::Vector2d& traction) {
+  RiemannTarget t;
+  t.traction = traction;
+  t.velocity_plus = plus.velocity + ((traction - plus.traction).array() / plus.impedance.array()).matrix();
+  t.velocity_minus = minus.velocity - ((traction - minus.traction).array() / minus.impedance.array()).matrix();
+  return t;
+}
+
+namespace {
+// Contact from the already computed stick (= bonded) solution.
+RiemannTarget contact_from_stick(const RiemannTarget& stick, const RiemannSide& plus, const RiemannSide& minus,
+                                 const Eigen::Vector2d& open_traction, double friction, ContactMode* mode) {
+  const double pressure = std::abs(stick.traction[0] - open_traction[0]);  // solid contact pressure
+  const double limit = friction * pressure;                                // Coulomb cone radius
+  const double excess = stick.traction[1] - open_traction[1];
+  if (std::abs(excess) <= limit) {
+    if (mode) *mode = ContactMode::contact_stick;
+    return stick;
+  }
+  if (mode) *mode = ContactMode::contact_slip;
+  const Eigen::Vector2d traction(stick.traction[0], open_traction[1] + std::copysign(limit, excess));
+  RiemannTarget slip = target_for_traction(plus, minus, traction);
+  // Normal components stay bonded: one common normal velocity (3b).
+  slip.velocity_plus[0] = slip.velocity_minus[0] = stick.velocity_plus[0];
+  return slip;
+}
+}  // namespace
+
+RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus,
+                             const Eigen::Vector2d& open_traction, double friction, ContactMode* mode) {
+  // contact-stick = bonded, eq. (3)
+  return contact_from_stick(sdg::bonded_target(plus, minus), plus, minus, open_traction, friction, mode);
+}
+
+bool faces_open(const RiemannTarget& bonded, const Eigen::Vector2d& open_traction) {
+  return bonded.traction[0] > open_traction[0];
+}
+
+RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus,
+                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode) {
+  const RiemannTarget bonded = sdg::bonded_target(plus, minus);
+  if (faces_open(bonded, open_traction)) {
+    if (mode) *mode = ContactMode::separation;
+    return sdg::separation_target(plus, minus, open_traction);  // eq. (4)
+  }
+  return contact_from_stick(bonded, plus, minus, open_traction, friction, mode);
+}
+
+RiemannTarget blend_targets(const RiemannTarget& bonded, const RiemannTarget& debonded, double damage) {
+  const double keep = 1.0 - damage;
+  RiemannTarget t;
+  t.traction = keep * bonded.traction + damage * debonded.traction;                    // eq. (5a)
+  t.velocity_plus = keep * bonded.velocity_plus + damage * debonded.velocity_plus;     // eq. (5b)
+  t.velocity_minus = keep * bonded.velocity_minus + damage * debonded.velocity_minus;  // eq. (5b)
+  return t;
+}
+
+InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& minus, double damage,
+                                   const Eigen::Vector2d& open_traction, double friction) {
+  InterfaceTargets t;
+  t.bonded = sdg::bonded_target(plus, minus);
+  if (faces_open(t.bonded, open_traction)) {
+    t.debonded = sdg::separation_target(plus, minus, open_traction);
+    t.debonded_mode = ContactMode::separation;
+  } else {
+    t.debonded = contact_from_stick(t.bonded, plus, minus, open_traction, friction, &t.debonded_mode);
+  }
+  t.macroscopic = blend_targets(t.bonded, t.debonded, damage);
+  return t;
+}
+
+}  // namespace sdgfrac::fracture

@@ -1,0 +1,71 @@
+#pragma once
+// Riemann target values of a crack interface per contact mode (paper §2.1.1)
+// and the macroscopic targets (5). Local frame of the edge: component 0 along
+// the normal n (from side + to side -), component 1 along the tangent.
+// The bonded / contact-stick (3) and separation (4) solutions are those of
+// sdg::bonded_target and sdg::separation_target; this file adds contact-slip
+// with Coulomb friction, the choice of the debonded mode and the blend (5).
+//
+// Characteristics (DESIGN §8, consistent with (4b)): per component i,
+//   s*^i = s^{i+} + Z^{i+} (v*^{i+} - v^{i+})   (carried from side +)
+//   s*^i = s^{i-} - Z^{i-} (v*^{i-} - v^{i-})   (carried from side -)
+// The jump rate of delta = u- - u+ is w = v*- - v*+, and the power the
+// interface takes from the bulk per unit length is s* . w (docs/fracture.md).
+#include <Eigen/Core>
+
+#include "sdgfrac/sdg/riemann.hpp"
+
+namespace sdgfrac::fracture {
+
+using sdg::RiemannSide;
+using sdg::RiemannTarget;
+
+enum class ContactMode { bonded, separation, contact_stick, contact_slip };
+
+const char* to_string(ContactMode mode);
+
+/// Target velocities for a given target traction s* from the characteristics
+/// of each side: v*+ = v+ + (s* - s+)/Z+, v*- = v- - (s* - s-)/Z-.
+RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& minus,
+                                  const Eigen::Vector2d& traction);
+
+/// Contact with Coulomb friction (coefficient mu_f): the normal components are
+/// bonded (3) (no interpenetration, common normal velocity); the tangential
+/// traction is the stick (bonded) one s_ST^2 when it lies inside the cone
+/// |s^2 - S^2| <= mu_f |s^1 - S^1|, else it is limited to the cone's edge,
+/// S^2 + mu_f |s^1 - S^1| sign(s_ST^2 - S^2), and the sides slip. S is the
+/// traction the faces carry when open (S = (-p, 0) in a pressurised crack,
+/// 0 in a dry one), so s^1 - S^1 <= 0 is the solid-on-solid contact pressure.
+/// The slip rate w^2 = v*^{2-} - v*^{2+} = (s_ST^2 - s*^2)(1/Z^{2+} + 1/Z^{2-})
+/// then has the sign of the friction traction: friction dissipates.
+RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus,
+                             const Eigen::Vector2d& open_traction, double friction, ContactMode* mode = nullptr);
+
+/// True when the faces of a debonded interface would open under the open-face
+/// traction S: the bonded normal traction is more tensile than S^1, which is
+/// the same as a positive normal jump rate of the separation solution (4),
+/// w^1 = (s_B^1 - S^1)(1/Z^{1+} + 1/Z^{1-}).
+bool faces_open(const RiemannTarget& bonded, const Eigen::Vector2d& open_traction);
+
+/// Debonded solution s_D, v_D±: separation (4) with S when the faces would
+/// open, contact (stick or slip) when they would interpenetrate.
+RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus,
+                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode = nullptr);
+
+/// Macroscopic targets, eq. (5): s* = (1-D) s_B + D s_D, v*± = (1-D) v_B + D v_D±.
+RiemannTarget blend_targets(const RiemannTarget& bonded, const RiemannTarget& debonded, double damage);
+
+/// Everything one interface point needs, from the traces: bonded (3),
+/// debonded and macroscopic (5) targets, and the debonded mode.
+struct InterfaceTargets {
+  RiemannTarget bonded;
+  RiemannTarget debonded;
+  RiemannTarget macroscopic;
+  ContactMode debonded_mode = ContactMode::separation;
+  Eigen::Vector2d jump_rate() const { return macroscopic.velocity_minus - macroscopic.velocity_plus; }
+};
+
+InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& minus, double damage,
+                                   const Eigen::Vector2d& open_traction, double friction);
+
+}  // namespace sdgfrac::fracture

@@ -1,0 +1,147 @@
+// Contact modes and macroscopic targets, checked against the characteristic
+// relations written out here (s* = s+ + Z+ (v*+ - v+) = s- - Z- (v*- - v-)).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sdgfrac/fracture/contact.hpp"
+
+using namespace sdgfrac::fracture;
+using Eigen::Vector2d;
+
+namespace {
+
+const double rho = 2500, cd = 2981, cs = 1826;
+
+RiemannSide side(Vector2d s, Vector2d v, double scale = 1.0) {
+  return {s, v, Vector2d(scale * rho * cd, scale * rho * cs)};
+}
+
+// Residuals of the characteristics carried from each side (relative to the traction scale).
+void expect_characteristics(const RiemannSide& p, const RiemannSide& m, const RiemannTarget& t) {
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(t.traction[i], p.traction[i] + p.impedance[i] * (t.velocity_plus[i] - p.velocity[i]), 1e-6)
+        << "side + component " << i;
+    EXPECT_NEAR(t.traction[i], m.traction[i] - m.impedance[i] * (t.velocity_minus[i] - m.velocity[i]), 1e-6)
+        << "side - component " << i;
+  }
+}
+
+}  // namespace
+
+TEST(Contact, SeparationTractionEqualsPrescribedPressure) {
+  const auto p = side({2e6, 1e6}, {0.1, 0.0}), m = side({1e6, -3e5}, {-0.1, 0.05});
+  const Vector2d S(-7e6, 0.0);  // pressurised face, S^1 = -p
+  ContactMode mode;
+  const RiemannTarget t = debonded_target(p, m, S, 0.6, &mode);
+  EXPECT_EQ(mode, ContactMode::separation);
+  EXPECT_EQ(t.traction[0], -7e6);
+  EXPECT_EQ(t.traction[1], 0.0);
+  expect_characteristics(p, m, t);
+  EXPECT_GT(t.velocity_minus[0] - t.velocity_plus[0], 0.0);  // faces open
+}
+
+TEST(Contact, CompressedFacesSelectContactAndDoNotInterpenetrate) {
+  const auto p = side({-5e6, 0.5e6}, {0.0, 0.0}), m = side({-5e6, 0.5e6}, {0.0, 0.0});
+  ContactMode mode;
+  const RiemannTarget t = debonded_target(p, m, Vector2d::Zero(), 0.6, &mode);
+  EXPECT_EQ(mode, ContactMode::contact_stick);  // |0.5| <= 0.6 * 5
+  EXPECT_DOUBLE_EQ(t.velocity_plus[0], t.velocity_minus[0]);
+  EXPECT_NEAR(t.traction[0], -5e6, 1e-6);
+  EXPECT_NEAR(t.traction[1], 0.5e6, 1e-6);
+  expect_characteristics(p, m, t);
+}
+
+TEST(Contact, StickInsideFrictionConeEqualsBondedSolution) {
+  const auto p = side({-4e6, 1e6}, {0.02, 0.01}), m = side({-6e6, 1.5e6}, {-0.01, -0.02});
+  // Stick (bonded) traction computed here from the characteristics.
+  const double zp = p.impedance[1], zm = m.impedance[1];
+  const double st = (zm * 1e6 + zp * 1.5e6) / (zp + zm) + zp * zm * (-0.02 - 0.01) / (zp + zm);
+  const double sn_z = p.impedance[0], sn_w = m.impedance[0];
+  const double sn = (sn_w * -4e6 + sn_z * -6e6) / (sn_z + sn_w) + sn_z * sn_w * (-0.01 - 0.02) / (sn_z + sn_w);
+  ASSERT_LT(std::abs(st), 0.6 * std::abs(sn));  // the case is inside the cone
+  ContactMode mode;
+  const RiemannTarget t = contact_target(p, m, Vector2d::Zero(), 0.6, &mode);
+  EXPECT_EQ(mode, ContactMode::contact_stick);
+  EXPECT_NEAR(t.traction[1], st, 1e-6);
+  EXPECT_NEAR(t.traction[0], sn, 1e-6);
+  EXPECT_DOUBLE_EQ(t.velocity_plus[1], t.velocity_minus[1]);  // no slip
+  expect_characteristics(p, m, t);
+}
+
+TEST(Contact, SlipTangentialTractionEqualsCoulombLimit) {
+  const double mu = 0.6;
+  // Tangential velocity jump drives a stick traction far outside the cone.
+  const auto p = side({-2e6, 0.0}, {0.0, -1.0}), m = side({-2e6, 0.0}, {0.0, 1.0});
+  ContactMode mode;
+  const RiemannTarget t = contact_target(p, m, Vector2d::Zero(), mu, &mode);
+  EXPECT_EQ(mode, ContactMode::contact_slip);
+  EXPECT_NEAR(t.traction[0], -2e6, 1e-6);             // normal part bonded
+  EXPECT_NEAR(std::abs(t.traction[1]), mu * 2e6, 1e-6);  // |s_t| = mu_f |s_n|
+  const double slip = t.velocity_minus[1] - t.velocity_plus[1];
+  EXPECT_GT(slip, 0.0);
+  EXPECT_GT(t.traction[1] * slip, 0.0);  // friction power s_t w > 0: dissipates
+  EXPECT_DOUBLE_EQ(t.velocity_plus[0], t.velocity_minus[0]);
+  expect_characteristics(p, m, t);
+  // Mirror: the opposite slip gives the opposite friction traction.
+  const RiemannTarget r = contact_target(side({-2e6, 0.0}, {0.0, 1.0}), side({-2e6, 0.0}, {0.0, -1.0}), Vector2d::Zero(), mu);
+  EXPECT_NEAR(r.traction[1], -t.traction[1], 1e-6);
+}
+
+TEST(Contact, SlipSwitchesToStickExactlyAtTheConeEdge) {
+  // Stick traction s_ST^2 = Z/2 * (v- - v+) for identical sides at rest in shear-free contact.
+  const double z = rho * cs, sn = -1e6, mu = 0.5;
+  const double w_edge = 2 * mu * std::abs(sn) / z;  // jump giving |s_ST^2| = mu |s_n|
+  ContactMode below, above;
+  contact_target(side({sn, 0}, {0, 0}), side({sn, 0}, {0, 0.99 * w_edge}), Vector2d::Zero(), mu, &below);
+  const RiemannTarget t = contact_target(side({sn, 0}, {0, 0}), side({sn, 0}, {0, 1.01 * w_edge}), Vector2d::Zero(), mu, &above);
+  EXPECT_EQ(below, ContactMode::contact_stick);
+  EXPECT_EQ(above, ContactMode::contact_slip);
+  EXPECT_NEAR(t.traction[1], mu * std::abs(sn), 1e-6);
+}
+
+TEST(Contact, PressurisedCrackStaysInContactOnlyWhenClosedHarderThanPressure) {
+  const Vector2d S(-5e6, 0.0);  // p = 5 MPa in the crack
+  ContactMode mode;
+  // Rock squeezes the faces at 4 MPa < p: the fluid opens them.
+  debonded_target(side({-4e6, 0}, {0, 0}), side({-4e6, 0}, {0, 0}), S, 0.6, &mode);
+  EXPECT_EQ(mode, ContactMode::separation);
+  // At 6 MPa > p: contact, friction from the solid contact pressure 1 MPa.
+  const RiemannTarget t = debonded_target(side({-6e6, 2e6}, {0, 0}), side({-6e6, 2e6}, {0, 0}), S, 0.6, &mode);
+  EXPECT_EQ(mode, ContactMode::contact_slip);
+  EXPECT_NEAR(t.traction[0], -6e6, 1e-6);
+  EXPECT_NEAR(t.traction[1], 0.6 * 1e6, 1e-6);
+}
+
+TEST(Contact, MacroscopicTargetsInterpolateBondedAndDebonded) {
+  const auto p = side({1e6, 2e5}, {0.05, 0.0}), m = side({2e6, -1e5}, {-0.02, 0.01});
+  const Vector2d S = Vector2d::Zero();
+  const RiemannTarget b = sdgfrac::sdg::bonded_target(p, m);
+  const RiemannTarget d = sdgfrac::sdg::separation_target(p, m, S);
+  const InterfaceTargets t0 = interface_targets(p, m, 0.0, S, 0.6);
+  const InterfaceTargets t1 = interface_targets(p, m, 1.0, S, 0.6);
+  const InterfaceTargets tq = interface_targets(p, m, 0.25, S, 0.6);
+  EXPECT_EQ(t1.debonded_mode, ContactMode::separation);
+  EXPECT_TRUE(t0.macroscopic.traction.isApprox(b.traction));
+  EXPECT_TRUE(t1.macroscopic.traction.isApprox(S) || t1.macroscopic.traction.norm() < 1e-9);
+  EXPECT_TRUE(t1.macroscopic.velocity_plus.isApprox(d.velocity_plus));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(tq.macroscopic.traction[i], 0.75 * b.traction[i] + 0.25 * d.traction[i], 1e-6);          // (5a)
+    EXPECT_NEAR(tq.macroscopic.velocity_plus[i], 0.75 * b.velocity_plus[i] + 0.25 * d.velocity_plus[i], 1e-12);    // (5b)
+    EXPECT_NEAR(tq.macroscopic.velocity_minus[i], 0.75 * b.velocity_minus[i] + 0.25 * d.velocity_minus[i], 1e-12);
+  }
+  // Blends of two characteristic-consistent states are consistent (the relations are linear).
+  expect_characteristics(p, m, tq.macroscopic);
+}
+
+TEST(Contact, DebondedInterfaceNeverTakesEnergyBackFromPressureFreeFaces) {
+  // Dry crack (S = 0): every debonded mode's power s*.w is >= 0 (separation: 0,
+  // stick: 0, slip: friction work > 0).
+  for (double vt : {-2.0, -0.1, 0.0, 0.3, 3.0})
+    for (double sn : {-3e6, -1e5, 1e5, 2e6}) {
+      const auto p = side({sn, 1e5}, {0.01, vt}), m = side({sn, -2e5}, {-0.01, -vt});
+      const RiemannTarget t = debonded_target(p, m, Vector2d::Zero(), 0.6);
+      const Vector2d w = t.velocity_minus - t.velocity_plus;
+      EXPECT_GE(t.traction.dot(w), -1e-9) << "vt=" << vt << " sn=" << sn;
+    }
+}

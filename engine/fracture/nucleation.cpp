@@ -1,0 +1,140 @@
+// Nucleation: effective stress over plane orientations (Fig. 2) and edge choice.
+#include "sdgfrac/fracture/nucleation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sdgfrac/fracture/damage.hpp"
+
+namespace sdgfrac::fracture {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double wrap_pi(double a) {  // into [0, pi)
+  a = std::fmod(a, pi);
+  if (a < 0) a += pi;
+  if (a >= pi) a -= pi;
+  return a;
+}
+
+// Maximum of a unimodal f on [a, b] by golden-section search.
+template <class F>
+double golden_max(F f, double a, double b) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int it = 0; it < 80 && b - a > 1e-13; ++it) {
+    if (fc >= fd) {
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+    } else {
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+}  // namespace
+
+Eigen::Vector2d plane_normal(double theta) { return {std::cos(theta), std::sin(theta)}; }
+
+Eigen::Vector2d plane_traction(const Eigen::Matrix2d& stress, double theta) {
+  const Eigen::Vector2d n = plane_normal(theta), t(-n[1], n[0]);
+  const Eigen::Vector2d s = stress * n;  // s_B = sigma n in intact material
+  return {n.dot(s), t.dot(s)};
+}
+
+double plane_effective_stress(const Eigen::Matrix2d& stress, double theta, double beta_s) {
+  return effective_stress(plane_traction(stress, theta), beta_s);  // eq. (8)
+}
+
+std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress, double beta_s,
+                                                            int samples) {
+  if (samples < 8) throw std::invalid_argument("effective_stress_maxima: needs at least 8 samples");
+  const int n = samples;
+  const double h = pi / n;
+  std::vector<double> f(n);
+  for (int k = 0; k < n; ++k) f[k] = plane_effective_stress(stress, k * h, beta_s);
+  const double fmax = *std::max_element(f.begin(), f.end());
+  const double fmin = *std::min_element(f.begin(), f.end());
+  std::vector<EffectiveStressMaximum> maxima;
+  // No tensile or shear traction on any plane (up to rounding of the stress scale): nothing drives damage.
+  if (!(fmax > 1e-12 * stress.norm())) return maxima;
+  const double tol = 1e-9 * fmax;
+  auto make = [&](double theta, double width) {
+    theta = wrap_pi(theta);
+    return EffectiveStressMaximum{theta, wrap_pi(theta + pi / 2), plane_effective_stress(stress, theta, beta_s), width};
+  };
+  if (fmax - fmin <= tol) {
+    maxima.push_back(make(0.0, pi));
+    return maxima;
+  }
+  // Runs of (nearly) equal neighbouring samples, around the circle, starting
+  // just after a break so that no run wraps over the start.
+  auto at = [&](int k) { return f[((k % n) + n) % n]; };
+  int start = 0;
+  while (start < n && std::abs(at(start) - at(start - 1)) <= tol) ++start;
+  if (start == n) {  // no break anywhere: a slow drift below the tolerance is flat
+    maxima.push_back(make(0.0, pi));
+    return maxima;
+  }
+  struct Run { int first, last; };
+  std::vector<Run> runs;
+  for (int k = start; k < start + n; ++k) {
+    if (runs.empty() || std::abs(at(k) - at(k - 1)) > tol) runs.push_back({k, k});
+    else runs.back().last = k;
+  }
+  for (const Run& r : runs) {
+    const bool rises_in = at(r.first) > at(r.first - 1);
+    const bool falls_out = at(r.last) > at(r.last + 1);
+    if (!rises_in || !falls_out) continue;
+    if (r.first == r.last) {  // isolated maximum: refine between the sampled neighbours
+      const double theta = golden_max([&](double th) { return plane_effective_stress(stress, th, beta_s); },
+                                      (r.first - 1) * h, (r.first + 1) * h);
+      maxima.push_back(make(theta, 0.0));
+    } else {  // flat maximum: its middle
+      maxima.push_back(make(0.5 * (r.first + r.last) * h, (r.last - r.first) * h));
+    }
+  }
+  std::sort(maxima.begin(), maxima.end(),
+            [](const auto& a, const auto& b) { return a.normal_angle < b.normal_angle; });
+  return maxima;
+}
+
+std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, double beta_s, double strength,
+                                                   int samples) {
+  std::vector<EffectiveStressMaximum> requests;
+  for (const auto& m : effective_stress_maxima(stress, beta_s, samples))
+    if (m.effective_stress > strength) requests.push_back(m);  // s(theta) exceeds s_bar(V): active crack tip
+  return requests;
+}
+
+double line_misalignment(double a, double b) {
+  const double d = wrap_pi(a - b);
+  return std::min(d, pi - d);
+}
+
+std::optional<EdgeChoice> best_aligned_edge(const mesh::Mesh& mesh, int vertex, double crack_angle,
+                                            const std::vector<bool>& excluded,
+                                            const std::optional<Eigen::Vector2d>& away_from) {
+  std::optional<EdgeChoice> best;
+  for (int k = mesh.vertex_edge_offset[vertex]; k < mesh.vertex_edge_offset[vertex + 1]; ++k) {
+    const int e = mesh.vertex_edges[k];
+    const mesh::Edge& edge = mesh.edges[e];
+    if (edge.tag != mesh::EdgeTag::interior) continue;  // walls, boundary and perforations are no new cracks
+    if (e < static_cast<int>(excluded.size()) && excluded[e]) continue;
+    const int far = edge.vertices[0] == vertex ? edge.vertices[1] : edge.vertices[0];
+    const Eigen::Vector2d d = mesh.vertices[far] - mesh.vertices[vertex];
+    if (away_from && d.dot(*away_from) <= 0) continue;
+    const double mis = line_misalignment(std::atan2(d[1], d[0]), crack_angle);
+    if (!best || mis < best->misalignment - 1e-14 || (std::abs(mis - best->misalignment) <= 1e-14 && e < best->edge))
+      best = EdgeChoice{e, far, mis};
+  }
+  return best;
+}
+
+std::vector<int> initial_crack_tips(const mesh::Mesh& mesh) { return mesh.perforation_tips; }
+
+}  // namespace sdgfrac::fracture

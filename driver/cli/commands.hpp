@@ -9,5 +9,6 @@ namespace sdgfrac::cli {
 using Action = std::function<int()>;
 
 void register_mesh_command(CLI::App& app, Action& action);
+void register_report_command(CLI::App& app, Action& action);
 
 }  // namespace sdgfrac::cli

@@ -1,0 +1,434 @@
+// The key registry of RealisationSpec and its TOML / --set front end.
+#include "sdgfrac/spec/realisation_spec_io.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <variant>
+
+#include "sdgfrac/common/errors.hpp"
+
+namespace sdgfrac::spec {
+
+namespace {
+
+using Value = std::variant<double, long long, bool, std::string, std::vector<double>>;
+
+struct Entry {
+  KeyInfo info;
+  std::function<void(RealisationSpec&, const Value&)> set;
+  std::function<Value(const RealisationSpec&)> get;
+};
+
+template <class Member>
+Entry number(std::string key, Dimension d, Member member, std::string help) {
+  return {{std::move(key), ValueKind::number, d, {}, std::move(help)},
+          [member](RealisationSpec& s, const Value& v) { member(s) = std::get<double>(v); },
+          [member](const RealisationSpec& s) { return Value(member(const_cast<RealisationSpec&>(s))); }};
+}
+
+template <class Member>
+Entry integer(std::string key, Member member, std::string help) {
+  return {{std::move(key), ValueKind::integer, Dimension::dimensionless, {}, std::move(help)},
+          [member](RealisationSpec& s, const Value& v) {
+            member(s) = static_cast<std::remove_reference_t<decltype(member(s))>>(std::get<long long>(v));
+          },
+          [member](const RealisationSpec& s) {
+            return Value(static_cast<long long>(member(const_cast<RealisationSpec&>(s))));
+          }};
+}
+
+template <class Member>
+Entry boolean(std::string key, Member member, std::string help) {
+  return {{std::move(key), ValueKind::boolean, Dimension::dimensionless, {}, std::move(help)},
+          [member](RealisationSpec& s, const Value& v) { member(s) = std::get<bool>(v); },
+          [member](const RealisationSpec& s) { return Value(member(const_cast<RealisationSpec&>(s))); }};
+}
+
+template <class Enum, class Member>
+Entry choice(std::string key, std::vector<std::pair<std::string, Enum>> options, Member member, std::string help) {
+  std::vector<std::string> names;
+  for (auto& o : options) names.push_back(o.first);
+  return {{std::move(key), ValueKind::choice, Dimension::dimensionless, names, std::move(help)},
+          [member, options](RealisationSpec& s, const Value& v) {
+            for (auto& o : options)
+              if (o.first == std::get<std::string>(v)) member(s) = o.second;
+          },
+          [member, options](const RealisationSpec& s) {
+            for (auto& o : options)
+              if (o.second == member(const_cast<RealisationSpec&>(s))) return Value(o.first);
+            return Value(std::string("?"));
+          }};
+}
+
+#define FIELD(path) [](RealisationSpec& s) -> auto& { return s.path; }
+
+std::vector<Entry> make_entries() {
+  using D = Dimension;
+  return {
+      number("geometry.domain_size", D::length, FIELD(geometry.domain_size), "side of the square domain"),
+      number("geometry.wellbore_radius", D::length, FIELD(geometry.wellbore_radius), "wellbore radius a"),
+      integer("geometry.perforation_count", FIELD(geometry.perforation_count), "perforations at equal phasing"),
+      number("geometry.perforation_length", D::length, FIELD(geometry.perforation_length),
+             "perforation length from the wall"),
+      number("geometry.perforation_angle", D::angle, FIELD(geometry.perforation_angle),
+             "direction of the first perforation (0 = +x)"),
+      number("mesh.h_min", D::length, FIELD(mesh.h_min), "edge length at the wall and perforation tips"),
+      number("mesh.h_max", D::length, FIELD(mesh.h_max), "edge length at the outer boundary"),
+      number("mesh.grading_length", D::length, FIELD(mesh.grading_length),
+             "distance over which h grows from h_min to h_max (0 = to the boundary)"),
+      number("mesh.min_angle", D::dimensionless, FIELD(mesh.min_angle_deg), "smallest triangle angle [deg]"),
+      number("mesh.perturbation_density", D::dimensionless, FIELD(mesh.perturbation_density),
+             "random Steiner points per h^2 when the mesh is perturbed (seeds.mesh != 0)"),
+      number("material.youngs_modulus", D::stress, FIELD(material.youngs_modulus), "E"),
+      number("material.poisson_ratio", D::dimensionless, FIELD(material.poisson_ratio), "nu (plane strain)"),
+      number("material.density", D::density, FIELD(material.density), "rho"),
+      number("in_situ.sigma_h", D::stress, FIELD(in_situ.sigma_h), "minimum horizontal stress magnitude (y)"),
+      number("in_situ.anisotropy", D::dimensionless, FIELD(in_situ.anisotropy), "r_s = sigma_H / sigma_h"),
+      number("loading.peak_pressure", D::stress, FIELD(loading.peak_pressure), "p_max"),
+      number("loading.ramp_time", D::time, FIELD(loading.ramp_time), "t_r of p(t) = p_max min(t/t_r, 1)"),
+      boolean("loading.pressure_in_new_cracks", FIELD(loading.pressure_in_new_cracks),
+              "pressure also acts in new cracks connected to the wellbore"),
+      number("damage.relaxation_time", D::time, FIELD(damage.relaxation_time), "tau_r, eq. (6)"),
+      number("damage.h_decay", D::dimensionless, FIELD(damage.h_decay), "a in H(x) = exp(-a x), eq. (6)"),
+      number("damage.beta_s", D::dimensionless, FIELD(damage.beta_s), "shear stress factor, eq. (8)"),
+      number("damage.beta_delta", D::dimensionless, FIELD(damage.beta_delta), "displacement mode mixity, eq. (9)"),
+      number("damage.s_lo", D::stress, FIELD(damage.s_lo), "onset effective stress, eq. (10a)"),
+      number("damage.delta_lo", D::length, FIELD(damage.delta_lo), "onset effective jump, eq. (10b)"),
+      number("damage.delta_bar", D::length, FIELD(damage.delta_bar), "full-damage effective jump, eq. (10b)"),
+      number("damage.friction", D::dimensionless, FIELD(damage.friction), "Coulomb coefficient (contact-slip)"),
+      boolean("damage.predictor_corrector", FIELD(damage.predictor_corrector),
+              "solve, update D, solve again per tent"),
+      choice<NucleationModel>("nucleation.model",
+                              {{"deterministic", NucleationModel::deterministic}, {"weibull", NucleationModel::weibull}},
+                              FIELD(nucleation.model), "constant strength or Weibull field, eq. (12)"),
+      number("nucleation.deterministic_strength", D::stress, FIELD(nucleation.deterministic_strength),
+             "s_bar of the deterministic model"),
+      number("nucleation.weibull_modulus", D::dimensionless, FIELD(nucleation.weibull_modulus), "m, eq. (12)"),
+      number("nucleation.weibull_scale", D::stress, FIELD(nucleation.weibull_scale), "s_0, eq. (12)"),
+      number("nucleation.weibull_min", D::stress, FIELD(nucleation.weibull_min), "s_min, eq. (12)"),
+      number("nucleation.weibull_reference_area", D::area, FIELD(nucleation.weibull_reference_area),
+             "A_0, eq. (12)"),
+      integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis"),
+      number("numerics.end_time", D::time, FIELD(numerics.end_time), "simulated time"),
+      number("numerics.causality_safety", D::dimensionless, FIELD(numerics.causality_safety),
+             "|grad tau| <= safety / c_d"),
+      integer("numerics.threads", FIELD(numerics.threads), "threads for the tent solves of one realisation"),
+      choice<OuterBoundary>("numerics.outer_boundary",
+                            {{"absorbing", OuterBoundary::absorbing}, {"traction", OuterBoundary::traction}},
+                            FIELD(numerics.outer_boundary), "outer boundary condition"),
+      number("numerics.wall_time_limit", D::time, FIELD(numerics.wall_time_limit),
+             "wall-time limit of one run (0 = none)"),
+      {{"output.snapshot_times", ValueKind::number_list, D::time, {}, "flat-front snapshot times"},
+       [](RealisationSpec& s, const Value& v) { s.output.snapshot_times = std::get<std::vector<double>>(v); },
+       [](const RealisationSpec& s) { return Value(s.output.snapshot_times); }},
+      number("output.energy_interval", D::time, FIELD(output.energy_interval),
+             "energy history sampling (0 = snapshots and end)"),
+      boolean("output.fields", FIELD(output.fields), "write field snapshots"),
+      integer("seeds.strength", FIELD(seeds.strength), "seed of the Weibull strength stream"),
+      integer("seeds.mesh", FIELD(seeds.mesh), "seed of the mesh perturbation (0 = none)"),
+      number("metrics.activation_length", D::length, FIELD(activation_length),
+             "L_act: growth that makes a perforation active"),
+  };
+}
+
+#undef FIELD
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> all = make_entries();
+  return all;
+}
+
+const Entry& entry(const std::string& key, const std::string& value, const std::string& source) {
+  for (const Entry& e : entries())
+    if (e.info.key == key) return e;
+  throw InputError(source, key, value, "unknown key");
+}
+
+std::string format_number(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+std::string trim(std::string s) {
+  auto first = s.find_first_not_of(" \t");
+  auto last = s.find_last_not_of(" \t");
+  return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+}
+
+double parse_number(const KeyInfo& info, const std::string& text, const std::string& source) {
+  auto value = parse_quantity(text, info.dimension);
+  if (!value)
+    throw InputError(source, info.key, text,
+                     std::string("expected a ") + dimension_name(info.dimension) + " in " +
+                         accepted_units(info.dimension));
+  return *value;
+}
+
+Value parse_value(const KeyInfo& info, const std::string& raw, const std::string& source) {
+  const std::string text = trim(raw);
+  switch (info.kind) {
+    case ValueKind::number: return parse_number(info, text, source);
+    case ValueKind::integer: {
+      long long v = 0;
+      auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec != std::errc{} || end != text.data() + text.size() || text.empty())
+        throw InputError(source, info.key, text, "expected an integer");
+      return v;
+    }
+    case ValueKind::boolean:
+      if (text == "true") return true;
+      if (text == "false") return false;
+      throw InputError(source, info.key, text, "expected true or false");
+    case ValueKind::choice:
+      for (const auto& c : info.choices)
+        if (c == text) return text;
+      {
+        std::string list;
+        for (const auto& c : info.choices) list += (list.empty() ? "" : ", ") + c;
+        throw InputError(source, info.key, text, "expected one of " + list);
+      }
+    case ValueKind::number_list: {
+      std::string body = text;
+      if (!body.empty() && body.front() == '[') body.erase(0, 1);
+      if (!body.empty() && body.back() == ']') body.pop_back();
+      std::vector<double> list;
+      std::stringstream items(body);
+      std::string item;
+      while (std::getline(items, item, ','))
+        if (!trim(item).empty()) list.push_back(parse_number(info, item, source));
+      return list;
+    }
+  }
+  return 0.0;
+}
+
+std::string location(const std::string& file, const toml::node& node) {
+  const auto& where = node.source().begin;
+  return where.line ? file + ":" + std::to_string(where.line) : file;
+}
+
+/// A TOML node as the text set_key understands, or an error for a wrong type.
+std::string node_text(const KeyInfo& info, const toml::node& node, const std::string& where) {
+  if (auto s = node.as_string()) return s->get();
+  if (auto b = node.as_boolean()) return b->get() ? "true" : "false";
+  if (auto i = node.as_integer()) {
+    if (info.kind == ValueKind::number || info.kind == ValueKind::integer) return std::to_string(i->get());
+  }
+  if (auto f = node.as_floating_point()) {
+    if (info.kind == ValueKind::number) return format_number(f->get());
+    if (info.kind == ValueKind::integer) throw InputError(where, info.key, format_number(f->get()), "expected an integer");
+  }
+  if (auto a = node.as_array()) {
+    if (info.kind != ValueKind::number_list) throw InputError(where, info.key, "[...]", "expected a single value");
+    std::string text = "[";
+    for (const toml::node& item : *a) {
+      if (text.size() > 1) text += ",";
+      if (auto s = item.as_string()) text += s->get();
+      else if (auto fi = item.as_floating_point()) text += format_number(fi->get());
+      else if (auto ii = item.as_integer()) text += std::to_string(ii->get());
+      else throw InputError(where, info.key, "[...]", "list items must be numbers or strings with units");
+    }
+    return text + "]";
+  }
+  if (node.is_table()) throw InputError(where, info.key, "{...}", "expected a value, found a table");
+  throw InputError(where, info.key, "?", "unsupported value type");
+}
+
+void apply_table(RealisationSpec& spec, const toml::table& table, const std::string& prefix,
+                 const std::string& file) {
+  for (const auto& [name, node] : table) {
+    const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    const std::string where = location(file, node);
+    if (const toml::table* sub = node.as_table()) {
+      bool is_prefix = false;
+      for (const Entry& e : entries()) is_prefix |= e.info.key.rfind(key + ".", 0) == 0;
+      if (!is_prefix) throw InputError(where, key, "", "unknown table");
+      apply_table(spec, *sub, key, file);
+      continue;
+    }
+    const Entry& e = entry(key, "", where);
+    set_key(spec, key, node_text(e.info, node, where), where);
+  }
+}
+
+[[noreturn]] void refuse(const std::string& source, const std::string& key, double value, const std::string& why) {
+  throw InputError(source, key, format_number(value), why);
+}
+
+}  // namespace
+
+const std::vector<KeyInfo>& realisation_keys() {
+  static const std::vector<KeyInfo> keys = [] {
+    std::vector<KeyInfo> out;
+    for (const Entry& e : entries()) out.push_back(e.info);
+    return out;
+  }();
+  return keys;
+}
+
+const KeyInfo* find_key(std::string_view dotted) {
+  for (const KeyInfo& k : realisation_keys())
+    if (k.key == dotted) return &k;
+  return nullptr;
+}
+
+void set_key(RealisationSpec& spec, const std::string& key, const std::string& text, const std::string& source) {
+  const Entry& e = entry(key, text, source);
+  e.set(spec, parse_value(e.info, text, source));
+}
+
+void set_number(RealisationSpec& spec, const std::string& key, double si_value, const std::string& source) {
+  const Entry& e = entry(key, format_number(si_value), source);
+  if (!std::isfinite(si_value)) throw InputError(source, key, format_number(si_value), "must be finite");
+  if (e.info.kind == ValueKind::number) {
+    e.set(spec, si_value);
+  } else if (e.info.kind == ValueKind::integer) {
+    if (si_value != std::floor(si_value)) throw InputError(source, key, format_number(si_value), "expected an integer");
+    e.set(spec, static_cast<long long>(si_value));
+  } else {
+    throw InputError(source, key, format_number(si_value), "is not a numeric key");
+  }
+}
+
+std::string get_key(const RealisationSpec& spec, const std::string& key) {
+  const Entry& e = entry(key, "", "");
+  Value v = e.get(spec);
+  if (auto d = std::get_if<double>(&v)) return format_number(*d);
+  if (auto i = std::get_if<long long>(&v)) return std::to_string(*i);
+  if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (auto s = std::get_if<std::string>(&v)) return *s;
+  std::string text = "[";
+  for (double x : std::get<std::vector<double>>(v)) text += (text.size() > 1 ? ", " : "") + format_number(x);
+  return text + "]";
+}
+
+void apply_toml(RealisationSpec& spec, const toml::table& document, const std::string& file,
+                const std::vector<std::string>& reserved_tables) {
+  toml::table rest;
+  for (const auto& [name, node] : document) {
+    bool reserved = false;
+    for (const auto& r : reserved_tables) reserved |= name.str() == r;
+    if (reserved) continue;
+    if (!node.is_table())
+      throw InputError(location(file, node), std::string(name.str()), "", "expected a table such as [loading]");
+  }
+  for (const auto& [name, node] : document) {
+    bool reserved = false;
+    for (const auto& r : reserved_tables) reserved |= name.str() == r;
+    if (reserved) continue;
+    const std::string key(name.str());
+    bool known = false;
+    for (const Entry& e : entries()) known |= e.info.key.rfind(key + ".", 0) == 0;
+    if (!known) throw InputError(location(file, node), key, "", "unknown table");
+    apply_table(spec, *node.as_table(), key, file);
+  }
+}
+
+void apply_override(RealisationSpec& spec, const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", assignment, "", "expected key=value, e.g. loading.ramp_time=10us");
+  set_key(spec, trim(assignment.substr(0, eq)), assignment.substr(eq + 1), "--set");
+}
+
+RealisationSpec load_realisation_spec(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  RealisationSpec spec;
+  std::string source = "defaults";
+  if (!file.empty()) {
+    source = file.string();
+    toml::table document;
+    try {
+      document = toml::parse_file(file.string());
+    } catch (const toml::parse_error& e) {
+      std::string where = source;
+      if (e.source().begin.line) where += ":" + std::to_string(e.source().begin.line);
+      throw InputError(where, "(syntax)", "", std::string(e.description()));
+    }
+    apply_toml(spec, document, source);
+  }
+  for (const auto& o : overrides) apply_override(spec, o);
+  validate(spec, overrides.empty() ? source : source + " with --set");
+  return spec;
+}
+
+void validate(const RealisationSpec& s, const std::string& source) {
+  try {
+    mesh::validate(s.geometry, s.mesh);
+  } catch (const InputError& e) {
+    throw InputError(source, e.key(), e.value(), e.problem());
+  }
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0)) refuse(source, key, v, "must be positive");
+  };
+  auto non_negative = [&](const char* key, double v) {
+    if (!(v >= 0)) refuse(source, key, v, "must not be negative");
+  };
+  positive("material.youngs_modulus", s.material.youngs_modulus);
+  positive("material.density", s.material.density);
+  if (!(s.material.poisson_ratio > -1 && s.material.poisson_ratio < 0.5))
+    refuse(source, "material.poisson_ratio", s.material.poisson_ratio, "must be in (-1, 0.5)");
+  non_negative("in_situ.sigma_h", s.in_situ.sigma_h);
+  positive("in_situ.anisotropy", s.in_situ.anisotropy);
+  non_negative("loading.peak_pressure", s.loading.peak_pressure);
+  positive("loading.ramp_time", s.loading.ramp_time);
+  positive("damage.relaxation_time", s.damage.relaxation_time);
+  positive("damage.h_decay", s.damage.h_decay);
+  non_negative("damage.beta_s", s.damage.beta_s);
+  non_negative("damage.beta_delta", s.damage.beta_delta);
+  non_negative("damage.s_lo", s.damage.s_lo);
+  non_negative("damage.delta_lo", s.damage.delta_lo);
+  if (!(s.damage.delta_bar > s.damage.delta_lo))
+    refuse(source, "damage.delta_bar", s.damage.delta_bar, "must exceed damage.delta_lo");
+  non_negative("damage.friction", s.damage.friction);
+  positive("nucleation.deterministic_strength", s.nucleation.deterministic_strength);
+  if (!(s.nucleation.deterministic_strength > s.damage.s_lo))
+    refuse(source, "nucleation.deterministic_strength", s.nucleation.deterministic_strength,
+           "must exceed damage.s_lo");
+  positive("nucleation.weibull_modulus", s.nucleation.weibull_modulus);
+  positive("nucleation.weibull_scale", s.nucleation.weibull_scale);
+  non_negative("nucleation.weibull_min", s.nucleation.weibull_min);
+  if (s.nucleation.model == NucleationModel::weibull && !(s.nucleation.weibull_min >= s.damage.s_lo))
+    refuse(source, "nucleation.weibull_min", s.nucleation.weibull_min, "must not be below damage.s_lo");
+  positive("nucleation.weibull_reference_area", s.nucleation.weibull_reference_area);
+  if (s.numerics.order < 1 || s.numerics.order > 3)
+    refuse(source, "numerics.order", s.numerics.order, "must be 1, 2 or 3");
+  positive("numerics.end_time", s.numerics.end_time);
+  if (!(s.numerics.causality_safety > 0 && s.numerics.causality_safety <= 1))
+    refuse(source, "numerics.causality_safety", s.numerics.causality_safety, "must be in (0, 1]");
+  if (s.numerics.threads < 1 || s.numerics.threads > 256)
+    refuse(source, "numerics.threads", s.numerics.threads, "must be between 1 and 256");
+  non_negative("numerics.wall_time_limit", s.numerics.wall_time_limit);
+  double previous = 0;
+  for (double t : s.output.snapshot_times) {
+    if (!(t > previous && t < s.numerics.end_time))
+      refuse(source, "output.snapshot_times", t, "snapshot times must be ascending, positive and before the end time");
+    previous = t;
+  }
+  non_negative("output.energy_interval", s.output.energy_interval);
+  positive("metrics.activation_length", s.activation_length);
+}
+
+std::string to_toml(const RealisationSpec& spec) {
+  std::string out, table;
+  for (const Entry& e : entries()) {
+    const std::string& key = e.info.key;
+    const std::string t = key.substr(0, key.find('.'));
+    const std::string name = key.substr(key.find('.') + 1);
+    if (t != table) {
+      out += (out.empty() ? "[" : "\n[") + t + "]\n";
+      table = t;
+    }
+    std::string value = get_key(spec, key);
+    if (e.info.kind == ValueKind::choice) value = "\"" + value + "\"";
+    out += name + " = " + value + "\n";
+  }
+  return out;
+}
+
+}  // namespace sdgfrac::spec

@@ -349,6 +349,37 @@ std::vector<SessionRecord> Store::sessions() const {
   return out;
 }
 
+std::vector<PointSummary> Store::point_summaries() const {
+  std::vector<PointSummary> out;
+  Statement s(db_,
+              "SELECT d.id, d.label, "
+              "SUM(r.status = 'queued'), SUM(r.status = 'running'), SUM(r.status = 'done'), SUM(r.status = 'failed'), "
+              "AVG(CASE WHEN r.status = 'done' THEN r.wall_time END) "
+              "FROM design_points d LEFT JOIN realisations r ON r.design_point_id = d.id GROUP BY d.id ORDER BY d.id");
+  while (s.step()) {
+    PointSummary p;
+    p.id = static_cast<int>(s.integer(0));
+    p.label = s.text(1);
+    p.queued = static_cast<int>(s.integer(2));
+    p.running = static_cast<int>(s.integer(3));
+    p.done = static_cast<int>(s.integer(4));
+    p.failed = static_cast<int>(s.integer(5));
+    p.mean_wall_time = s.real(6);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::map<int, double> Store::metric_means(const std::string& name) const {
+  std::map<int, double> out;
+  Statement s(db_,
+              "SELECT r.design_point_id, AVG(m.value) FROM realisations r JOIN metrics m ON m.realisation_id = r.id "
+              "WHERE r.status = 'done' AND m.name = ? AND m.value IS NOT NULL GROUP BY r.design_point_id");
+  s.bind(1, name);
+  while (s.step()) out[static_cast<int>(s.integer(0))] = s.real(1);
+  return out;
+}
+
 int Store::requeue_running() {
   Transaction tx(db_);
   exec(db_, "DELETE FROM metrics WHERE realisation_id IN (SELECT id FROM realisations WHERE status = 'running')");

@@ -1,0 +1,191 @@
+#include "sdgfrac/campaign/campaign_run.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <ostream>
+
+#include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/store/bulk.hpp"
+#include "sdgfrac/version.hpp"
+
+namespace sdgfrac::campaign {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string timestamp_for_dir() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
+  return buf;
+}
+
+bool is_previous(const fs::path& p) { return p.filename().string().rfind("previous-", 0) == 0; }
+
+/// Moves every entry of dir (except earlier previous-* folders) into dir/previous-<timestamp>.
+std::string move_aside(const fs::path& dir) {
+  fs::path target = dir / ("previous-" + timestamp_for_dir());
+  for (int k = 1; fs::exists(target); ++k) target = dir / ("previous-" + timestamp_for_dir() + "-" + std::to_string(k));
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (!is_previous(e.path())) entries.push_back(e.path());
+  if (entries.empty()) return {};
+  fs::create_directories(target);
+  for (const auto& e : entries) fs::rename(e, target / e.filename());
+  return target.string();
+}
+
+bool has_entries(const fs::path& dir) {
+  if (!fs::exists(dir)) return false;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (!is_previous(e.path())) return true;
+  return false;
+}
+
+}  // namespace
+
+store::CampaignRecord campaign_record(const CampaignSpec& spec, const fs::path& spec_path) {
+  store::CampaignRecord c;
+  c.name = spec.name;
+  c.spec_path = spec_path.string();
+  c.spec_text = spec.text;
+  c.spec_hash = spec.hash;
+  c.master_seed = spec.master_seed;
+  c.program_version = sdgfrac::version;
+  c.git_revision = sdgfrac::git_revision;
+  c.created_at = store::utc_now();
+  c.realisations_per_point = spec.realisations_per_point;
+  return c;
+}
+
+std::vector<store::DesignPointRecord> design_point_records(const std::vector<DesignPoint>& points) {
+  std::vector<store::DesignPointRecord> out;
+  for (const auto& p : points) {
+    store::DesignPointRecord r{p.id, p.label, {}};
+    for (const auto& [key, level] : p.factors) r.factors.push_back({key, level.value, level.text});
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<store::RealisationRecord> queued_realisations(const CampaignSpec& spec, const std::vector<DesignPoint>& points) {
+  std::vector<store::RealisationRecord> out;
+  out.reserve(static_cast<std::size_t>(spec.realisation_count()));
+  for (const auto& p : points)
+    for (int r = 0; r < spec.realisations_per_point; ++r) {
+      const auto plan = plan_realisation(spec, p, r);
+      store::RealisationRecord rec;
+      rec.id = plan.id;
+      rec.design_point_id = p.id;
+      rec.realisation_index = r;
+      rec.parameters_json = parameters_json(p, plan);
+      rec.seeds_json = seeds_json(plan.seeds);
+      out.push_back(std::move(rec));
+    }
+  return out;
+}
+
+PreparedStore prepare_store(const CampaignSpec& spec, const fs::path& spec_path, const fs::path& dir, bool start_new,
+                            bool retry_failed) {
+  PreparedStore out;
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw InputError("--store", "DIR", dir.string(), "exists and is not a directory");
+  if (store::Store::exists(dir)) {
+    auto existing = store::Store::open(dir);
+    const auto c = existing.campaign();
+    if (c.spec_hash == spec.hash && !start_new) {
+      out.store = std::move(existing);
+      out.resumed = true;
+      out.requeued = out.store->requeue_running();
+      if (retry_failed) out.requeued += out.store->requeue_failed();
+      return out;
+    }
+    if (!start_new)
+      throw InputError(spec.source, "spec_hash", spec.hash,
+                       "differs from the campaign '" + c.name + "' in store " + dir.string() + " (spec hash " +
+                           c.spec_hash + ", from " + c.spec_path +
+                           "); run the unchanged spec to resume, or add --new to start a new campaign (the old "
+                           "store is moved to " + (dir / "previous-<timestamp>").string() + ")");
+  } else if (has_entries(dir) && !start_new) {
+    throw InputError("--store", "DIR", dir.string(),
+                     "is not empty and holds no campaign store; give an empty or new directory, or --new to move "
+                     "its contents to DIR/previous-<timestamp>");
+  }
+  if (start_new && fs::exists(dir)) out.moved_aside = move_aside(dir);
+  const auto points = design_points(spec);
+  out.store = store::Store::create(dir, campaign_record(spec, spec_path), design_point_records(points),
+                                   queued_realisations(spec, points));
+  return out;
+}
+
+std::vector<Job> pending_jobs(const store::Store& store) {
+  std::vector<Job> jobs;
+  for (const auto& r : store.realisations())
+    if (r.status == store::Status::queued) jobs.push_back({r.id, r.design_point_id, r.realisation_index});
+  return jobs;
+}
+
+StoreSink::StoreSink(store::Store& store, Progress* progress) : store_(store), progress_(progress) {}
+
+void StoreSink::started(const Job& job, const std::string& host, int rank, const std::string& started_at) {
+  store_.mark_running(job.id, host, rank, started_at);
+  ++running_;
+  if (progress_) progress_->started(running_);
+}
+
+void StoreSink::finished(store::Outcome&& outcome) {
+  if (outcome.failure_reason == "cancelled") return;  // stays 'running': redone on resume
+  std::string bulk_file;
+  if (outcome.ok && outcome.bulk) {
+    const auto rec = store_.realisation(outcome.realisation_id);
+    // Bulk file first, then the transaction that names it: a kill between
+    // the two leaves an unreferenced file that the redo overwrites.
+    bulk_file = store::write_bulk(store_.dir(), outcome.realisation_id, rec ? rec->design_point_id : -1, *outcome.bulk);
+  }
+  store_.record(outcome, bulk_file);
+  --running_;
+  (outcome.ok ? done_ : failed_) += 1;
+  if (progress_) progress_->finished(outcome.ok, running_);
+}
+
+void StoreSink::tick() {
+  if (progress_) progress_->tick();
+}
+
+void print_summary(const store::Store& store, std::ostream& out, std::size_t max_failures) {
+  const auto points = store.point_summaries();
+  // Display only: the one metric the summary shows by name.
+  const auto active = store.metric_means("active_perforations");
+  std::size_t w = 11;
+  for (const auto& p : points) w = std::max(w, p.label.size());
+  char line[1024];
+  std::snprintf(line, sizeof line, "%4s  %-*s  %6s  %6s  %7s  %12s  %10s\n", "dp", static_cast<int>(w), "design point",
+                "done", "failed", "pending", "mean active", "mean wall");
+  out << line;
+  for (const auto& p : points) {
+    const auto it = active.find(p.id);
+    char act[32] = "-", wall[32] = "-";
+    if (it != active.end()) std::snprintf(act, sizeof act, "%.3f", it->second);
+    if (std::isfinite(p.mean_wall_time)) std::snprintf(wall, sizeof wall, "%.3g s", p.mean_wall_time);
+    std::snprintf(line, sizeof line, "%4d  %-*s  %6d  %6d  %7d  %12s  %10s\n", p.id, static_cast<int>(w),
+                  p.label.c_str(), p.done, p.failed, p.queued + p.running, act, wall);
+    out << line;
+  }
+  std::size_t shown = 0, failures = 0;
+  for (const auto& r : store.realisations()) {
+    if (r.status != store::Status::failed) continue;
+    if (failures++ == 0) out << "failures:\n";
+    if (shown < max_failures) {
+      out << "  realisation " << r.id << " (design point " << r.design_point_id << ", index " << r.realisation_index
+          << "): " << r.failure_reason << "\n";
+      ++shown;
+    }
+  }
+  if (failures > shown) out << "  ... and " << failures - shown << " more (sdgfrac status)\n";
+}
+
+}  // namespace sdgfrac::campaign

@@ -1,0 +1,62 @@
+#pragma once
+// One `sdgfrac campaign` run on rank 0: prepare the store (create, resume, or
+// refuse a changed spec), list the pending realisations, and record outcomes
+// as they arrive (bulk file first, then one SQLite transaction).
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sdgfrac/campaign/campaign_spec.hpp"
+#include "sdgfrac/campaign/design.hpp"
+#include "sdgfrac/campaign/progress.hpp"
+#include "sdgfrac/campaign/scheduler.hpp"
+#include "sdgfrac/store/store.hpp"
+
+namespace sdgfrac::campaign {
+
+struct PreparedStore {
+  std::optional<store::Store> store;
+  bool resumed = false;         ///< the store already held this campaign
+  int requeued = 0;             ///< 'running' (and with retry_failed 'failed') realisations queued again
+  std::string moved_aside;      ///< with start_new: where the old contents went ("" if nothing moved)
+};
+
+/// - DIR without a store, empty or absent: creates the store.
+/// - DIR with a store of the same campaign (same spec hash): resumes.
+/// - DIR with a store of another spec, or non-empty without a store: refused
+///   with InputError unless `start_new`, which moves DIR's contents to
+///   DIR/previous-<UTC timestamp>/ (nothing is deleted) and creates the store.
+PreparedStore prepare_store(const CampaignSpec& spec, const std::filesystem::path& spec_path,
+                            const std::filesystem::path& dir, bool start_new, bool retry_failed);
+
+/// The store rows of a new campaign.
+store::CampaignRecord campaign_record(const CampaignSpec& spec, const std::filesystem::path& spec_path);
+std::vector<store::DesignPointRecord> design_point_records(const std::vector<DesignPoint>& points);
+std::vector<store::RealisationRecord> queued_realisations(const CampaignSpec& spec, const std::vector<DesignPoint>& points);
+
+/// Queued realisations of the store, in id order.
+std::vector<Job> pending_jobs(const store::Store& store);
+
+/// Writes outcomes to the store and keeps the progress display up to date.
+class StoreSink : public Sink {
+ public:
+  StoreSink(store::Store& store, Progress* progress);
+  void started(const Job& job, const std::string& host, int rank, const std::string& started_at) override;
+  void finished(store::Outcome&& outcome) override;
+  void tick() override;
+  int done() const { return done_; }
+  int failed() const { return failed_; }
+
+ private:
+  store::Store& store_;
+  Progress* progress_;
+  int done_ = 0, failed_ = 0, running_ = 0;
+};
+
+/// Per design point: n done / failed / pending, mean active perforations,
+/// mean wall time; then the failures with their reasons.
+void print_summary(const store::Store& store, std::ostream& out, std::size_t max_failures = 50);
+
+}  // namespace sdgfrac::campaign

@@ -1,0 +1,41 @@
+#pragma once
+// Runs one planned realisation and turns whatever happens into an Outcome:
+// done with metrics, or failed with a reason (an exception, a non-finite
+// value in the result, the per-realisation wall-time limit, cancellation).
+#include <atomic>
+#include <string>
+
+#include "sdgfrac/campaign/campaign_spec.hpp"
+#include "sdgfrac/campaign/design.hpp"
+#include "sdgfrac/store/outcome.hpp"
+
+namespace sdgfrac::campaign {
+
+/// Stops a run (Observer::keep_going -> false, so run_realisation throws
+/// RunAborted) once `wall_time_limit` seconds have passed (0: never) or
+/// `cancel` is set.
+class WallClockObserver : public Observer {
+ public:
+  WallClockObserver(double wall_time_limit, const std::atomic<bool>* cancel);
+  bool keep_going() override;
+  bool limit_reached() const;
+  double elapsed() const;
+
+ private:
+  double limit_;
+  const std::atomic<bool>* cancel_;
+  double start_;
+};
+
+/// Reason a result cannot be stored as done ("non-finite metric x = inf",
+/// "NaN in /strength"), or empty. NaN metrics mean "not computed" and are
+/// allowed (stored as NULL); infinities and NaN in the bulk arrays are not.
+std::string result_defect(const RealisationResult& result);
+
+store::Outcome execute_realisation(const RealisationPlan& plan, BulkPolicy bulk, const std::string& host, int rank,
+                                   const std::atomic<bool>* cancel = nullptr);
+
+/// This machine's host name.
+std::string host_name();
+
+}  // namespace sdgfrac::campaign

@@ -76,6 +76,7 @@ RiemannTarget blend_targets(const RiemannTarget& bonded, const RiemannTarget& de
 InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& minus, double damage,
                                    const Eigen::Vector2d& open_traction, double friction) {
   InterfaceTargets t;
+  t.open_traction = open_traction;
   t.bonded = sdg::bonded_target(plus, minus);
   if (faces_open(t.bonded, open_traction)) {
     t.debonded = sdg::separation_target(plus, minus, open_traction);

@@ -62,6 +62,7 @@ struct InterfaceTargets {
   RiemannTarget debonded;
   RiemannTarget macroscopic;
   ContactMode debonded_mode = ContactMode::separation;
+  Eigen::Vector2d open_traction = Eigen::Vector2d::Zero();  ///< S the open faces carry
   Eigen::Vector2d jump_rate() const { return macroscopic.velocity_minus - macroscopic.velocity_plus; }
 };
 

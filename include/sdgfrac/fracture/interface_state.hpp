@@ -1,0 +1,83 @@
+#pragma once
+// State of crack interfaces on mesh edges and its update over the vertical
+// facets of tents (DESIGN §8). Each crack edge carries fixed Gauss-Legendre
+// points along it; each point holds the damage D, the displacement jump
+// delta = u- - u+ (local frame), the time up to which it has been advanced and
+// the energies of energy.hpp.
+//
+// Edge frame: the edge runs from vertices[0] to vertices[1] (unit tangent t,
+// local component 1); side + is triangles[0] (on the left), side - is
+// triangles[1]; the normal n = (t_y, -t_x) points from + to - (component 0).
+// The edge parameter xi runs from 0 at vertices[0] to 1 at vertices[1].
+#include <Eigen/Core>
+#include <vector>
+
+#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/fracture/contact.hpp"
+#include "sdgfrac/fracture/energy.hpp"
+#include "sdgfrac/mesh/mesh.hpp"
+
+namespace sdgfrac::fracture {
+
+/// Gauss-Legendre rule on [0, 1].
+struct EdgeQuadrature {
+  std::vector<double> points;   ///< xi_q
+  std::vector<double> weights;  ///< sum to 1
+};
+
+/// n-point Gauss-Legendre rule on [0, 1], n = 1..5 (exact for degree 2n - 1).
+EdgeQuadrature gauss_legendre(int n);
+
+/// Local frame of a mesh edge (see the file comment).
+struct EdgeFrame {
+  Eigen::Vector2d origin;   ///< position of vertices[0]
+  Eigen::Vector2d tangent;  ///< unit, vertices[0] -> vertices[1]
+  Eigen::Vector2d normal;   ///< unit, from side + (triangles[0]) to side - (triangles[1])
+  double length = 0;
+  Eigen::Vector2d to_local(const Eigen::Vector2d& global) const { return {normal.dot(global), tangent.dot(global)}; }
+  Eigen::Vector2d to_global(const Eigen::Vector2d& local) const { return local[0] * normal + local[1] * tangent; }
+};
+
+EdgeFrame edge_frame(const mesh::Mesh& mesh, int edge);
+
+/// State at one quadrature point of a crack edge.
+struct InterfacePoint {
+  double damage = 0;                               ///< D
+  Eigen::Vector2d jump = Eigen::Vector2d::Zero();  ///< delta = u- - u+, local frame [m]
+  double time = 0;                                 ///< advanced up to this time [s]
+  double dissipated = 0;                           ///< integral of (s* - S) . w dt [J/m^2]
+  double fluid_work = 0;                           ///< integral of -S . w dt [J/m^2]
+};
+
+/// How the target damage D_t is held over an interval in the closed-form update.
+enum class DamageTargetRule {
+  lagged,       ///< D_t from the start of the interval (explicit)
+  trapezoidal,  ///< mean of D_t at the start and at the end (with the end jump): the corrector
+};
+
+/// Advances one point over [p.time, t_end] given the targets at the start
+/// and at the end of the interval (both from the tent solve): the jump by
+/// the trapezoidal rule on w = v*- - v*+, the damage by the closed form of (6)
+/// with D_t by `rule`, the energies by the trapezoidal rule. A point with
+/// D = 1 (perforation) stays at 1. Pure function.
+InterfacePoint advance_point(const InterfacePoint& p, const InterfaceTargets& start, const InterfaceTargets& end,
+                             double t_end, const DamageModel& model, double strength, DamageTargetRule rule);
+
+/// Damage to use in the re-solve of a predictor-corrector step: the midpoint
+/// of the damage before and after the predictor, (D_old + D_pred)/2.
+double corrector_damage(double before, double predicted);
+
+/// Time interval swept at edge parameter s (0 at the pitched vertex V, 1 at
+/// the far end A) by the vertical facet (V_old, V_new, A) of a tent:
+/// [(1-s) t_bottom + s tau_A, (1-s) t_top + s tau_A], of length (1-s)(t_top - t_bottom).
+struct SweptInterval {
+  double start, end;
+};
+SweptInterval swept_interval(double s, double t_bottom, double t_top, double far_time);
+
+/// Damage interpolated at xi from the values at the quadrature points
+/// (Lagrange polynomial through them, exact for profiles of degree < n,
+/// limited to [0, 1] where a steep profile makes the polynomial overshoot).
+double interpolate_damage(const EdgeQuadrature& rule, const std::vector<InterfacePoint>& points, double xi);
+
+}  // namespace sdgfrac::fracture

@@ -353,7 +353,7 @@ RealisationSpec load_realisation_spec(const std::filesystem::path& file, const s
     apply_toml(spec, document, source);
   }
   for (const auto& o : overrides) apply_override(spec, o);
-  validate(spec, overrides.empty() ? source : source + " with --set");
+  validate(spec, overrides.empty() ? source : file.empty() ? std::string("--set") : source + " with --set");
   return spec;
 }
 

@@ -1,0 +1,125 @@
+// The realisation schema: units, keys, TOML files, --set, validation, round trip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/spec/realisation_spec_io.hpp"
+
+using namespace sdgfrac;
+
+namespace {
+
+std::filesystem::path write_file(const std::string& name, const std::string& text) {
+  auto path = std::filesystem::temp_directory_path() / ("sdgfrac_spec_" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+template <class F>
+InputError expect_input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError("", "", "", "");
+}
+
+}  // namespace
+
+TEST(RealisationSpec, DefaultMaterialGivesThePapersWaveSpeeds) {
+  // E = 20 GPa, nu = 0.2, rho = 2500: lambda = 5.556 GPa, mu = 8.333 GPa,
+  // c_d = 2981 m/s, c_s = 1826 m/s (DESIGN §2, eq. (1)).
+  Material m;
+  EXPECT_NEAR(m.lambda(), 5.556e9, 0.001e9);
+  EXPECT_NEAR(m.mu(), 8.333e9, 0.001e9);
+  EXPECT_NEAR(m.dilatational_speed(), 2981, 1);
+  EXPECT_NEAR(m.shear_speed(), 1826, 1);
+}
+
+TEST(RealisationSpec, SetKeyConvertsUnitsToSI) {
+  RealisationSpec s;
+  spec::set_key(s, "loading.ramp_time", "10us", "test");
+  EXPECT_DOUBLE_EQ(s.loading.ramp_time, 10e-6);
+  spec::set_key(s, "in_situ.sigma_h", "2.425MPa", "test");
+  EXPECT_DOUBLE_EQ(s.in_situ.sigma_h, 2.425e6);
+  spec::set_key(s, "mesh.h_min", "5 mm", "test");
+  EXPECT_DOUBLE_EQ(s.mesh.h_min, 5e-3);
+  spec::set_key(s, "nucleation.model", "deterministic", "test");
+  EXPECT_EQ(s.nucleation.model, NucleationModel::deterministic);
+  spec::set_key(s, "output.snapshot_times", "[100us, 1ms]", "test");
+  ASSERT_EQ(s.output.snapshot_times.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.output.snapshot_times[1], 1e-3);
+  spec::set_key(s, "geometry.perforation_angle", "90deg", "test");
+  EXPECT_DOUBLE_EQ(s.geometry.perforation_angle, M_PI / 2);
+}
+
+TEST(RealisationSpec, RefusesWrongUnitsUnknownKeysAndBadChoices) {
+  RealisationSpec s;
+  auto e1 = expect_input_error([&] { spec::set_key(s, "loading.ramp_time", "10MPa", "test"); });
+  EXPECT_EQ(e1.key(), "loading.ramp_time");
+  EXPECT_EQ(e1.value(), "10MPa");
+  auto e2 = expect_input_error([&] { spec::set_key(s, "loading.ramptime", "10us", "test"); });
+  EXPECT_EQ(e2.key(), "loading.ramptime");
+  auto e3 = expect_input_error([&] { spec::set_key(s, "nucleation.model", "gaussian", "test"); });
+  EXPECT_NE(std::string(e3.what()).find("weibull"), std::string::npos);
+  auto e4 = expect_input_error([&] { spec::set_key(s, "numerics.order", "1.5", "test"); });
+  EXPECT_EQ(e4.key(), "numerics.order");
+}
+
+TEST(RealisationSpec, TomlFileErrorsNameFileLineKeyAndValue) {
+  auto path = write_file("bad_type.toml", "[loading]\nramp_time = \"10us\"\npressure_in_new_cracks = \"yes\"\n");
+  auto e = expect_input_error([&] { spec::load_realisation_spec(path, {}); });
+  EXPECT_EQ(e.source(), path.string() + ":3");
+  EXPECT_EQ(e.key(), "loading.pressure_in_new_cracks");
+  EXPECT_EQ(e.value(), "yes");
+
+  auto typo = write_file("typo.toml", "[loading]\n\nramp_tme = \"10us\"\n");
+  auto e2 = expect_input_error([&] { spec::load_realisation_spec(typo, {}); });
+  EXPECT_EQ(e2.source(), typo.string() + ":3");
+  EXPECT_EQ(e2.key(), "loading.ramp_tme");
+
+  auto table = write_file("table.toml", "[loadings]\nramp_time = 1\n");
+  EXPECT_EQ(expect_input_error([&] { spec::load_realisation_spec(table, {}); }).key(), "loadings");
+}
+
+TEST(RealisationSpec, ValidationRefusesImpossibleValues) {
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"material.poisson_ratio=0.5"}); }).key(),
+            "material.poisson_ratio");
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"numerics.end_time=-1ms"}); }).key(),
+            "numerics.end_time");
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"loading.ramp_time=0"}); }).key(),
+            "loading.ramp_time");
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"output.snapshot_times=[2ms]"}); }).key(),
+            "output.snapshot_times");
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"geometry.wellbore_radius=0"}); }).key(),
+            "geometry.wellbore_radius");
+}
+
+TEST(RealisationSpec, CanonicalTomlRoundTripsExactly) {
+  RealisationSpec s;
+  spec::set_key(s, "loading.ramp_time", "1ms", "t");
+  spec::set_number(s, "in_situ.anisotropy", 1.0 / 3.0 + 1.0, "t");
+  spec::set_key(s, "nucleation.model", "deterministic", "t");
+  spec::set_key(s, "output.snapshot_times", "[1e-4, 3e-4]", "t");
+  spec::set_key(s, "seeds.strength", "1234567890123", "t");
+  const std::string text = spec::to_toml(s);
+  auto path = write_file("round.toml", text);
+  RealisationSpec back = spec::load_realisation_spec(path, {});
+  EXPECT_EQ(spec::to_toml(back), text);
+  EXPECT_EQ(back.in_situ.anisotropy, s.in_situ.anisotropy);  // bitwise
+  EXPECT_EQ(back.seeds.strength, 1234567890123u);
+  EXPECT_EQ(back.nucleation.model, NucleationModel::deterministic);
+  for (const auto& key : spec::realisation_keys()) EXPECT_EQ(spec::get_key(back, key.key), spec::get_key(s, key.key));
+}
+
+TEST(RealisationSpec, OverridesApplyAfterTheFile) {
+  auto path = write_file("override.toml", "[loading]\nramp_time = \"10us\"\n");
+  RealisationSpec s = spec::load_realisation_spec(path, {"loading.ramp_time=1ms"});
+  EXPECT_DOUBLE_EQ(s.loading.ramp_time, 1e-3);
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"loading.ramp_time"}); }).source(), "--set");
+}

@@ -1,0 +1,64 @@
+#pragma once
+// Crack-network metrics of DESIGN §6, pure functions of the mesh and the
+// crack network (edges, per-edge damage; perforations from the mesh tags).
+//
+// Definitions (docs/fracture.md has the reasoning):
+// - crack graph: the perforation edges plus the new crack edges with
+//   D >= crack_damage; two crack edges are connected when they share a vertex
+//   that is not on the wellbore wall (the hole separates cracks that touch it).
+// - perforation k's network: the connected component holding its edges; its
+//   growth is the length of the new crack edges in it; k is active when the
+//   growth reaches L_act.
+// - cracks: branches of new crack edges between special vertices (tips,
+//   branch points, wall vertices, perforation tips: every vertex whose
+//   crack-graph degree is not 2 or where a perforation meets a new edge); a
+//   closed loop counts as one. crack_count counts the branches in networks
+//   connected to a perforation; microcracks counts the components that hold
+//   no perforation edge.
+// - branching events: vertices of crack-graph degree >= 3 off the wellbore wall.
+// - fracture_length: length of new crack edges with D >= full_damage
+//   (perforations excluded, microcracks included); damage_weighted_length:
+//   sum of D * length over all new crack edges.
+// - radial reach: largest |x - c| - R over the vertices of the perforation
+//   networks (perforations included), per perforation and overall.
+#include <Eigen/Core>
+#include <vector>
+
+#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/mesh/mesh.hpp"
+
+namespace sdgfrac::fracture {
+
+struct NetworkOptions {
+  double activation_length = 0.05;  ///< L_act [m]
+  double full_damage = 0.99;        ///< D of a fully damaged edge
+  double crack_damage = 0.99;       ///< D from which a new crack edge belongs to the crack graph
+  Eigen::Vector2d wellbore_centre = Eigen::Vector2d::Zero();
+  double wellbore_radius = 0.1;     ///< R [m]
+};
+
+/// Mesh edge index of each network edge (vertex pair); throws std::invalid_argument if one is not a mesh edge.
+std::vector<int> network_mesh_edges(const mesh::Mesh& mesh, const CrackNetwork& network);
+
+/// Growth (length of new crack-graph edges) of each perforation's network [m].
+std::vector<double> perforation_growth(const mesh::Mesh& mesh, const CrackNetwork& network,
+                                       const NetworkOptions& options);
+
+/// Sets network.perforation: the lowest perforation index of the edge's
+/// component, -1 for edges not connected to a perforation (microcracks and
+/// edges below crack_damage that touch no perforation network).
+void assign_perforations(const mesh::Mesh& mesh, CrackNetwork& network, const NetworkOptions& options);
+
+/// Fills the network metrics of `metrics` (active_perforations, crack_count,
+/// microcracks, branching_events, fracture_length, damage_weighted_length,
+/// radial_reach and perforations[k] except activation_time). Other fields untouched.
+void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
+                     Metrics& metrics);
+
+/// During a run: records the activation time of perforations whose growth
+/// reached L_act for the first time, and the breakdown pressure p(t) at the
+/// first activation. `metrics.perforations` must have one entry per perforation.
+void record_activation(const std::vector<double>& growth, double time, double pressure, double activation_length,
+                       Metrics& metrics);
+
+}  // namespace sdgfrac::fracture

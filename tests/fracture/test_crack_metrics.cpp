@@ -1,0 +1,144 @@
+// Crack-network metrics on hand-built networks of a 12 x 12 grid of [-1, 1]^2
+// (cell h = 1/6) with four perforations of two cells from the centre vertex
+// (standing in for a wellbore of radius 0). Answers counted by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "crack_mesh.hpp"
+#include "sdgfrac/fracture/crack_metrics.hpp"
+
+using namespace sdgfrac;
+using namespace sdgfrac::fracture;
+
+namespace {
+
+const double h = 1.0 / 6.0;
+
+struct Builder {
+  grid::GridCracks g = grid::make_grid_cracks(12, 4, 2);
+  CrackNetwork net;
+  Builder() {
+    for (std::size_t e = 0; e < g.mesh.edge_count(); ++e)
+      if (g.mesh.edges[e].tag == mesh::EdgeTag::perforation) add(static_cast<int>(e), 1.0);
+  }
+  void add(int edge, double D) {
+    net.edges.push_back(g.mesh.edges[edge].vertices);
+    net.damage.push_back(D);
+    net.opening.push_back(0.0);
+    net.perforation.push_back(-1);
+  }
+  void path(int i, int j, int di, int dj, int steps, double D = 1.0) {
+    for (int e : g.path(i, j, di, dj, steps)) add(e, D);
+  }
+};
+
+NetworkOptions options() {
+  NetworkOptions o;
+  o.wellbore_radius = 0.0;
+  return o;
+}
+
+}  // namespace
+
+TEST(CrackMetrics, UngrownPerforationsGiveNoCracksAndTheirOwnReach) {
+  Builder b;
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, options(), m);
+  EXPECT_EQ(m.active_perforations, 0);
+  EXPECT_EQ(m.crack_count, 0);
+  EXPECT_EQ(m.microcracks, 0);
+  EXPECT_EQ(m.branching_events, 0);  // the centre has degree 4 but is on the wall
+  EXPECT_EQ(m.fracture_length, 0.0);
+  EXPECT_EQ(m.damage_weighted_length, 0.0);
+  ASSERT_EQ(m.perforations.size(), 4u);
+  for (const auto& p : m.perforations) EXPECT_NEAR(p.radial_reach, 2 * h, 1e-12);
+}
+
+TEST(CrackMetrics, HandBuiltNetworkWithGrowthBranchingMicrocrackAndPartialDamage) {
+  Builder b;
+  b.path(8, 6, 1, 0, 2);          // perforation 0 (+x, tip (8,6)) grows straight 2 cells
+  b.path(6, 8, 0, 1, 1);          // perforation 1 (+y, tip (6,8)) grows 1 cell to (6,9) ...
+  b.path(6, 9, -1, 0, 2);         // ... and branches left ...
+  b.path(6, 9, 1, 0, 2);          // ... and right: a T at (6,9)
+  b.path(1, 1, 1, 0, 2);          // a microcrack far from everything
+  b.path(4, 6, -1, 0, 1, 0.5);    // half-damaged edge at perforation 2's tip (4,6)
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, options(), m);
+  EXPECT_EQ(m.active_perforations, 2);
+  EXPECT_TRUE(m.perforations[0].active);
+  EXPECT_TRUE(m.perforations[1].active);
+  EXPECT_FALSE(m.perforations[2].active);  // D = 0.5 is not part of the crack graph
+  EXPECT_FALSE(m.perforations[3].active);
+  EXPECT_EQ(m.crack_count, 1 + 3);         // straight crack; stem + two branches
+  EXPECT_EQ(m.microcracks, 1);
+  EXPECT_EQ(m.branching_events, 1);        // (6,9)
+  EXPECT_NEAR(m.fracture_length, 9 * h, 1e-12);               // 2 + 5 + 2 cells, D = 1
+  EXPECT_NEAR(m.damage_weighted_length, 9.5 * h, 1e-12);      // + 0.5 x one cell
+  EXPECT_NEAR(m.perforations[0].fracture_length, 2 * h, 1e-12);
+  EXPECT_NEAR(m.perforations[1].fracture_length, 5 * h, 1e-12);
+  EXPECT_NEAR(m.perforations[0].radial_reach, 4 * h, 1e-12);  // (10,6)
+  EXPECT_NEAR(m.perforations[1].radial_reach, std::sqrt(13.0) * h, 1e-12);  // (4,9) and (8,9)
+  EXPECT_NEAR(m.perforations[2].radial_reach, 2 * h, 1e-12);
+  EXPECT_NEAR(m.radial_reach, 4 * h, 1e-12);  // the microcrack does not count
+  // Edge ownership.
+  assign_perforations(b.g.mesh, b.net, options());
+  const std::size_t n = b.net.edges.size();
+  EXPECT_EQ(b.net.perforation[8], 0);      // first grown edge
+  EXPECT_EQ(b.net.perforation[n - 3], -1); // microcrack
+  EXPECT_EQ(b.net.perforation[n - 1], 2);  // the half-damaged edge touches perforation 2
+  const auto growth = perforation_growth(b.g.mesh, b.net, options());
+  EXPECT_NEAR(growth[0], 2 * h, 1e-12);
+  EXPECT_NEAR(growth[1], 5 * h, 1e-12);
+  EXPECT_EQ(growth[2], 0.0);
+}
+
+TEST(CrackMetrics, ActivationNeedsGrowthOfAtLeastTheActivationLength) {
+  Builder b;
+  b.path(8, 6, 1, 0, 1);  // one cell, h = 0.1667 m
+  NetworkOptions o = options();
+  o.activation_length = 0.2;
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, o, m);
+  EXPECT_EQ(m.active_perforations, 0);
+  o.activation_length = h;  // exactly reached
+  network_metrics(b.g.mesh, b.net, o, m);
+  EXPECT_EQ(m.active_perforations, 1);
+}
+
+TEST(CrackMetrics, BranchAtThePerforationTipAndLoopsCountOnce) {
+  Builder b;
+  b.path(6, 4, 1, 0, 2);   // perforation 3 (-y, tip (6,4)) branches at its tip: right ...
+  b.path(6, 4, -1, 0, 2);  // ... and left
+  // A closed square loop of four cells, isolated: one microcrack, one crack-free component.
+  b.path(1, 9, 1, 0, 1), b.path(2, 9, 0, 1, 1), b.path(2, 10, -1, 0, 1), b.path(1, 10, 0, -1, 1);
+  // A loop hanging off perforation 0's tip: stem (8,6)-(9,6), loop (9,6)-(10,6)-(10,7)-(9,7)-(9,6).
+  b.path(8, 6, 1, 0, 1);
+  b.path(9, 6, 1, 0, 1), b.path(10, 6, 0, 1, 1), b.path(10, 7, -1, 0, 1), b.path(9, 7, 0, -1, 1);
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, options(), m);
+  EXPECT_EQ(m.branching_events, 2);  // tip (6,4) has degree 3; (9,6) has degree 3
+  EXPECT_EQ(m.crack_count, 2 + 2);   // two branches at the tip; stem + loop
+  EXPECT_EQ(m.microcracks, 1);
+  EXPECT_EQ(m.active_perforations, 2);
+}
+
+TEST(CrackMetrics, ActivationTimesAndBreakdownPressureAreRecordedOnce) {
+  Metrics m;
+  record_activation({0.0, 0.01, 0.0, 0.0}, 1e-4, 10e6, 0.05, m);
+  EXPECT_TRUE(std::isnan(m.breakdown_pressure));
+  record_activation({0.0, 0.06, 0.0, 0.0}, 2e-4, 20e6, 0.05, m);
+  record_activation({0.07, 0.08, 0.0, 0.0}, 3e-4, 30e6, 0.05, m);
+  EXPECT_DOUBLE_EQ(m.perforations[1].activation_time, 2e-4);
+  EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 3e-4);
+  EXPECT_TRUE(std::isnan(m.perforations[2].activation_time));
+  EXPECT_DOUBLE_EQ(m.breakdown_pressure, 20e6);
+}
+
+TEST(CrackMetrics, NetworkEdgeThatIsNoMeshEdgeIsRejected) {
+  Builder b;
+  b.net.edges.push_back({0, 100});
+  b.net.damage.push_back(1.0);
+  Metrics m;
+  EXPECT_THROW(network_metrics(b.g.mesh, b.net, options(), m), std::invalid_argument);
+}

@@ -1,0 +1,235 @@
+"""The HTML page of a campaign report: tables from the C++ CSVs, figures
+beside the page, the notes on missing data, and a small script that sets
+document.title to "figures-ok N/M" once every figure has loaded (checked by
+the browser test)."""
+import html
+import math
+
+from report_data import to_number
+
+
+def fmt(x, digits=3):
+    x = to_number(x) if isinstance(x, str) else x
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "&mdash;"
+    if x == 0:
+        return "0"
+    if abs(x) >= 1e5 or abs(x) < 1e-3:
+        return f"{x:.{digits - 1}e}"
+    return f"{x:.{digits}g}" if abs(x) >= 1 else f"{x:.{digits}f}"
+
+
+def prob_cell(row):
+    if row is None or to_number(row["trials"]) <= 0:
+        return "&mdash;"
+    return (f"{fmt(row['estimate'])} <span class=ci>[{fmt(row['lower'])}, {fmt(row['upper'])}]</span>")
+
+
+def table(header, rows, cls=""):
+    out = [f"<table class='{cls}'><thead><tr>" + "".join(f"<th>{h}</th>" for h in header) + "</tr></thead><tbody>"]
+    for r in rows:
+        out.append("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>")
+    out.append("</tbody></table>")
+    return "\n".join(out)
+
+
+def e(text):
+    return html.escape(str(text))
+
+
+STYLE = """
+body { font-family: sans-serif; margin: 1.5em auto; max-width: 1250px; color: #222; }
+h1 { font-size: 1.5em; } h2 { border-bottom: 1px solid #bbb; margin-top: 1.6em; }
+table { border-collapse: collapse; margin: 0.6em 0; font-size: 0.82em; }
+th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: right; }
+th { background: #eef; } td:nth-child(2) { text-align: left; }
+.ci { color: #666; font-size: 0.9em; }
+.notes { background: #fff7d6; border: 1px solid #e0c060; padding: 0.5em 1em; }
+figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { font-size: 0.85em; color: #444; max-width: 1100px; }
+code { background: #f3f3f3; padding: 0 3px; }
+"""
+
+SCRIPT = """
+<script>
+window.addEventListener('load', function () {
+  var images = document.images, ok = 0;
+  for (var i = 0; i < images.length; ++i)
+    if (images[i].complete && images[i].naturalWidth > 0) ++ok;
+  document.title = 'figures-ok ' + ok + '/' + images.length;
+  document.body.setAttribute('data-figures-loaded', ok + '/' + images.length);
+});
+</script>
+"""
+
+
+def provenance(data):
+    c = data.manifest["campaign"]
+    if not c["present"]:
+        return "<p>Campaign provenance: <b>missing</b> (the campaign table has no row).</p>"
+    items = [("campaign", c["name"]), ("spec", c["spec_path"]), ("spec hash", c["spec_hash"]),
+             ("master seed", c["master_seed"]), ("program", c["program_version"]),
+             ("git revision", c["git_revision"]), ("created", c["created_at"]),
+             ("realisations per point", c["realisations_per_point"]), ("store", data.manifest["store"])]
+    return table(["", ""], [(f"<b>{e(k)}</b>", e(v)) for k, v in items], "provenance")
+
+
+def overview(data):
+    factors = data.manifest["factor_names"]
+    rows = []
+    for row in data.tables["design_points"]:
+        rows.append([row["design_point_id"], e(row["label"])] + [e(row[f]) for f in factors] +
+                    [f"{row['done']}/{row['total']}", row["failed"],
+                     str(int(to_number(row["queued"]) + to_number(row["running"])))])
+    return table(["dp", "label"] + [e(f) for f in factors] + ["done", "failed", "queued/running"], rows)
+
+
+def activation(data):
+    P = data.perforations
+    rows = []
+    for p in data.points:
+        cells = [str(p["id"]), e(p["label"])]
+        for k in range(P + 1):
+            r = data.rows("active_count", design_point_id=p["id"], k=k)
+            cells.append(prob_cell(r[0] if r else None))
+        m = data.metric_row(p["id"], "active_perforations")
+        cells.append(f"{fmt(m['mean'])} &plusmn; {fmt(m['standard_error'])}" if m and to_number(m["count"]) > 0
+                     else "&mdash;")
+        r = data.rows("active_count", design_point_id=p["id"], k=0)
+        cells.append(r[0]["trials"] if r else "0")
+        rows.append(cells)
+    head = ["dp", "label"] + [f"P(K = {k})" for k in range(P + 1)] + ["mean K &plusmn; s.e.", "n"]
+    part1 = table(head, rows)
+    rows = []
+    for p in data.points:
+        cells = [str(p["id"]), e(p["label"])]
+        for j in range(P):
+            r = data.rows("perforation_activation", design_point_id=p["id"], perforation=j)
+            cells.append(prob_cell(r[0] if r else None))
+        rows.append(cells)
+    part2 = table(["dp", "label"] + [f"P(perforation {j} active)" for j in range(P)], rows)
+    return part1 + "\n<p>Each perforation's activation probability:</p>\n" + part2
+
+
+def metrics(data):
+    names = list(data.manifest["key_metrics"])
+    names += [f"perforation_{j}.{f}" for f in ("fracture_length", "radial_reach") for j in range(data.perforations)]
+    rows = []
+    for p in data.points:
+        for name in names:
+            m = data.metric_row(p["id"], name)
+            if m is None:
+                continue
+            rows.append([str(p["id"]), e(p["label"]), e(name), m["count"], m["missing"],
+                         fmt(m["mean"]), fmt(m["standard_error"]), fmt(m["standard_deviation"]), fmt(m["q05"]),
+                         fmt(m["q25"]), fmt(m["median"]), fmt(m["q75"]), fmt(m["q95"])])
+    return table(["dp", "label", "metric", "n", "missing", "mean", "s.e.", "s.d.", "q05", "q25", "median", "q75",
+                  "q95"], rows)
+
+
+def comparisons(data):
+    rows = data.tables["comparisons"]
+    parts = []
+    wanted = [("nucleation", "Deterministic vs stochastic nucleation"), ("anisotropy", "Anisotropy")]
+    for role, title in wanted:
+        factor = data.roles[role]
+        if not factor:
+            parts.append(f"<h3>{title}</h3><p><b>Not available:</b> factor <code>{e(role)}</code> is absent "
+                         f"from the store.</p>")
+        elif factor not in data.manifest["compared_factors"]:
+            parts.append(f"<h3>{title}</h3><p><b>Not available:</b> factor <code>{e(factor)}</code> has a single "
+                         f"level (or no matching design points).</p>")
+    for factor in data.manifest["compared_factors"]:
+        title = {data.roles["nucleation"]: "Deterministic vs stochastic nucleation",
+                 data.roles["anisotropy"]: "Anisotropy"}.get(factor, "Factor")
+        parts.append(f"<h3>{title}: <code>{e(factor)}</code></h3>")
+        groups = []
+        for r in rows:
+            if r["factor"] == factor and r["group"] not in groups:
+                groups.append(r["group"])
+        for g in groups:
+            sel = [r for r in rows if r["factor"] == factor and r["group"] == g]
+            levels, quantities = [], []
+            for r in sel:
+                if r["level"] not in levels:
+                    levels.append(r["level"])
+                if r["quantity"] not in quantities:
+                    quantities.append(r["quantity"])
+            body = []
+            for q in quantities:
+                cells = [e(q), ""]
+                for lv in levels:
+                    c = [r for r in sel if r["quantity"] == q and r["level"] == lv]
+                    if c and to_number(c[0]["n"]) > 0:
+                        cells.append(f"{fmt(c[0]['estimate'])} <span class=ci>[{fmt(c[0]['lower'])}, "
+                                     f"{fmt(c[0]['upper'])}] n={c[0]['n']}</span>")
+                    else:
+                        cells.append("&mdash;")
+                body.append(cells)
+            parts.append(f"<p>at {e(g)}</p>")
+            parts.append(table(["quantity", ""] + [f"{e(factor)} = {e(lv)}" for lv in levels], body))
+    return "\n".join(parts)
+
+
+def requirements(data):
+    rows = []
+    for p in data.points:
+        reqs = data.rows("required_realisations", design_point_id=p["id"])
+        props = [r for r in reqs if r["kind"] == "proportion" and r["required"] != ""]
+        if props:
+            worst = max(props, key=lambda r: to_number(r["required"]))
+            rows.append([str(p["id"]), e(p["label"]), e(worst["quantity"]) + " (binding)", fmt(worst["estimate"]),
+                         worst["n"], fmt(worst["half_width_now"]), fmt(worst["target_half_width"]),
+                         worst["required"], f"<b>{worst['additional']}</b>"])
+        for r in reqs:
+            if r["kind"] == "mean":
+                rows.append([str(p["id"]), e(p["label"]), e(r["quantity"]), fmt(r["estimate"]), r["n"],
+                             fmt(r["half_width_now"]), fmt(r["target_half_width"]), r["required"] or "&mdash;",
+                             r["additional"] or "&mdash;"])
+    return table(["dp", "label", "quantity", "estimate", "n", "half-width now", "target", "required n",
+                  "more needed"], rows)
+
+
+def page(data, figures):
+    c = data.manifest["campaign"]
+    o = data.manifest["options"]
+    title = f"sdgfrac report: {c['name'] or 'campaign'}"
+    notes = data.notes
+    out = ["<!DOCTYPE html>", "<html lang='en'><head><meta charset='utf-8'>", f"<title>{e(title)}</title>",
+           f"<style>{STYLE}</style></head><body>", f"<h1>{e(title)}</h1>", provenance(data)]
+    out.append("<h2>What is missing</h2>")
+    if notes:
+        out.append("<div class='notes'><ul>" + "".join(f"<li>{e(n)}</li>" for n in notes) + "</ul></div>")
+    else:
+        out.append("<p>Nothing: every realisation finished with all metrics and bulk files.</p>")
+    out += ["<h2>Design points</h2>", overview(data)]
+    out += ["<h2>Active perforations</h2>",
+            f"<p>K is the number of active perforations of a realisation. Cells: estimate "
+            f"<span class=ci>[{e(data.interval_name())} interval]</span> over the finished realisations.</p>",
+            activation(data)]
+    out += ["<h2>Cracks and lengths</h2>",
+            "<p>Lengths in metres. s.e. = standard error of the mean = s.d. / sqrt(n); quantiles by linear "
+            "interpolation between order statistics.</p>", metrics(data)]
+    out += ["<h2>Comparisons</h2>", comparisons(data)]
+    out += ["<h2>Realisations needed</h2>",
+            f"<p>Realisations each design point needs so that every probability's {e(data.interval_name())} "
+            f"interval has half-width &le; {fmt(o['half_width'])} (the binding one shown), and each mean's "
+            f"Student-t interval half-width &le; {fmt(100 * o['mean_relative_half_width'])}% of the mean; computed "
+            f"at the current estimates.</p>", requirements(data)]
+    out.append("<h2>Figures</h2>")
+    for path, caption in figures:
+        out.append(f"<figure><img src='{e(path)}' alt='{e(path)}'><figcaption>{e(caption)}</figcaption></figure>")
+    out += ["<h2>How to read the intervals</h2>",
+            "<p>A 95% interval for a probability is a range built so that, over repeated campaigns, 95% of such "
+            "ranges cover the true probability. The Wilson score interval (default) is close to that coverage "
+            "even for few realisations and for probabilities near 0 or 1, where the textbook p &plusmn; "
+            "1.96&middot;sqrt(p(1-p)/n) fails (it gives [0, 0] for 0 of n). Clopper&ndash;Pearson "
+            "(<code>--clopper-pearson</code>) inverts the binomial tails exactly and is conservative: at least "
+            "95% coverage, wider. Two design points whose intervals do not overlap differ clearly; overlapping "
+            "intervals do not prove equality. Interval width shrinks like 1/sqrt(n): halving it needs four "
+            "times the realisations (see <i>Realisations needed</i>).</p>"]
+    out.append("<h2>Tables</h2><ul>" + "".join(
+        f"<li><a href='{e(rel)}'>{e(rel)}</a></li>" for rel in data.manifest["tables"].values()) + "</ul>")
+    out.append(SCRIPT)
+    out.append("</body></html>")
+    return "\n".join(out)

@@ -283,16 +283,16 @@ void set_key(RealisationSpec& spec, const std::string& key, const std::string& t
   e.set(spec, parse_value(e.info, text, source));
 }
 
-void set_number(RealisationSpec& spec, const std::string& key, double si_value, const std::string& source) {
-  const Entry& e = entry(key, format_number(si_value), source);
-  if (!std::isfinite(si_value)) throw InputError(source, key, format_number(si_value), "must be finite");
+void set_number(RealisationSpec& spec, const std::string& key, double value_in_si, const std::string& source) {
+  const Entry& e = entry(key, format_number(value_in_si), source);
+  if (!std::isfinite(value_in_si)) throw InputError(source, key, format_number(value_in_si), "must be finite");
   if (e.info.kind == ValueKind::number) {
-    e.set(spec, si_value);
+    e.set(spec, value_in_si);
   } else if (e.info.kind == ValueKind::integer) {
-    if (si_value != std::floor(si_value)) throw InputError(source, key, format_number(si_value), "expected an integer");
-    e.set(spec, static_cast<long long>(si_value));
+    if (value_in_si != std::floor(value_in_si)) throw InputError(source, key, format_number(value_in_si), "expected an integer");
+    e.set(spec, static_cast<long long>(value_in_si));
   } else {
-    throw InputError(source, key, format_number(si_value), "is not a numeric key");
+    throw InputError(source, key, format_number(value_in_si), "is not a numeric key");
   }
 }
 

@@ -35,7 +35,7 @@ const KeyInfo* find_key(std::string_view dotted);
 /// Throws InputError(source, key, text, problem).
 void set_key(RealisationSpec& spec, const std::string& key, const std::string& text, const std::string& source);
 /// Sets a number or integer key from a value already in SI (sampled parameters).
-void set_number(RealisationSpec& spec, const std::string& key, double si_value, const std::string& source);
+void set_number(RealisationSpec& spec, const std::string& key, double value_in_si, const std::string& source);
 /// The key's current value as text that set_key accepts (SI, full precision).
 std::string get_key(const RealisationSpec& spec, const std::string& key);
 

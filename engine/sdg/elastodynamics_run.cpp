@@ -1,0 +1,152 @@
+// The simulation front object (see elastodynamics_run.hpp).
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "sdgfrac/sdg/simplex_quadrature.hpp"
+
+namespace sdgfrac::sdg {
+
+ElastodynamicsRun::ElastodynamicsRun(RunSetup setup)
+    : setup_(std::move(setup)),
+      mesh_(*setup_.mesh),
+      medium_(ElasticMedium::from(setup_.material)),
+      front_(setup_.order, setup_.mesh->triangle_count()),
+      ledger_(setup_.mesh->edge_count()) {
+  validate(setup_.material);
+  TentSolverSetup ts;
+  ts.mesh = &mesh_;
+  ts.medium = medium_;
+  ts.boundary = &setup_.boundary;
+  ts.edge_model = setup_.edge_model;
+  ts.edge_model_advance = setup_.edge_model_advance;
+  solver_ = make_tent_solver(setup_.order, ts);
+  if (setup_.initial) front_.project(mesh_, setup_.initial);
+}
+
+namespace {
+
+class RunCallback final : public TentSolveCallback {
+ public:
+  RunCallback(const TentSolver& solver, FrontSolution& front, EdgeLedger& ledger,
+              std::function<void(double)> on_flat, const RunSetup& setup, double end_time)
+      : solver_(solver), front_(front), ledger_(ledger), on_flat_(std::move(on_flat)), setup_(setup),
+        end_time_(end_time), start_(std::chrono::steady_clock::now()) {}
+
+  void solve(const Tent& tent) override { solver_.solve(tent, front_, &ledger_); }
+  void flat_front(double t) override { on_flat_(t); }
+  bool keep_going() override { return setup_.keep_going ? setup_.keep_going() : true; }
+  void progress(double min_time, std::int64_t tents) override {
+    if (!setup_.progress_line) return;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::fprintf(stderr, "\rsdg: t = %.4e s of %.4e s (%5.1f%%), %lld tents, %.0f tents/s   ", min_time, end_time_,
+                 100.0 * min_time / end_time_, static_cast<long long>(tents), wall > 0 ? tents / wall : 0.0);
+    std::fflush(stderr);
+  }
+
+ private:
+  const TentSolver& solver_;
+  FrontSolution& front_;
+  EdgeLedger& ledger_;
+  std::function<void(double)> on_flat_;
+  const RunSetup& setup_;
+  double end_time_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double>& flat_times,
+                                       FlatFrontObserver* observer) {
+  if (ran_) throw std::logic_error("ElastodynamicsRun::run: called twice");
+  ran_ = true;
+  {
+    const FrontEnergy e0 = energy();
+    history_.push_back({0.0, e0.kinetic, e0.strain, 0.0});
+  }
+  PitchOptions options;
+  options.wave_speed = medium_.dilatational_speed();
+  options.safety = setup_.safety;
+  options.end_time = end_time;
+  options.flat_times = flat_times;
+  options.threads = setup_.threads;
+  double last_flat = 0;
+  RunCallback callback(
+      *solver_, front_, ledger_,
+      [&](double t) {
+        last_flat = t;
+        const FrontEnergy e = energy();
+        history_.push_back({t, e.kinetic, e.strain, boundary_work()});
+        if (observer) observer->flat_front(*this, t);
+      },
+      setup_, end_time);
+  const PitchStatistics stats = advance_front(mesh_, options, callback);
+  if (setup_.progress_line) std::fprintf(stderr, "\n");
+  stopped_ = last_flat < end_time;
+  return stats;
+}
+
+std::vector<State> ElastodynamicsRun::cell_averages() const {
+  const SimplexQuadrature rule = triangle_quadrature(order());
+  std::vector<State> out(mesh_.triangle_count(), State::Zero());
+  for (std::size_t t = 0; t < out.size(); ++t)
+    for (std::size_t q = 0; q < rule.points.size(); ++q)
+      out[t] += rule.weights[q] * front_.evaluate(static_cast<int>(t), rule.points[q].head<3>());
+  return out;
+}
+
+FrontEnergy ElastodynamicsRun::energy() const {
+  const SimplexQuadrature rule = triangle_quadrature(2 * order());
+  FrontEnergy e;
+  for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
+    const double area = triangle_area(mesh_, static_cast<int>(t));
+    double kin = 0, strain = 0;
+    for (std::size_t q = 0; q < rule.points.size(); ++q) {
+      const State s = front_.evaluate(static_cast<int>(t), rule.points[q].head<3>());
+      kin += rule.weights[q] * medium_.kinetic_energy_density(s);
+      strain += rule.weights[q] * medium_.strain_energy_density(s);
+    }
+    e.kinetic += area * kin;
+    e.strain += area * strain;
+  }
+  return e;
+}
+
+double ElastodynamicsRun::energy_norm_error(const std::function<State(const mesh::Point&, double)>& exact,
+                                            double time) const {
+  const SimplexQuadrature rule = triangle_quadrature(2 * order() + 4);
+  double sum = 0;
+  for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
+    const auto& tri = mesh_.triangles[t];
+    const double area = triangle_area(mesh_, static_cast<int>(t));
+    double local = 0;
+    for (std::size_t q = 0; q < rule.points.size(); ++q) {
+      const Eigen::Vector3d l = rule.points[q].head<3>();
+      const mesh::Point x = l[0] * mesh_.vertices[tri[0]] + l[1] * mesh_.vertices[tri[1]] + l[2] * mesh_.vertices[tri[2]];
+      local += rule.weights[q] * 2 * medium_.energy_density(front_.evaluate(static_cast<int>(t), l) - exact(x, time));
+    }
+    sum += area * local;
+  }
+  return std::sqrt(sum);
+}
+
+double ElastodynamicsRun::energy_norm(const std::function<State(const mesh::Point&, double)>& field, double time) const {
+  const SimplexQuadrature rule = triangle_quadrature(2 * order() + 4);
+  double sum = 0;
+  for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
+    const auto& tri = mesh_.triangles[t];
+    double local = 0;
+    for (std::size_t q = 0; q < rule.points.size(); ++q) {
+      const Eigen::Vector3d l = rule.points[q].head<3>();
+      const mesh::Point x = l[0] * mesh_.vertices[tri[0]] + l[1] * mesh_.vertices[tri[1]] + l[2] * mesh_.vertices[tri[2]];
+      local += rule.weights[q] * 2 * medium_.energy_density(field(x, time));
+    }
+    sum += triangle_area(mesh_, static_cast<int>(t)) * local;
+  }
+  return std::sqrt(sum);
+}
+
+}  // namespace sdgfrac::sdg

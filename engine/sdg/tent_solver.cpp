@@ -1,0 +1,434 @@
+// The tent solve (docs/formulation.md): strong-form spacetime DG on every
+// tetrahedron of a tent, coupled through the Riemann targets of the vertical
+// facets inside the tent, solved together as one linear system.
+#include "sdgfrac/sdg/tent_solver.hpp"
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/sdg/reference_tetrahedron.hpp"
+#include "sdgfrac/sdg/tent_system.hpp"
+
+namespace sdgfrac::sdg {
+
+double EdgeLedger::total_boundary_work() const {
+  double sum = 0;
+  for (double w : boundary_work) sum += w;
+  return sum;
+}
+
+namespace {
+
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Vector8 = Eigen::Matrix<double, 8, 1>;
+using Affine = Eigen::Matrix<double, 6, 8>;  ///< (s*, v*+, v*-) against (s+, v+, s-, v-)
+
+enum class FacetKind { bonded, pressurised, boundary_traction, boundary_absorbing, model };
+
+/// Spatial frame of an edge: n from side + (triangles[0]) to side -, tangent n rotated +90 degrees.
+struct EdgeFrame {
+  Eigen::Vector2d n, tangent;
+  Eigen::Matrix2d R;  ///< columns n, tangent: global = R local
+};
+
+EdgeFrame edge_frame(const mesh::Mesh& mesh, int e) {
+  const auto& ed = mesh.edges[e];
+  const Eigen::Vector2d d = mesh.vertices[ed.vertices[1]] - mesh.vertices[ed.vertices[0]];
+  EdgeFrame f;
+  f.n = Eigen::Vector2d(d.y(), -d.x()).normalized();  // points to the right of v0 -> v1: away from triangles[0]
+  f.tangent = Eigen::Vector2d(-f.n.y(), f.n.x());
+  f.R.col(0) = f.n;
+  f.R.col(1) = f.tangent;
+  return f;
+}
+
+template <int P>
+class TentKernel final : public TentSolver {
+  using Ref = ReferenceTetrahedron<P>;
+  static constexpr int nb = Ref::nb, nf = Ref::nf, nd = 5 * nb;
+  using System = TentSystem<nd>;
+
+ public:
+  explicit TentKernel(const TentSolverSetup& setup)
+      : ref_(Ref::get()), mesh_(*setup.mesh), medium_(setup.medium), bc_(*setup.boundary),
+        model_(setup.edge_model), model_advance_(setup.edge_model_advance) {
+    fx_ = medium_.flux_matrix({1, 0, 0});
+    fy_ = medium_.flux_matrix({0, 1, 0});
+    a_ = medium_.time_matrix();
+    z_ = medium_.impedance();
+  }
+
+  int order() const override { return P; }
+
+  void solve(const Tent& tent, FrontSolution& front, EdgeLedger* ledger) const override;
+
+ private:
+  struct Facet {
+    int face = -1;       ///< 2 (edge VA) or 1 (edge VB)
+    int edge = -1;
+    bool plus = true;    ///< this tetrahedron is the edge's side +
+    int neighbour = -1;  ///< local index of the tetrahedron across, -1 on the boundary
+    FacetKind kind = FacetKind::bonded;
+    EdgeFrame frame;
+    double area = 0;     ///< |f| = |edge| (t_top - t_bottom) / 2
+  };
+  struct Geometry {
+    int triangle = -1, r = 0;        ///< V = triangles[triangle][r]
+    std::array<Eigen::Vector3d, 4> p;  ///< P0..P3 in (x, y, t)
+    double det = 0;                  ///< 6 |K|
+    std::array<Eigen::Vector3d, 4> grad;  ///< grad lambda_k
+    std::array<Facet, 2> facets;     ///< [0]: face 2 (VA), [1]: face 1 (VB)
+  };
+
+  FacetKind kind_of(int e) const {
+    const auto& ed = mesh_.edges[e];
+    if (ed.triangles[1] < 0)
+      return bc_.on(ed.tag).kind == BoundaryKind::absorbing ? FacetKind::boundary_absorbing : FacetKind::boundary_traction;
+    if (model_ && model_->overrides(e)) return FacetKind::model;
+    if (ed.tag == mesh::EdgeTag::perforation && bc_.perforation == PerforationFaces::pressurised)
+      return FacetKind::pressurised;
+    return FacetKind::bonded;
+  }
+
+  /// Targets (s*, v*+, v*-) in the local frame for local traces x = (s+, v+, s-, v-).
+  Vector6 local_target(const Facet& f, const EdgePoint& at, const Vector8& x) const {
+    RiemannSide plus{x.segment<2>(0), x.segment<2>(2), z_}, minus{x.segment<2>(4), x.segment<2>(6), z_};
+    RiemannTarget t;
+    switch (f.kind) {
+      case FacetKind::bonded:
+        t = bonded_target(plus, minus);  // eq. (3)
+        break;
+      case FacetKind::pressurised: {
+        const double p = bc_.perforation_pressure ? bc_.perforation_pressure(at.t) : 0.0;
+        t = separation_target(plus, minus, Eigen::Vector2d(-p, 0.0));  // eq. (4), S = -p n
+        break;
+      }
+      case FacetKind::boundary_traction: {
+        const BoundaryCondition& bc = bc_.on(mesh_.edges[f.edge].tag);
+        const Eigen::Vector2d s = bc.traction ? bc.traction(at.x, at.t, f.frame.n) : Eigen::Vector2d::Zero();
+        t = boundary_traction_target(plus, f.frame.R.transpose() * s);  // eq. (4), one side
+        break;
+      }
+      case FacetKind::boundary_absorbing: {
+        const BoundaryCondition& bc = bc_.on(mesh_.edges[f.edge].tag);
+        const State ext = bc.exterior ? bc.exterior(at.x, at.t) : State::Zero();
+        RiemannSide exterior{f.frame.R.transpose() * traction(ext, f.frame.n), f.frame.R.transpose() * velocity(ext), z_};
+        t = boundary_absorbing_target(plus, exterior);  // eq. (3) against the exterior state
+        break;
+      }
+      case FacetKind::model:
+        t = model_->target(at, plus, minus);
+        break;
+    }
+    Vector6 y;
+    y << t.traction, t.velocity_plus, t.velocity_minus;
+    return y;
+  }
+
+  /// The affine map of the targets in global components, identified by
+  /// probing (exact for affine targets up to round-off).
+  void global_affine(const Facet& f, const EdgePoint& at, Affine& jac, Vector6& offset) const {
+    const Vector6 y0 = local_target(f, at, Vector8::Zero());
+    Affine jl;
+    for (int c = 0; c < 8; ++c) {
+      const bool stress = (c % 4) < 2;
+      const double amp = stress ? z_[0] : 1.0;  // a stress probe of Z x (1 m/s)
+      Vector8 x = Vector8::Zero();
+      x[c] = amp;
+      jl.col(c) = (local_target(f, at, x) - y0) / amp;
+    }
+    Eigen::Matrix<double, 6, 6> rout = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 8, 8> rin = Eigen::Matrix<double, 8, 8>::Zero();
+    for (int b = 0; b < 3; ++b) rout.block<2, 2>(2 * b, 2 * b) = f.frame.R;
+    for (int b = 0; b < 4; ++b) rin.block<2, 2>(2 * b, 2 * b) = f.frame.R;
+    jac = rout * jl * rin.transpose();
+    offset = rout * y0;
+  }
+
+  /// Facet operators for this tetrahedron's side: own (5x5 on q_K), across
+  /// (5x5 on the neighbour's q) and data (5) such that F_hat = own q_K +
+  /// across q_nb + data.
+  void facet_operators(const Facet& f, const Affine& jac, const Vector6& offset, FluxMatrix& own,
+                       FluxMatrix& across, State& data) const {
+    const Eigen::Vector2d& n = f.frame.n;
+    Eigen::Matrix<double, 4, 5> tr = Eigen::Matrix<double, 4, 5>::Zero();  // q -> (sigma n, v)
+    tr(0, 0) = n.x(), tr(0, 2) = n.y(), tr(1, 2) = n.x(), tr(1, 1) = n.y();
+    tr(2, 3) = 1, tr(3, 4) = 1;
+    Eigen::Matrix<double, 5, 2> gs = Eigen::Matrix<double, 5, 2>::Zero(), gv = Eigen::Matrix<double, 5, 2>::Zero();
+    gs(3, 0) = -1, gs(4, 1) = -1;  // -s*
+    gv(0, 0) = -n.x(), gv(1, 1) = -n.y(), gv(2, 0) = -0.5 * n.y(), gv(2, 1) = -0.5 * n.x();  // -sym(v* ⊗ n)
+    const int own_col = f.plus ? 0 : 4, nb_col = f.plus ? 4 : 0, vrow = f.plus ? 2 : 4;
+    const double sgn = f.plus ? 1.0 : -1.0;  // outward normal = sgn n
+    own = sgn * (gs * jac.template block<2, 4>(0, own_col) + gv * jac.template block<2, 4>(vrow, own_col)) * tr;
+    across = sgn * (gs * jac.template block<2, 4>(0, nb_col) + gv * jac.template block<2, 4>(vrow, nb_col)) * tr;
+    data = sgn * (gs * offset.template segment<2>(0) + gv * offset.template segment<2>(vrow));
+  }
+
+  EdgePoint point_on(const Geometry& g, const Facet& f, const Eigen::Vector4d& l) const {
+    EdgePoint at;
+    at.edge = f.edge;
+    Eigen::Vector3d X = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 4; ++i) X += l[i] * g.p[i];
+    at.x = X.head<2>();
+    at.t = X[2];
+    const double sigma = f.face == 2 ? l[1] : l[2];  // fraction of the way from V to the far vertex
+    const int v = mesh_.triangles[g.triangle][g.r];
+    at.s = mesh_.edges[f.edge].vertices[0] == v ? sigma : 1 - sigma;
+    return at;
+  }
+
+  bool has_data(FacetKind k) const { return k != FacetKind::bonded; }
+
+  const Ref& ref_;
+  const mesh::Mesh& mesh_;
+  ElasticMedium medium_;
+  const BoundaryConditions& bc_;
+  const EdgeTargetModel* model_;
+  EdgeTargetModel* model_advance_;
+  FluxMatrix fx_, fy_, a_;
+  Eigen::Vector2d z_;
+};
+
+template <int P>
+void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* ledger) const {
+  const int n = static_cast<int>(tent.triangles.size());
+  const int v = tent.vertex;
+  auto time_of = [&](int w) {
+    for (std::size_t i = 0; i < tent.neighbours.size(); ++i)
+      if (tent.neighbours[i] == w) return tent.neighbour_times[i];
+    throw std::logic_error("tent: vertex " + std::to_string(w) + " is not a neighbour of " + std::to_string(v));
+  };
+  const double height = tent.t_top - tent.t_bottom;
+  if (!(height > 0)) throw std::logic_error("tent: non-positive height");
+
+  thread_local std::vector<Geometry> geo;
+  thread_local System system;
+  geo.resize(n);
+  system.reset(n);
+
+  // Geometry and facet classification.
+  for (int k = 0; k < n; ++k) {
+    Geometry& g = geo[k];
+    g.triangle = tent.triangles[k];
+    const auto& tri = mesh_.triangles[g.triangle];
+    g.r = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+    const int a = tri[(g.r + 1) % 3], b = tri[(g.r + 2) % 3];
+    const mesh::Point& xv = mesh_.vertices[v];
+    g.p[0] << xv, tent.t_bottom;
+    g.p[1] << mesh_.vertices[a], time_of(a);
+    g.p[2] << mesh_.vertices[b], time_of(b);
+    g.p[3] << xv, tent.t_top;
+    Eigen::Matrix3d jac;
+    jac << g.p[1] - g.p[0], g.p[2] - g.p[0], g.p[3] - g.p[0];
+    g.det = jac.determinant();
+    if (!(g.det > 0)) throw std::logic_error("tent: degenerate or inverted tetrahedron");
+    const Eigen::Matrix3d inv = jac.inverse();
+    for (int m = 0; m < 3; ++m) g.grad[m + 1] = inv.row(m).transpose();
+    g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
+    const std::array<int, 2> faces{2, 1};
+    const std::array<int, 2> edges{mesh_.triangle_edges[g.triangle][(g.r + 2) % 3],   // VA, opposite B
+                                   mesh_.triangle_edges[g.triangle][(g.r + 1) % 3]};  // VB, opposite A
+    for (int j = 0; j < 2; ++j) {
+      Facet& f = g.facets[j];
+      f.face = faces[j];
+      f.edge = edges[j];
+      const auto& ed = mesh_.edges[f.edge];
+      f.plus = ed.triangles[0] == g.triangle;
+      f.kind = kind_of(f.edge);
+      f.frame = edge_frame(mesh_, f.edge);
+      f.area = 0.5 * g.det * g.grad[f.face].norm();  // |a_k| = 3 |K| |grad lambda_k|
+      f.neighbour = -1;
+      const int other = f.plus ? ed.triangles[1] : ed.triangles[0];
+      if (other >= 0)
+        for (int m = 0; m < n; ++m)
+          if (tent.triangles[m] == other) f.neighbour = m;
+      if (ed.triangles[1] >= 0 && f.neighbour < 0) throw std::logic_error("tent: star is missing a triangle");
+    }
+  }
+
+  // Element blocks.
+  for (int k = 0; k < n; ++k) {
+    const Geometry& g = geo[k];
+    auto& diag = system.diagonal(k);
+    auto& rhs = system.rhs(k);
+    diag.setZero();
+    rhs.setZero();
+    const double volume = g.det / 6.0;
+    // Volume term: int phi_i (A dq/dt + F_x dq/dx + F_y dq/dy).
+    typename Ref::BasisMatrix cx = Ref::BasisMatrix::Zero(), cy = cx, ct = cx;
+    for (int m = 0; m < 3; ++m) {
+      cx += g.grad[m + 1].x() * ref_.derivative[m];
+      cy += g.grad[m + 1].y() * ref_.derivative[m];
+      ct += g.grad[m + 1].z() * ref_.derivative[m];
+    }
+    for (int i = 0; i < nb; ++i)
+      for (int j = 0; j < nb; ++j)
+        diag.template block<5, 5>(5 * i, 5 * j) = volume * (cx(i, j) * fx_ + cy(i, j) * fy_ + ct(i, j) * a_);
+    // Inflow facet (face 3, the old front): int phi (F_N(q_below) - F_N(q)).
+    const FluxMatrix phi3 = medium_.flux_matrix(-0.5 * g.det * g.grad[3]);
+    const double* below = front.coefficients(g.triangle);
+    const auto& ff3 = ref_.face_functions[3];
+    for (int l = 0; l < nf; ++l)
+      for (int m = 0; m < nf; ++m) {
+        const double w = ref_.face_mass(l, m);
+        diag.template block<5, 5>(5 * ff3[l], 5 * ff3[m]) -= w * phi3;
+        rhs.template segment<5>(5 * ff3[l]) -=
+            w * phi3 * Eigen::Map<const State>(below + 5 * ref_.bottom_to_mesh[g.r][m]);
+      }
+    // Vertical facets: int phi (F_hat - F_N(q)), F_hat = (-sym(v* ⊗ n), -s*).
+    for (int j = 0; j < 2; ++j) {
+      const Facet& f = g.facets[j];
+      const auto& ffk = ref_.face_functions[f.face];
+      const auto& rule = ref_.face_rules[f.face];
+      const FluxMatrix phin = (f.plus ? 1.0 : -1.0) * medium_.flux_matrix({f.frame.n.x(), f.frame.n.y(), 0.0});
+      auto* across = f.neighbour >= 0 ? &system.coupling(k, j, f.neighbour) : nullptr;
+      const auto& ffn = f.neighbour >= 0 ? ref_.face_functions[f.face == 2 ? 1 : 2] : ffk;
+      const int nq = static_cast<int>(rule.points.size());
+      Affine jac;
+      Vector6 offset;
+      FluxMatrix own, nbr;
+      State data;
+      if (f.kind != FacetKind::model) {
+        // Constant affine map along the facet (same impedances everywhere);
+        // data (loads, exterior states) vary and are integrated by quadrature.
+        global_affine(f, point_on(g, f, rule.points[0]), jac, offset);
+        facet_operators(f, jac, offset, own, nbr, data);
+        for (int l = 0; l < nf; ++l)
+          for (int m = 0; m < nf; ++m) {
+            const double w = f.area * ref_.face_mass(l, m);
+            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * (own - phin);
+            if (across) across->template block<5, 5>(5 * ffk[l], 5 * ffn[m]) += w * nbr;
+          }
+        if (has_data(f.kind))
+          for (int q = 0; q < nq; ++q) {
+            global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+            facet_operators(f, jac, offset, own, nbr, data);
+            for (int l = 0; l < nf; ++l)
+              rhs.template segment<5>(5 * ffk[l]) -= rule.weights[q] * f.area * rule.face_basis(l, q) * data;
+          }
+      } else {
+        for (int l = 0; l < nf; ++l)
+          for (int m = 0; m < nf; ++m)
+            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+        for (int q = 0; q < nq; ++q) {
+          global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+          facet_operators(f, jac, offset, own, nbr, data);
+          const double wq = rule.weights[q] * f.area;
+          for (int l = 0; l < nf; ++l) {
+            const double wl = wq * rule.face_basis(l, q);
+            rhs.template segment<5>(5 * ffk[l]) -= wl * data;
+            for (int m = 0; m < nf; ++m) {
+              const double w = wl * rule.face_basis(m, q);
+              diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * own;
+              if (across) across->template block<5, 5>(5 * ffk[l], 5 * ffn[m]) += w * nbr;
+            }
+          }
+        }
+      }
+    }
+  }
+
+  system.solve();
+
+  // New front: the traces of the new tetrahedra on their top faces (face 0).
+  for (int k = 0; k < n; ++k) {
+    const Geometry& g = geo[k];
+    const auto& c = system.solution(k);
+    double* top = front.coefficients(g.triangle);
+    const auto& ff0 = ref_.face_functions[0];
+    for (int l = 0; l < nf; ++l)
+      Eigen::Map<State>(top + 5 * ref_.top_to_mesh[g.r][l]) = c.template segment<5>(5 * ff0[l]);
+  }
+
+  // Boundary work int s*.v* on boundary facets (outward n, so s* acts on the body).
+  if (ledger)
+    for (int k = 0; k < n; ++k) {
+      const Geometry& g = geo[k];
+      const auto& c = system.solution(k);
+      for (const Facet& f : g.facets) {
+        if (f.neighbour >= 0 || mesh_.edges[f.edge].triangles[1] >= 0) continue;
+        const auto& rule = ref_.face_rules[f.face];
+        const auto& ffk = ref_.face_functions[f.face];
+        double work = 0;
+        Affine jac;
+        Vector6 offset;
+        for (std::size_t q = 0; q < rule.points.size(); ++q) {
+          State qk = State::Zero();
+          for (int l = 0; l < nf; ++l) qk += rule.face_basis(l, q) * c.template segment<5>(5 * ffk[l]);
+          global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+          Vector8 x = Vector8::Zero();
+          x << traction(qk, f.frame.n), velocity(qk), Eigen::Vector4d::Zero();
+          const Vector6 y = jac * x + offset;
+          work += rule.weights[q] * f.area * y.template segment<2>(0).dot(y.template segment<2>(2));
+        }
+        ledger->boundary_work[f.edge] += work;
+      }
+    }
+
+  // Interface physics: report what this tent did on each overridden edge.
+  if (model_advance_)
+    for (int k = 0; k < n; ++k) {
+      const Geometry& g = geo[k];
+      for (const Facet& f : g.facets) {
+        if (f.kind != FacetKind::model || !f.plus) continue;  // once per edge: from its side +
+        const Geometry& h = geo[f.neighbour];
+        const int nface = f.face == 2 ? 1 : 2;
+        EdgeSweep sweep;
+        sweep.edge = f.edge;
+        sweep.tent = &tent;
+        const bool v_first = mesh_.edges[f.edge].vertices[0] == v;
+        const double t_far = g.p[f.face == 2 ? 1 : 2][2];
+        sweep.lower_at_0 = v_first ? tent.t_bottom : t_far;
+        sweep.upper_at_0 = v_first ? tent.t_top : t_far;
+        sweep.lower_at_1 = v_first ? t_far : tent.t_bottom;
+        sweep.upper_at_1 = v_first ? t_far : tent.t_top;
+        const Eigen::Matrix<double, 5 * nf, 1> cp = [&] {
+          Eigen::Matrix<double, 5 * nf, 1> out;
+          for (int l = 0; l < nf; ++l) out.template segment<5>(5 * l) = system.solution(k).template segment<5>(5 * ref_.face_functions[f.face][l]);
+          return out;
+        }();
+        const Eigen::Matrix<double, 5 * nf, 1> cm = [&] {
+          Eigen::Matrix<double, 5 * nf, 1> out;
+          for (int l = 0; l < nf; ++l) out.template segment<5>(5 * l) = system.solution(f.neighbour).template segment<5>(5 * ref_.face_functions[nface][l]);
+          return out;
+        }();
+        (void)h;
+        const EdgeFrame frame = f.frame;
+        const Eigen::Vector2d z = z_;
+        const double tb = tent.t_bottom, tt = tent.t_top;
+        sweep.traces = [cp, cm, frame, z, v_first, tb, tt, t_far](double s, double t, RiemannSide& plus, RiemannSide& minus) {
+          const double sigma = v_first ? s : 1 - s;  // fraction from V to the far vertex
+          const double l3 = (t - (1 - sigma) * tb - sigma * t_far) / (tt - tb);
+          const Eigen::Vector3d mu(1 - sigma - l3, sigma, l3);  // over (V_old, far, V_new)
+          const Eigen::VectorXd psi = triangle_bernstein(P, mu);
+          State qp = State::Zero(), qm = State::Zero();
+          for (int l = 0; l < nf; ++l) {
+            qp += psi[l] * cp.template segment<5>(5 * l);
+            qm += psi[l] * cm.template segment<5>(5 * l);
+          }
+          plus = {frame.R.transpose() * traction(qp, frame.n), frame.R.transpose() * velocity(qp), z};
+          minus = {frame.R.transpose() * traction(qm, frame.n), frame.R.transpose() * velocity(qm), z};
+        };
+        model_advance_->advance(sweep);
+      }
+    }
+}
+
+}  // namespace
+
+std::unique_ptr<TentSolver> make_tent_solver(int order, const TentSolverSetup& setup) {
+  if (!setup.mesh || !setup.boundary) throw std::invalid_argument("make_tent_solver: mesh and boundary are required");
+  switch (order) {
+    case 1: return std::make_unique<TentKernel<1>>(setup);
+    case 2: return std::make_unique<TentKernel<2>>(setup);
+    case 3: return std::make_unique<TentKernel<3>>(setup);
+    default:
+      throw InputError("numerics", "numerics.order", std::to_string(order), "the spacetime basis degree must be 1, 2 or 3");
+  }
+}
+
+}  // namespace sdgfrac::sdg

@@ -1,0 +1,68 @@
+#pragma once
+// The hook through which interface physics (damage (5)-(11), contact,
+// pressurised cracks: the fracture layer) supplies the Riemann targets of
+// chosen edges without touching the tent kernel.
+//
+// Orientation: an edge's normal n points from its side + (mesh
+// Edge::triangles[0], left of vertices[0] -> vertices[1]) to its side -
+// (triangles[1]); RiemannSide/RiemannTarget components are in the local frame
+// (n, tangent), tangent = n rotated by +90 degrees; s (0..1) runs from
+// vertices[0] to vertices[1].
+//
+// Contract of target(): during one tent solve it must be an AFFINE function
+// of the traces (plus, minus) for fixed `at` (state it depends on, such as D
+// or the contact mode, is read from the model's own storage and held fixed:
+// lagged), because the kernel identifies the affine map by evaluating it at
+// zero traces and at unit probes, and then solves all tetrahedra of the tent
+// together with it. Bonded, separation, stick and the mixtures (5) with a
+// fixed D are affine.
+//
+// Threading: target() and advance() may run concurrently for different
+// tents; concurrent tents never share an edge (their stars are disjoint), so
+// per-edge state needs no lock.
+#include <functional>
+
+#include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/riemann.hpp"
+#include "sdgfrac/sdg/tent.hpp"
+
+namespace sdgfrac::sdg {
+
+/// A point of an edge in spacetime, where a target is wanted.
+struct EdgePoint {
+  int edge = -1;
+  double s = 0;        ///< along the edge, 0 at vertices[0], 1 at vertices[1]
+  mesh::Point x;       ///< position
+  double t = 0;        ///< time
+};
+
+/// What one tent did to one overridden edge (DESIGN §8 "damage along an
+/// edge"): the vertical facet (V_old, V_new, A) sweeps, at edge parameter s,
+/// the time interval [t_old(s), t_new(s)] (length zero at A's end), and the
+/// solved traces and targets are known everywhere on it.
+struct EdgeSweep {
+  int edge = -1;
+  const Tent* tent = nullptr;
+  /// Swept interval at parameter s (0 at vertices[0]).
+  double t_old(double s) const { return lower_at_0 + s * (lower_at_1 - lower_at_0); }
+  double t_new(double s) const { return upper_at_0 + s * (upper_at_1 - upper_at_0); }
+  double lower_at_0 = 0, lower_at_1 = 0, upper_at_0 = 0, upper_at_1 = 0;
+  /// The tent's solution traces of both sides at (s, t) in the facet
+  /// (t in [t_old(s), t_new(s)]), local frame, impedances filled.
+  std::function<void(double s, double t, RiemannSide& plus, RiemannSide& minus)> traces;
+};
+
+class EdgeTargetModel {
+ public:
+  virtual ~EdgeTargetModel() = default;
+  /// True when this model supplies the targets of `edge` (interior edges
+  /// only); otherwise the kernel's default applies (bonded, or the
+  /// perforation / boundary choice of BoundaryConditions).
+  virtual bool overrides(int edge) const = 0;
+  /// Targets at a point of an overridden edge; affine in (plus, minus), see above.
+  virtual RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const = 0;
+  /// Called once per tent and overridden edge after the tent is solved.
+  virtual void advance(const EdgeSweep& sweep) {}
+};
+
+}  // namespace sdgfrac::sdg

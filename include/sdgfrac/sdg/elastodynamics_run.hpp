@@ -1,0 +1,99 @@
+#pragma once
+// One elastodynamic simulation on a space mesh (DESIGN §3): owns the material,
+// boundary conditions, the front solution store and the tent solver, drives
+// the causal front with advance_front(), and measures on flat fronts:
+// evaluation, energy, boundary work, L2 / energy-norm errors against exact
+// solutions, snapshots.
+//
+//   ElastodynamicsRun run(setup);          // initial field on the flat front t = 0
+//   run.run(end_time, {t1, t2}, &observer); // observer.flat_front(run, t) at t1, t2, end_time
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/boundary_conditions.hpp"
+#include "sdgfrac/sdg/edge_target_model.hpp"
+#include "sdgfrac/sdg/front_solution.hpp"
+#include "sdgfrac/sdg/tent_scheduler.hpp"
+#include "sdgfrac/sdg/tent_solver.hpp"
+
+namespace sdgfrac::sdg {
+
+struct RunSetup {
+  const mesh::Mesh* mesh = nullptr;
+  Material material;
+  int order = 1;               ///< p
+  double safety = 0.9;         ///< causality safety factor
+  int threads = 1;
+  BoundaryConditions boundary;
+  std::function<State(const mesh::Point&)> initial;  ///< q at t = 0 (empty: at rest, stress-free)
+  const EdgeTargetModel* edge_model = nullptr;
+  EdgeTargetModel* edge_model_advance = nullptr;
+  bool progress_line = false;  ///< a progress line on stderr (simulated time, tents/s)
+  std::function<bool()> keep_going;  ///< optional: false stops the run
+};
+
+struct FrontEnergy {
+  double kinetic = 0, strain = 0;  ///< [J/m]
+  double total() const { return kinetic + strain; }
+};
+
+struct EnergyRecord {
+  double time = 0;
+  double kinetic = 0, strain = 0;  ///< on the flat front [J/m]
+  double boundary_work = 0;        ///< input work through the boundary since t = 0 [J/m]
+};
+
+class ElastodynamicsRun;
+
+class FlatFrontObserver {
+ public:
+  virtual ~FlatFrontObserver() = default;
+  virtual void flat_front(const ElastodynamicsRun& run, double t) = 0;
+};
+
+class ElastodynamicsRun {
+ public:
+  explicit ElastodynamicsRun(RunSetup setup);
+
+  /// Advances from the flat front t = 0 to end_time, stopping flat at each
+  /// of flat_times (ascending, in (0, end_time)); energy history at each flat
+  /// front. Call once.
+  PitchStatistics run(double end_time, const std::vector<double>& flat_times = {},
+                      FlatFrontObserver* observer = nullptr);
+
+  const mesh::Mesh& mesh() const { return mesh_; }
+  const ElasticMedium& medium() const { return medium_; }
+  const FrontSolution& front() const { return front_; }
+  int order() const { return setup_.order; }
+  bool stopped() const { return stopped_; }
+
+  /// The state at a point of triangle t on the current (flat) front.
+  State evaluate(int t, const Eigen::Vector3d& barycentric) const { return front_.evaluate(t, barycentric); }
+  /// Cell average of each triangle on the current flat front (5 per triangle).
+  std::vector<State> cell_averages() const;
+  /// Kinetic and strain energy on the current flat front (triangle by triangle, summed in order).
+  FrontEnergy energy() const;
+  /// Work done on the body through the domain boundary so far (edge by edge, summed in order).
+  double boundary_work() const { return ledger_.total_boundary_work(); }
+  /// Energy norm of q - exact(., t) on the current flat front:
+  /// sqrt(int (e_sigma : S e_sigma + rho |e_v|^2) dx).
+  double energy_norm_error(const std::function<State(const mesh::Point&, double)>& exact, double t) const;
+  /// Same norm of a field (for relative errors).
+  double energy_norm(const std::function<State(const mesh::Point&, double)>& field, double t) const;
+  const std::vector<EnergyRecord>& energy_history() const { return history_; }
+
+ private:
+  RunSetup setup_;
+  const mesh::Mesh& mesh_;
+  ElasticMedium medium_;
+  FrontSolution front_;
+  EdgeLedger ledger_;
+  std::unique_ptr<TentSolver> solver_;
+  std::vector<EnergyRecord> history_;
+  bool ran_ = false, stopped_ = false;
+};
+
+}  // namespace sdgfrac::sdg

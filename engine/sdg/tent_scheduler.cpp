@@ -64,8 +64,9 @@ PitchStatistics run_serial(TentPitcher& pitcher, TentSolveCallback& callback) {
 }
 
 /// Several threads: the calling thread pitches tents into a window of slots
-/// and records the dependency graph; workers solve the tents whose
-/// predecessors have all completed, earliest id first.
+/// and records the dependency graph; threads - 1 workers, and the calling
+/// thread whenever the window is full, solve the tents whose predecessors
+/// have all completed, earliest id first.
 class ParallelRun {
  public:
   ParallelRun(const mesh::Mesh& mesh, TentPitcher& pitcher, TentSolveCallback& callback, int threads)
@@ -90,7 +91,9 @@ class ParallelRun {
         for (auto& w : workers) w.join();
       }
     } joiner{*this, workers};
-    for (int i = 0; i < threads_; ++i) workers.emplace_back([this] { work(); });
+    // The calling thread is one of the `threads_` solvers: it solves ready
+    // tents whenever the window is full or it waits for a flat front.
+    for (int i = 1; i < threads_; ++i) workers.emplace_back([this] { work(); });
 
     ProgressReporter reporter(callback_);
     bool finished = false;
@@ -99,13 +102,13 @@ class ParallelRun {
       std::int64_t room;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        wait_coordinator(lock, [this] { retire(); return next_id_ - oldest_ < window_size; });
-        room = std::min<std::int64_t>(batch_size, window_size - (next_id_ - oldest_));
+        help_until(lock, [this] { retire(); return next_id_ - oldest_ <= window_size - batch_size; });
+        room = window_size - (next_id_ - oldest_);
       }
       // 2. Pitch into free slots (no worker looks at them yet).
       std::int64_t pitched = 0;
       TentPitcher::Step step = TentPitcher::Step::tent;
-      while (pitched < room) {
+      while (pitched < std::min<std::int64_t>(room, batch_size)) {
         step = pitcher_.next(slot(next_id_ + pitched).tent);
         if (step != TentPitcher::Step::tent) break;
         ++pitched;
@@ -189,19 +192,59 @@ class ParallelRun {
     while (oldest_ < next_id_ && slot(oldest_).done) ++oldest_;
   }
 
+  /// The calling thread: solves ready tents until `done()` holds, sleeping
+  /// only when nothing is ready. Rethrows a worker's exception.
   template <class Predicate>
-  void wait_coordinator(std::unique_lock<std::mutex>& lock, Predicate ready) {
-    coordinator_waiting_ = true;
-    coordinator_cv_.wait(lock, [&] { return error_ || ready(); });
-    coordinator_waiting_ = false;
-    if (error_) std::rethrow_exception(error_);
+  void help_until(std::unique_lock<std::mutex>& lock, Predicate done) {
+    for (;;) {
+      if (error_) std::rethrow_exception(error_);
+      if (done()) return;
+      if (solve_one(lock, false)) continue;
+      coordinator_waiting_ = true;
+      coordinator_cv_.wait(lock, [&] { return error_ || !ready_.empty() || done(); });
+      coordinator_waiting_ = false;
+    }
   }
 
   /// Waits until every registered tent has completed.
   void drain() {
     std::unique_lock<std::mutex> lock(mutex_);
-    wait_coordinator(lock, [this] { return completed_ == next_id_; });
+    help_until(lock, [this] { return completed_ == next_id_; });
     retire();
+  }
+
+  /// Solves the earliest ready tent, if any (called with the lock held; it
+  /// is released during solve()). A solve's exception is recorded in error_
+  /// and rethrown.
+  bool solve_one(std::unique_lock<std::mutex>& lock, bool worker) {
+    if (ready_.empty()) return false;
+    const std::int64_t id = ready_.top();
+    ready_.pop();
+    Slot& s = slot(id);
+    lock.unlock();
+    try {
+      callback_.solve(s.tent);
+    } catch (...) {
+      lock.lock();
+      if (!error_) error_ = std::current_exception();
+      coordinator_cv_.notify_one();
+      work_cv_.notify_all();
+      throw;
+    }
+    lock.lock();
+    s.done = true;
+    ++completed_;
+    tetrahedra_ += static_cast<std::int64_t>(s.tent.triangles.size());
+    int woken = 0;
+    for (std::int64_t successor : s.successors) {
+      if (--slot(successor).waiting == 0) {
+        ready_.push(successor);
+        // A worker takes one of the new tents itself; wake others for the rest.
+        if (!worker || woken++ > 0) work_cv_.notify_one();
+      }
+    }
+    if (coordinator_waiting_) coordinator_cv_.notify_one();
+    return true;
   }
 
   void work() {
@@ -209,30 +252,11 @@ class ParallelRun {
     for (;;) {
       work_cv_.wait(lock, [this] { return stop_ || error_ || !ready_.empty(); });
       if (stop_ || error_) return;
-      const std::int64_t id = ready_.top();
-      ready_.pop();
-      Slot& s = slot(id);
-      lock.unlock();
       try {
-        callback_.solve(s.tent);
+        solve_one(lock, true);
       } catch (...) {
-        lock.lock();
-        if (!error_) error_ = std::current_exception();
-        coordinator_cv_.notify_one();
-        work_cv_.notify_all();
-        return;
+        return;  // recorded in error_; the calling thread rethrows it
       }
-      lock.lock();
-      s.done = true;
-      ++completed_;
-      tetrahedra_ += static_cast<std::int64_t>(s.tent.triangles.size());
-      for (std::int64_t successor : s.successors) {
-        if (--slot(successor).waiting == 0) {
-          ready_.push(successor);
-          work_cv_.notify_one();
-        }
-      }
-      if (coordinator_waiting_) coordinator_cv_.notify_one();
     }
   }
 

@@ -119,9 +119,9 @@ void expect_causal_progress_to_end(const mesh::Mesh& m, const PitchOptions& opti
   ASSERT_FALSE(check.flat_fronts.empty());
   EXPECT_EQ(check.flat_fronts.back(), options.end_time);
   EXPECT_TRUE(check.flat_and_exact.back());
-  // Bounded work: on average a tent is at least a sixth of the tallest tent
-  // a flat neighbourhood allows (gamma = 1/2 alone costs a factor 2).
-  EXPECT_LE(static_cast<double>(stats.tents), 6.0 * ideal);
+  // Bounded work: on average a tent is at least a third of the tallest tent
+  // a flat neighbourhood allows (gamma < 1 alone costs a factor 1 / gamma).
+  EXPECT_LE(static_cast<double>(stats.tents), 3.0 * ideal);
 }
 
 TEST(TentPitch, StarIsCounterClockwiseAndEdgeTrianglesAreLeftAndRight) {

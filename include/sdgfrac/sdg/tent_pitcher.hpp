@@ -43,7 +43,7 @@ VertexStar vertex_star(const mesh::Mesh& mesh, int v);
 
 /// gamma of the progress constraint (P); in (0, 1). Larger: taller tents in
 /// flat regions; smaller: a larger guaranteed step after ties.
-inline constexpr double default_progress_factor = 0.5;
+inline constexpr double default_progress_factor = 0.75;
 
 /// The height bound of vertex v (before caps): min over its star of the
 /// causal limit (C) and the progress limit (P) above, for slope s.

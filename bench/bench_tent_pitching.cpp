@@ -1,0 +1,102 @@
+// Tent pitching throughput (geometry only, trivial solve callback) on the
+// default wellbore mesh, 1 and 2 threads; and the effect of the progress
+// factor gamma on the number of tents. Figures: docs/performance.md,
+// "## Tent pitching".
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <chrono>
+
+#include "sdgfrac/mesh/wellbore_mesh.hpp"
+#include "sdgfrac/sdg/tent_pitcher.hpp"
+#include "sdgfrac/sdg/tent_scheduler.hpp"
+
+namespace {
+
+using namespace sdgfrac;
+
+constexpr double c_d = 2981.0;      // m/s, DESIGN §2
+constexpr double end_time = 50e-6;  // s of simulated time per iteration
+
+const mesh::Mesh& default_mesh() {
+  static const mesh::Mesh m = mesh::make_wellbore_mesh({}, {});
+  return m;
+}
+
+/// The cheapest possible solve: touch the tent so nothing is optimised away.
+class TrivialSolve : public sdg::TentSolveCallback {
+ public:
+  void solve(const sdg::Tent& tent) override { checksum.fetch_add(tent.vertex, std::memory_order_relaxed); }
+  std::atomic<std::int64_t> checksum{0};
+};
+
+/// Pitching + scheduling through advance_front, state.range(0) threads.
+void BM_AdvanceFront(benchmark::State& state) {
+  const mesh::Mesh& m = default_mesh();
+  const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = end_time,
+                                  .flat_times = {}, .threads = static_cast<int>(state.range(0))};
+  std::int64_t tents = 0, tetrahedra = 0;
+  for (auto _ : state) {
+    TrivialSolve solve;
+    const sdg::PitchStatistics stats = sdg::advance_front(m, options, solve);
+    tents += stats.tents;
+    tetrahedra += stats.tetrahedra;
+    benchmark::DoNotOptimize(solve.checksum.load());
+  }
+  state.counters["tents/s"] = benchmark::Counter(static_cast<double>(tents), benchmark::Counter::kIsRate);
+  state.counters["tets/s"] = benchmark::Counter(static_cast<double>(tetrahedra), benchmark::Counter::kIsRate);
+  state.counters["triangles"] = static_cast<double>(m.triangle_count());
+  state.counters["tents/iter"] = static_cast<double>(tents) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_AdvanceFront)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// A solve that costs about what the p = 1 target allows: 4 us of busy work
+/// per tetrahedron (250,000 tetrahedra per second per core). Shows how much
+/// of the second thread the scheduler turns into speed.
+class BusySolve : public sdg::TentSolveCallback {
+ public:
+  void solve(const sdg::Tent& tent) override {
+    const auto until = std::chrono::steady_clock::now() +
+                       std::chrono::nanoseconds(4000 * static_cast<std::int64_t>(tent.triangles.size()));
+    while (std::chrono::steady_clock::now() < until) {
+    }
+  }
+};
+
+void BM_AdvanceFrontBusySolve(benchmark::State& state) {
+  const mesh::Mesh& m = default_mesh();
+  const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = 5e-6,
+                                  .flat_times = {}, .threads = static_cast<int>(state.range(0))};
+  std::int64_t tetrahedra = 0;
+  for (auto _ : state) {
+    BusySolve solve;
+    tetrahedra += sdg::advance_front(m, options, solve).tetrahedra;
+  }
+  state.counters["tets/s"] = benchmark::Counter(static_cast<double>(tetrahedra), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_AdvanceFrontBusySolve)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+/// The pitcher alone (no scheduler), for gamma = state.range(0) / 100.
+void BM_PitchOnly(benchmark::State& state) {
+  const mesh::Mesh& m = default_mesh();
+  const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = end_time, .flat_times = {}, .threads = 1};
+  const double gamma = static_cast<double>(state.range(0)) / 100.0;
+  std::int64_t tents = 0;
+  for (auto _ : state) {
+    sdg::TentPitcher pitcher(m, options, gamma);
+    sdg::Tent tent;
+    while (pitcher.next(tent) != sdg::TentPitcher::Step::finished) {
+    }
+    tents += pitcher.tents_pitched();
+  }
+  state.counters["tents/s"] = benchmark::Counter(static_cast<double>(tents), benchmark::Counter::kIsRate);
+  // Tents per vertex per simulated microsecond: the cost of the front's
+  // progress at this gamma.
+  state.counters["tents/vertex/us"] = static_cast<double>(tents) / static_cast<double>(state.iterations()) /
+                                      static_cast<double>(m.vertex_count()) / (end_time * 1e6);
+}
+BENCHMARK(BM_PitchOnly)->Arg(25)->Arg(50)->Arg(75)->Arg(90)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

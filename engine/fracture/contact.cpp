@@ -88,4 +88,42 @@ InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& m
   return t;
 }
 
+DebondedMode select_debonded_mode(const RiemannSide& plus, const RiemannSide& minus,
+                                  const Eigen::Vector2d& open_traction, double friction) {
+  const RiemannTarget bonded = sdg::bonded_target(plus, minus);
+  if (faces_open(bonded, open_traction)) return {ContactMode::separation, 0.0};
+  const double limit = friction * std::abs(bonded.traction[0] - open_traction[0]);
+  const double excess = bonded.traction[1] - open_traction[1];
+  if (std::abs(excess) <= limit) return {ContactMode::contact_stick, 0.0};
+  return {ContactMode::contact_slip, excess > 0 ? 1.0 : -1.0};
+}
+
+RiemannTarget debonded_target_in_mode(const RiemannSide& plus, const RiemannSide& minus,
+                                      const Eigen::Vector2d& open_traction, double friction, const DebondedMode& mode) {
+  switch (mode.mode) {
+    case ContactMode::separation: return sdg::separation_target(plus, minus, open_traction);  // eq. (4)
+    case ContactMode::bonded:
+    case ContactMode::contact_stick: return sdg::bonded_target(plus, minus);                 // eq. (3)
+    case ContactMode::contact_slip: break;
+  }
+  const RiemannTarget stick = sdg::bonded_target(plus, minus);
+  const double pressure = open_traction[0] - stick.traction[0];  // >= 0 while in contact
+  const Eigen::Vector2d traction(stick.traction[0], open_traction[1] + friction * pressure * mode.slip_direction);
+  RiemannTarget slip = target_for_traction(plus, minus, traction);
+  slip.velocity_plus[0] = slip.velocity_minus[0] = stick.velocity_plus[0];
+  return slip;
+}
+
+InterfaceTargets interface_targets_in_mode(const RiemannSide& plus, const RiemannSide& minus, double damage,
+                                           const Eigen::Vector2d& open_traction, double friction,
+                                           const DebondedMode& mode) {
+  InterfaceTargets t;
+  t.open_traction = open_traction;
+  t.bonded = sdg::bonded_target(plus, minus);
+  t.debonded = debonded_target_in_mode(plus, minus, open_traction, friction, mode);
+  t.debonded_mode = mode.mode;
+  t.macroscopic = blend_targets(t.bonded, t.debonded, damage);
+  return t;
+}
+
 }  // namespace sdgfrac::fracture

@@ -2,6 +2,7 @@
 #include "sdgfrac/fracture/crack_interface.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -18,47 +19,57 @@ CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model,
   validate(model_);
   if (strength_.size() != mesh.vertex_count())
     throw std::invalid_argument("CrackInterface: one strength per vertex expected");
-  crack_of_edge_.assign(mesh.edge_count(), -1);
-  is_crack_.assign(mesh.edge_count(), false);
+  slots_.resize(mesh.edge_count());
+  connected_.assign(mesh.edge_count(), 0);
   for (int e : perforation_edges(mesh)) {
-    CrackEdge c;
+    CrackEdge& c = slots_[e];
     c.edge = e;
     c.perforation = true;
     c.points.assign(rule_.points.size(), InterfacePoint{});
-    for (auto& p : c.points) p.damage = 1.0;  // fully debonded from the start
-    crack_of_edge_[e] = static_cast<int>(cracks_.size());
-    is_crack_[e] = true;
-    cracks_.push_back(std::move(c));
+    for (auto& p : c.points) p.damage = 1.0, p.mode = {ContactMode::contact_stick, 0.0};  // closed, debonded
+    order_.push_back(e);
   }
   update_connectivity();
 }
 
+std::vector<int> CrackInterface::crack_edges() const { return order_; }
+std::size_t CrackInterface::crack_count() const { return order_.size(); }
+
+std::vector<bool> CrackInterface::cracked_edges() const {
+  std::vector<bool> flags(slots_.size(), false);
+  for (int e : order_) flags[e] = true;
+  return flags;
+}
+
 const CrackEdge& CrackInterface::crack(int edge) const {
-  const int c = crack_of_edge_.at(static_cast<std::size_t>(edge));
-  if (c < 0) throw std::invalid_argument("edge " + std::to_string(edge) + " is not a crack");
-  return cracks_[c];
+  const CrackEdge& c = slots_.at(static_cast<std::size_t>(edge));
+  if (c.edge < 0) throw std::invalid_argument("edge " + std::to_string(edge) + " is not a crack");
+  return c;
 }
 
 void CrackInterface::add_crack(int edge, double tau_vertex0, double tau_vertex1) {
   const auto& e = mesh_->edges.at(static_cast<std::size_t>(edge));
   if (e.tag != mesh::EdgeTag::interior)
     throw std::invalid_argument("add_crack: edge " + std::to_string(edge) + " is not an interior edge");
-  if (is_crack_[edge]) throw std::invalid_argument("add_crack: edge " + std::to_string(edge) + " is already a crack");
+  if (is_crack(edge)) throw std::invalid_argument("add_crack: edge " + std::to_string(edge) + " is already a crack");
   CrackEdge c;
   c.edge = edge;
   c.created = std::min(tau_vertex0, tau_vertex1);
   for (double xi : rule_.points) {
     InterfacePoint p;
     p.time = (1 - xi) * tau_vertex0 + xi * tau_vertex1;  // on the front
-    c.points.push_back(p);
+    c.points.push_back(p);  // D = 0: the mode has no weight until the first update selects it
   }
-  crack_of_edge_[edge] = static_cast<int>(cracks_.size());
-  is_crack_[edge] = true;
-  cracks_.push_back(std::move(c));
+  slots_[edge] = std::move(c);
+  order_.push_back(edge);
   update_connectivity();
 }
 
-void CrackInterface::update_connectivity() { connected_ = wellbore_connected(*mesh_, is_crack_); }
+void CrackInterface::update_connectivity() {
+  const std::vector<bool> flags = wellbore_connected(*mesh_, cracked_edges());
+  for (std::size_t e = 0; e < flags.size(); ++e)
+    std::atomic_ref<std::uint8_t>(connected_[e]).store(flags[e] ? 1 : 0, std::memory_order_relaxed);
+}
 
 double CrackInterface::strength_at(int edge, double xi) const {
   const auto& v = mesh_->edges.at(static_cast<std::size_t>(edge)).vertices;
@@ -67,7 +78,9 @@ double CrackInterface::strength_at(int edge, double xi) const {
 
 bool CrackInterface::pressurised(int edge) const {
   const CrackEdge& c = crack(edge);
-  return c.perforation || (loading_.pressure_in_new_cracks && connected_[edge]);
+  if (c.perforation) return true;
+  if (!loading_.pressure_in_new_cracks) return false;
+  return std::atomic_ref<std::uint8_t>(const_cast<std::uint8_t&>(connected_[edge])).load(std::memory_order_relaxed);
 }
 
 Eigen::Vector2d CrackInterface::open_traction(int edge, double t) const {
@@ -78,65 +91,91 @@ double CrackInterface::damage_at(int edge, double xi) const {
   return interpolate_damage(rule_, crack(edge).points, xi);
 }
 
-InterfaceTargets CrackInterface::targets(int edge, double xi, double t, const RiemannSide& plus,
-                                         const RiemannSide& minus) const {
-  return interface_targets(plus, minus, damage_at(edge, xi), open_traction(edge, t), model_.friction);
+DebondedMode CrackInterface::mode_at(int edge, double xi) const {
+  const CrackEdge& c = crack(edge);
+  std::size_t best = 0;
+  for (std::size_t q = 1; q < rule_.points.size(); ++q)
+    if (std::abs(rule_.points[q] - xi) < std::abs(rule_.points[best] - xi)) best = q;
+  return c.points[best].mode;
 }
 
-InterfaceTargets CrackInterface::targets_with_damage(int edge, double t, const RiemannSide& plus,
+InterfaceTargets CrackInterface::targets(int edge, double xi, double t, const RiemannSide& plus,
+                                         const RiemannSide& minus) const {
+  return targets_with_damage(edge, xi, t, plus, minus, damage_at(edge, xi));
+}
+
+InterfaceTargets CrackInterface::targets_with_damage(int edge, double xi, double t, const RiemannSide& plus,
                                                      const RiemannSide& minus, double damage) const {
-  return interface_targets(plus, minus, damage, open_traction(edge, t), model_.friction);
+  return interface_targets_in_mode(plus, minus, damage, open_traction(edge, t), model_.friction, mode_at(edge, xi));
+}
+
+std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const IntervalFunction& interval,
+                                                            const TraceFunction& traces,
+                                                            DamageTargetRule rule) const {
+  const CrackEdge& c = crack(edge);
+  std::vector<InterfacePoint> out = c.points;
+  for (std::size_t q = 0; q < out.size(); ++q) {
+    const double xi = rule_.points[q];
+    const SweptInterval iv = interval(xi);
+    const InterfacePoint& p = c.points[q];
+    if (std::abs(p.time - iv.start) > 1e-9 * std::max(std::abs(iv.end), 1e-12))
+      throw std::logic_error("crack edge " + std::to_string(edge) + ": point at time " + std::to_string(p.time) +
+                             " but the facet starts at " + std::to_string(iv.start));
+    if (iv.end == iv.start) continue;  // the far end of the facet sweeps nothing
+    const auto [p0, m0] = traces(xi, iv.start);
+    const auto [p1, m1] = traces(xi, iv.end);
+    const Eigen::Vector2d S0 = open_traction(edge, iv.start), S1 = open_traction(edge, iv.end);
+    // The targets the solve used: lagged damage and mode.
+    const InterfaceTargets a = interface_targets_in_mode(p0, m0, p.damage, S0, model_.friction, p.mode);
+    const InterfaceTargets b = interface_targets_in_mode(p1, m1, p.damage, S1, model_.friction, p.mode);
+    InterfacePoint next = advance_point(p, a, b, iv.end, model_, strength_at(edge, xi), rule);
+    next.time = iv.end;
+    if (c.perforation) next.damage = 1.0;
+    next.mode = select_debonded_mode(p1, m1, S1, model_.friction);  // for the next tent
+    out[q] = next;
+  }
+  return out;
 }
 
 std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, int pitched_vertex, double t_bottom,
                                                             double t_top, double far_time,
                                                             const TraceFunction& traces,
                                                             DamageTargetRule rule) const {
-  const CrackEdge& c = crack(edge);
-  const auto& ev = mesh_->edges[edge].vertices;
+  const auto& ev = mesh_->edges.at(static_cast<std::size_t>(edge)).vertices;
   if (pitched_vertex != ev[0] && pitched_vertex != ev[1])
     throw std::invalid_argument("advanced_points: vertex " + std::to_string(pitched_vertex) + " is not on edge " +
                                 std::to_string(edge));
   const bool from_start = pitched_vertex == ev[0];
-  std::vector<InterfacePoint> out = c.points;
-  for (std::size_t q = 0; q < out.size(); ++q) {
-    const double xi = rule_.points[q];
-    const double s = from_start ? xi : 1 - xi;  // 0 at the pitched vertex V
-    const SweptInterval iv = swept_interval(s, t_bottom, t_top, far_time);
-    const InterfacePoint& p = c.points[q];
-    if (std::abs(p.time - iv.start) > 1e-9 * std::max(std::abs(iv.end), 1e-12))
-      throw std::logic_error("crack edge " + std::to_string(edge) + ": point at time " + std::to_string(p.time) +
-                             " but the facet starts at " + std::to_string(iv.start));
-    const double D = p.damage;
-    const auto [p0, m0] = traces(xi, iv.start);
-    const auto [p1, m1] = traces(xi, iv.end);
-    const InterfaceTargets a = interface_targets(p0, m0, D, open_traction(edge, iv.start), model_.friction);
-    const InterfaceTargets b = interface_targets(p1, m1, D, open_traction(edge, iv.end), model_.friction);
-    InterfacePoint next = advance_point(p, a, b, iv.end, model_, strength_at(edge, xi), rule);
-    next.time = iv.end;
-    if (c.perforation) next.damage = 1.0;
-    out[q] = next;
-  }
-  return out;
+  auto interval = [=](double xi) {
+    return swept_interval(from_start ? xi : 1 - xi, t_bottom, t_top, far_time);  // s = 0 at the pitched vertex
+  };
+  return advanced_points(edge, interval, traces, rule);
 }
 
 void CrackInterface::commit(int edge, std::vector<InterfacePoint> points) {
-  const int c = crack_of_edge_.at(static_cast<std::size_t>(edge));
-  if (c < 0 || points.size() != rule_.points.size())
+  if (!is_crack(edge) || points.size() != rule_.points.size())
     throw std::invalid_argument("commit: not a crack edge or wrong point count");
-  cracks_[c].points = std::move(points);
+  slots_[edge].points = std::move(points);
+}
+
+DamageTargetRule CrackInterface::default_rule() const {
+  return model_.predictor_corrector ? DamageTargetRule::trapezoidal : DamageTargetRule::lagged;
+}
+
+void CrackInterface::advance(int edge, const IntervalFunction& interval, const TraceFunction& traces) {
+  commit(edge, advanced_points(edge, interval, traces, default_rule()));
 }
 
 void CrackInterface::advance_facet(int edge, int pitched_vertex, double t_bottom, double t_top, double far_time,
                                    const TraceFunction& traces) {
-  const auto rule = model_.predictor_corrector ? DamageTargetRule::trapezoidal : DamageTargetRule::lagged;
-  commit(edge, advanced_points(edge, pitched_vertex, t_bottom, t_top, far_time, traces, rule));
+  commit(edge, advanced_points(edge, pitched_vertex, t_bottom, t_top, far_time, traces, default_rule()));
 }
 
 double CrackInterface::dissipated_energy() const {
   double total = 0;
-  for (const CrackEdge& c : cracks_) {
-    const double L = edge_frame(*mesh_, c.edge).length;
+  for (int e : order_) {
+    const CrackEdge& c = slots_[e];
+    const double L = edge_frame(*mesh_, e).length;
     for (std::size_t q = 0; q < c.points.size(); ++q) total += rule_.weights[q] * L * c.points[q].dissipated;
   }
   return total;
@@ -144,8 +183,9 @@ double CrackInterface::dissipated_energy() const {
 
 double CrackInterface::fluid_work() const {
   double total = 0;
-  for (const CrackEdge& c : cracks_) {
-    const double L = edge_frame(*mesh_, c.edge).length;
+  for (int e : order_) {
+    const CrackEdge& c = slots_[e];
+    const double L = edge_frame(*mesh_, e).length;
     for (std::size_t q = 0; q < c.points.size(); ++q) total += rule_.weights[q] * L * c.points[q].fluid_work;
   }
   return total;
@@ -153,14 +193,15 @@ double CrackInterface::fluid_work() const {
 
 CrackNetwork CrackInterface::network() const {
   CrackNetwork net;
-  for (const CrackEdge& c : cracks_) {
-    net.edges.push_back(mesh_->edges[c.edge].vertices);
+  for (int e : order_) {
+    const CrackEdge& c = slots_[e];
+    net.edges.push_back(mesh_->edges[e].vertices);
     double D = 0, opening = 0;
     for (std::size_t q = 0; q < c.points.size(); ++q)
       D += rule_.weights[q] * c.points[q].damage, opening += rule_.weights[q] * c.points[q].jump[0];
     net.damage.push_back(D);
     net.opening.push_back(opening);
-    net.perforation.push_back(mesh_->edges[c.edge].perforation);
+    net.perforation.push_back(mesh_->edges[e].perforation);
   }
   return net;
 }

@@ -71,12 +71,15 @@ SweptInterval swept_interval(double s, double t_bottom, double t_top, double far
 
 double interpolate_damage(const EdgeQuadrature& rule, const std::vector<InterfacePoint>& points, double xi) {
   const std::size_t n = rule.points.size();
-  double value = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  // Written relative to the first value so that a constant profile (D = 1 on
+  // a perforation) comes out exactly, not within rounding of the basis sum.
+  const double base = points[0].damage;
+  double value = base;
+  for (std::size_t i = 1; i < n; ++i) {
     double basis = 1;
     for (std::size_t j = 0; j < n; ++j)
       if (j != i) basis *= (xi - rule.points[j]) / (rule.points[i] - rule.points[j]);
-    value += basis * points[i].damage;
+    value += basis * (points[i].damage - base);
   }
   return std::clamp(value, 0.0, 1.0);
 }

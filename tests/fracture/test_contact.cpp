@@ -145,3 +145,44 @@ TEST(Contact, DebondedInterfaceNeverTakesEnergyBackFromPressureFreeFaces) {
       EXPECT_GE(t.traction.dot(w), -1e-9) << "vt=" << vt << " sn=" << sn;
     }
 }
+
+TEST(LaggedMode, TargetsInAFixedModeAreAffineInTheTraces) {
+  // The tent kernel identifies the targets as an affine map of the traces;
+  // for every fixed mode: T(a x + (1 - a) y) = a T(x) + (1 - a) T(y).
+  const auto x0 = side({-3e6, 1e6}, {0.1, -0.2}), x1 = side({-1e6, -2e6}, {0.0, 0.3});
+  const auto y0 = side({2e6, 0.5e6}, {-0.3, 0.1}), y1 = side({-4e6, 3e6}, {0.2, 0.0});
+  const double a = 0.3;
+  auto mix = [&](const RiemannSide& p, const RiemannSide& q) {
+    return RiemannSide{a * p.traction + (1 - a) * q.traction, a * p.velocity + (1 - a) * q.velocity, p.impedance};
+  };
+  const Vector2d S(-2e6, 0.0);
+  for (DebondedMode mode : {DebondedMode{ContactMode::separation, 0}, DebondedMode{ContactMode::contact_stick, 0},
+                            DebondedMode{ContactMode::contact_slip, 1}, DebondedMode{ContactMode::contact_slip, -1}}) {
+    const auto tx = interface_targets_in_mode(x0, x1, 0.7, S, 0.6, mode).macroscopic;
+    const auto ty = interface_targets_in_mode(y0, y1, 0.7, S, 0.6, mode).macroscopic;
+    const auto tm = interface_targets_in_mode(mix(x0, y0), mix(x1, y1), 0.7, S, 0.6, mode).macroscopic;
+    EXPECT_LT((tm.traction - (a * tx.traction + (1 - a) * ty.traction)).norm(), 1e-6) << to_string(mode.mode);
+    EXPECT_LT((tm.velocity_plus - (a * tx.velocity_plus + (1 - a) * ty.velocity_plus)).norm(), 1e-12);
+    EXPECT_LT((tm.velocity_minus - (a * tx.velocity_minus + (1 - a) * ty.velocity_minus)).norm(), 1e-12);
+  }
+}
+
+TEST(LaggedMode, FixedModeEqualsSelectedSolutionWhenTheModeIsRight) {
+  const Vector2d S(-1e6, 0.0);
+  const RiemannSide cases[][2] = {
+      {side({2e6, 1e5}, {0, 0}), side({1e6, 0}, {0, 0})},          // opens
+      {side({-5e6, 1e6}, {0, 0}), side({-5e6, 1e6}, {0, 0})},      // stick
+      {side({-3e6, 0}, {0, -1}), side({-3e6, 0}, {0, 1})},         // slip, +
+      {side({-3e6, 0}, {0, 1}), side({-3e6, 0}, {0, -1})},         // slip, -
+  };
+  for (const auto& c : cases) {
+    const DebondedMode mode = select_debonded_mode(c[0], c[1], S, 0.6);
+    ContactMode selected;
+    const RiemannTarget direct = debonded_target(c[0], c[1], S, 0.6, &selected);
+    EXPECT_EQ(mode.mode, selected);
+    const RiemannTarget fixed = debonded_target_in_mode(c[0], c[1], S, 0.6, mode);
+    EXPECT_LT((fixed.traction - direct.traction).norm(), 1e-6);
+    EXPECT_LT((fixed.velocity_plus - direct.velocity_plus).norm(), 1e-12);
+    EXPECT_LT((fixed.velocity_minus - direct.velocity_minus).norm(), 1e-12);
+  }
+}

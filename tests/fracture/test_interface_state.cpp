@@ -155,34 +155,41 @@ TEST(Perforations, AreFullyDebondedAndCarryTheWellborePressure) {
   auto g = grid::make_grid_cracks(8, 4, 2);
   Loading loading;  // 40 MPa over 100 us
   CrackInterface cracks(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
-  ASSERT_EQ(cracks.cracks().size(), 8u);
+  ASSERT_EQ(cracks.crack_count(), 8u);
   const int e = g.edge(4, 4, 5, 4);
   EXPECT_TRUE(cracks.pressurised(e));
   EXPECT_DOUBLE_EQ(cracks.damage_at(e, 0.3), 1.0);
   const Vector2d S = cracks.open_traction(e, 50e-6);
   EXPECT_DOUBLE_EQ(S[0], -20e6);  // S^1 = -p(t)
   EXPECT_DOUBLE_EQ(S[1], 0.0);
-  // Rock at rest under 2.4 MPa compression, p = 20 MPa: the faces open and carry exactly S.
+  // Initially closed (stick contact, the in-situ state): the contact traction is the rock's.
   const auto rock = side({-2.425e6, 0}, {0, 0});
-  const InterfaceTargets open = cracks.targets(e, 0.5, 50e-6, rock, rock);
-  EXPECT_EQ(open.debonded_mode, ContactMode::separation);
-  EXPECT_EQ(open.macroscopic.traction, S);
-  // Before the load has built up (p = 0.4 MPa) the in-situ compression keeps them in contact.
-  const InterfaceTargets closed = cracks.targets(e, 0.5, 1e-6, rock, rock);
-  EXPECT_NE(closed.debonded_mode, ContactMode::separation);
-  EXPECT_NEAR(closed.macroscopic.traction[0], -2.425e6, 1e-6);
-  // Fluid work over a facet of an opening perforation: p w^1 dt L (constant p in the tent).
-  loading.ramp_time = 1e-12;  // p = 40 MPa at once
-  CrackInterface flat(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  EXPECT_EQ(cracks.mode_at(e, 0.5).mode, ContactMode::contact_stick);
+  EXPECT_NEAR(cracks.targets(e, 0.5, 1e-6, rock, rock).macroscopic.traction[0], -2.425e6, 1e-6);
+  // Rock under 2.4 MPa compression, p = 20 MPa: the traces select separation ...
+  EXPECT_EQ(select_debonded_mode(rock, rock, S, 0.6).mode, ContactMode::separation);
+  // ... and once a tent has advanced the points there, the (lagged) targets carry exactly S.
   const int v = g.mesh.edges[e].vertices[0];
   auto traces = [&](double, double) { return std::pair{rock, rock}; };
-  flat.advance_facet(e, v, 0.0, 1e-6, 0.0, traces);
+  cracks.advance_facet(e, v, 0.0, 50e-6, 0.0, traces);
+  EXPECT_EQ(cracks.mode_at(e, 0.0).mode, ContactMode::separation);
+  const InterfaceTargets open = cracks.targets(e, 0.0, 50e-6, rock, rock);
+  EXPECT_EQ(open.macroscopic.traction, S);
+  EXPECT_GT(open.jump_rate()[0], 0.0);  // the faces open
+  EXPECT_DOUBLE_EQ(cracks.crack(e).points[1].damage, 1.0);
+  // Fluid work over a facet of an opening perforation: the pressure working on the opening.
+  loading.ramp_time = 1e-12;  // p = 40 MPa at once
+  CrackInterface flat(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  flat.advance_facet(e, v, 0.0, 1e-6, 0.0, traces);      // closed -> selects separation
+  flat.advance_facet(e, v, 1e-6, 2e-6, 0.0, [&](double xi, double t) {
+    return std::pair{rock, rock};
+  });
+  // Second facet: points at xi swept [(1-s) 1us, (1-s) 2us] in separation, p = 40 MPa:
+  // fluid work p w^1 (1-s) 1us per length, mean (1-s) over the Gauss points = 1/2.
   const double w = 2 * (40e6 - 2.425e6) / Z[0];  // opening rate of the separation solution
-  const double swept = 0.5 * 1e-6;  // mean of (1 - s) dt over the edge
-  // p(0) = 0 (closed, no power) and p = 40 MPa at the end of every interval: the trapezoidal rule gives half.
-  EXPECT_NEAR(flat.fluid_work(), 0.5 * 40e6 * w * swept * edge_frame(g.mesh, e).length, 1e-9);
+  const double first = 0.0;  // first facet: stick contact, no opening
+  EXPECT_NEAR(flat.fluid_work(), first + 40e6 * w * 0.5e-6 * edge_frame(g.mesh, e).length, 1e-9);
   EXPECT_NEAR(flat.dissipated_energy(), 0.0, 1e-12);  // s* = S: no dissipation
-  EXPECT_DOUBLE_EQ(flat.crack(e).points[1].damage, 1.0);
 }
 
 TEST(Perforations, PressureEntersNewCracksOnlyWhenConnectedAndEnabled) {

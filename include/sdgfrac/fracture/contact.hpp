@@ -69,4 +69,26 @@ struct InterfaceTargets {
 InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& minus, double damage,
                                    const Eigen::Vector2d& open_traction, double friction);
 
+/// The debonded mode the traces select (separation / stick / slip) and, for
+/// slip, the direction +-1 of the friction traction (the sign of s_ST^2 - S^2).
+struct DebondedMode {
+  ContactMode mode = ContactMode::separation;
+  double slip_direction = 0.0;
+};
+DebondedMode select_debonded_mode(const RiemannSide& plus, const RiemannSide& minus,
+                                  const Eigen::Vector2d& open_traction, double friction);
+
+/// Debonded solution in a given (lagged) mode. For a fixed mode it is an
+/// AFFINE function of the traces, as the tent kernel's EdgeTargetModel
+/// contract requires: separation (4); stick = bonded (3); slip: normal bonded,
+/// tangential S^2 + mu_f (S^1 - s_B^1) * slip_direction (the cone edge, with
+/// the contact pressure S^1 - s_B^1 taken with its sign, so no |.|).
+RiemannTarget debonded_target_in_mode(const RiemannSide& plus, const RiemannSide& minus,
+                                      const Eigen::Vector2d& open_traction, double friction, const DebondedMode& mode);
+
+/// interface_targets with the debonded mode held fixed (affine in the traces).
+InterfaceTargets interface_targets_in_mode(const RiemannSide& plus, const RiemannSide& minus, double damage,
+                                           const Eigen::Vector2d& open_traction, double friction,
+                                           const DebondedMode& mode);
+
 }  // namespace sdgfrac::fracture

@@ -3,17 +3,23 @@
 // quadrature-point state (interface_state.hpp), the traction their open faces
 // carry, and the Riemann targets the tent solve uses on their vertical facets.
 //
-// Use from the tent solve (DESIGN §3, §8), for a tent pitched at V from
-// t_bottom to t_top and a crack edge VA of its star with tau(A) = far_time:
+// Use from the tent solve (DESIGN §3, §8), for a crack edge of a tent's star:
 //  1. at every facet quadrature point (xi, t): targets(edge, xi, t, plus, minus)
-//     gives s*, v*± of (5) with the lagged damage;
-//  2. after the solve: advance_facet(edge, V, t_bottom, t_top, far_time, traces)
-//     advances every point over exactly its swept interval, with the traces
-//     of the solved tent at the start and end of that interval.
-// Predictor-corrector (DamageModel::predictor_corrector): after 2 with
-// `advanced_points` instead of advance_facet, re-solve the tent with
-// targets_with_damage(..., corrector_damage(D_old, D_pred)) and advance from
-// the old state with the traces of the re-solve (rule trapezoidal), then commit.
+//     gives s*, v*± of (5) with the lagged damage and lagged debonded mode
+//     (affine in the traces, as sdg::EdgeTargetModel requires);
+//  2. after the solve: advance(edge, interval, traces) advances every point
+//     over exactly its swept interval with the solved traces at its start and
+//     end, and selects each point's debonded mode for the next tent.
+// crack_edge_model.hpp wraps this as the sdg::EdgeTargetModel of the kernel.
+// Predictor-corrector: advanced_points (no commit), re-solve the tent with
+// targets_with_damage(..., corrector_damage(D_old, D_pred)), advance again from
+// the old state with the re-solved traces (rule trapezoidal), then commit.
+//
+// Threads: per-edge state lives in fixed slots, so target()/advance() on one
+// edge never race with add_crack() or advance() on another (concurrent tents
+// have disjoint stars); the wellbore-connection flags that add_crack may
+// change on other edges are atomics.
+#include <cstdint>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -35,19 +41,28 @@ class CrackInterface {
  public:
   /// Traces (side +, side -) in the edge's local frame at parameter xi and time t.
   using TraceFunction = std::function<std::pair<RiemannSide, RiemannSide>(double xi, double t)>;
+  /// The swept time interval at edge parameter xi.
+  using IntervalFunction = std::function<SweptInterval(double xi)>;
 
-  /// Perforation edges of the mesh become cracks with D = 1 at time 0.
+  /// Perforation edges of the mesh become cracks with D = 1 at time 0, in
+  /// stick contact (the initial state is the closed in-situ state).
   /// `vertex_strength` is s_bar per vertex (strength.hpp). Throws InputError
   /// for an invalid damage model, std::invalid_argument for sizes.
   CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const Loading& loading,
                  std::vector<double> vertex_strength, int points_per_edge = 3);
+  CrackInterface(const CrackInterface&) = delete;
+  CrackInterface& operator=(const CrackInterface&) = delete;
 
   const mesh::Mesh& mesh() const { return *mesh_; }
   const DamageModel& model() const { return model_; }
   const EdgeQuadrature& quadrature() const { return rule_; }
-  const std::vector<CrackEdge>& cracks() const { return cracks_; }
-  const std::vector<bool>& cracked_edges() const { return is_crack_; }  ///< per mesh edge
-  bool is_crack(int edge) const { return is_crack_.at(static_cast<std::size_t>(edge)); }
+  const std::vector<double>& vertex_strength() const { return strength_; }
+  /// Crack edges in the order they were made (perforations first).
+  std::vector<int> crack_edges() const;
+  std::size_t crack_count() const;
+  /// Flag per mesh edge (for best_aligned_edge's exclusion).
+  std::vector<bool> cracked_edges() const;
+  bool is_crack(int edge) const { return slots_.at(static_cast<std::size_t>(edge)).edge >= 0; }
   const CrackEdge& crack(int edge) const;
 
   /// Makes an interior edge a new crack (D = 0, zero jump). Its points start
@@ -59,7 +74,8 @@ class CrackInterface {
   double strength_at(int edge, double xi) const;
 
   /// True when the open faces of this crack carry the wellbore pressure: a
-  /// perforation, or with Loading::pressure_in_new_cracks a crack connected to the wellbore.
+  /// perforation, or with Loading::pressure_in_new_cracks a crack connected
+  /// to the wellbore through crack edges.
   bool pressurised(int edge) const;
 
   /// S on the open faces at time t, local frame: (-p(t), 0) if pressurised, else 0.
@@ -67,23 +83,31 @@ class CrackInterface {
 
   /// Damage at xi from the committed points (lagged in a tent solve).
   double damage_at(int edge, double xi) const;
+  /// Lagged debonded mode at xi: that of the nearest point.
+  DebondedMode mode_at(int edge, double xi) const;
 
-  /// Riemann targets (5) at (xi, t) of a crack edge with the committed damage.
+  /// Riemann targets (5) at (xi, t) of a crack edge, committed damage and mode: affine in the traces.
   InterfaceTargets targets(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus) const;
   /// The same with a given damage (predictor-corrector re-solve).
-  InterfaceTargets targets_with_damage(int edge, double t, const RiemannSide& plus, const RiemannSide& minus,
-                                       double damage) const;
+  InterfaceTargets targets_with_damage(int edge, double xi, double t, const RiemannSide& plus,
+                                       const RiemannSide& minus, double damage) const;
 
-  /// New states of the points of crack `edge` over the facet (V_old, V_new, A)
-  /// of a tent pitched at `pitched_vertex` (one end of the edge). Each point's
-  /// time must equal the start of its swept interval (else std::logic_error:
-  /// the tent order broke causality along the crack). Nothing is changed.
+  /// New states of the points of crack `edge` over a facet that sweeps
+  /// interval(xi) at each point. Each point's time must equal the start of
+  /// its interval (else std::logic_error: the tent order broke causality
+  /// along the crack). The targets over the interval use the point's lagged
+  /// mode; the next mode is selected from the end traces. Nothing is changed.
+  std::vector<InterfacePoint> advanced_points(int edge, const IntervalFunction& interval,
+                                              const TraceFunction& traces, DamageTargetRule rule) const;
+  /// The facet (V_old, V_new, A) of a tent pitched at V = `pitched_vertex`
+  /// from t_bottom to t_top, with tau(A) = far_time (swept_interval()).
   std::vector<InterfacePoint> advanced_points(int edge, int pitched_vertex, double t_bottom, double t_top,
                                               double far_time, const TraceFunction& traces,
                                               DamageTargetRule rule) const;
   /// Replaces the points of a crack edge (after advanced_points).
   void commit(int edge, std::vector<InterfacePoint> points);
-  /// advanced_points + commit, with the rule lagged (trapezoidal if the model asks for predictor-corrector).
+  /// advanced_points + commit; rule lagged, or trapezoidal if the model asks for predictor-corrector.
+  void advance(int edge, const IntervalFunction& interval, const TraceFunction& traces);
   void advance_facet(int edge, int pitched_vertex, double t_bottom, double t_top, double far_time,
                      const TraceFunction& traces);
 
@@ -91,20 +115,22 @@ class CrackInterface {
   double dissipated_energy() const;
   double fluid_work() const;
 
-  /// The crack network for the result (DESIGN §6): edges, mean D, mean normal jump;
-  /// `perforation` is filled by crack_metrics.hpp's assign_perforations.
+  /// The crack network for the result (DESIGN §6): edges, mean D, mean normal
+  /// jump, perforation index of perforation edges (-1 otherwise; crack_metrics.hpp's
+  /// assign_perforations fills the rest).
   CrackNetwork network() const;
 
  private:
+  DamageTargetRule default_rule() const;
   void update_connectivity();
   const mesh::Mesh* mesh_;
   DamageModel model_;
   Loading loading_;
   std::vector<double> strength_;
   EdgeQuadrature rule_;
-  std::vector<CrackEdge> cracks_;
-  std::vector<int> crack_of_edge_;  ///< index into cracks_ per mesh edge, -1 if none
-  std::vector<bool> is_crack_, connected_;
+  std::vector<CrackEdge> slots_;         ///< one per mesh edge; edge = -1 when not a crack
+  std::vector<int> order_;               ///< crack edges in creation order
+  std::vector<std::uint8_t> connected_;  ///< per mesh edge, accessed through std::atomic_ref
 };
 
 }  // namespace sdgfrac::fracture

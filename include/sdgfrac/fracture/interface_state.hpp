@@ -47,6 +47,10 @@ struct InterfacePoint {
   double time = 0;                                 ///< advanced up to this time [s]
   double dissipated = 0;                           ///< integral of (s* - S) . w dt [J/m^2]
   double fluid_work = 0;                           ///< integral of -S . w dt [J/m^2]
+  /// Debonded mode held (lagged) over the next tent: selected from the traces
+  /// at the end of the last interval (the tent kernel needs targets affine in
+  /// the traces, so the nonlinear mode choice cannot be made inside a solve).
+  DebondedMode mode;
 };
 
 /// How the target damage D_t is held over an interval in the closed-form update.
@@ -59,7 +63,8 @@ enum class DamageTargetRule {
 /// and at the end of the interval (both from the tent solve): the jump by
 /// the trapezoidal rule on w = v*- - v*+, the damage by the closed form of (6)
 /// with D_t by `rule`, the energies by the trapezoidal rule. A point with
-/// D = 1 (perforation) stays at 1. Pure function.
+/// D = 1 (perforation) stays at 1. The mode is left as it was (the caller
+/// selects the next one from the end traces). Pure function.
 InterfacePoint advance_point(const InterfacePoint& p, const InterfaceTargets& start, const InterfaceTargets& end,
                              double t_end, const DamageModel& model, double strength, DamageTargetRule rule);
 

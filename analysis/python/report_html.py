@@ -111,20 +111,25 @@ def activation(data):
     return part1 + "\n<p>Each perforation's activation probability:</p>\n" + part2
 
 
+def _metric_cell(m):
+    if m is None or to_number(m["count"]) <= 0:
+        return "&mdash;"
+    missing = f", {m['missing']} missing" if to_number(m["missing"]) > 0 else ""
+    return (f"{fmt(m['mean'])} &plusmn; {fmt(m['standard_error'])}<br><span class=ci>sd {fmt(m['standard_deviation'])}"
+            f"; median {fmt(m['median'])} [{fmt(m['q05'])}, {fmt(m['q95'])}]; n={m['count']}{missing}</span>")
+
+
 def metrics(data):
-    names = list(data.manifest["key_metrics"])
-    names += [f"perforation_{j}.{f}" for f in ("fracture_length", "radial_reach") for j in range(data.perforations)]
-    rows = []
-    for p in data.points:
-        for name in names:
-            m = data.metric_row(p["id"], name)
-            if m is None:
-                continue
-            rows.append([str(p["id"]), e(p["label"]), e(name), m["count"], m["missing"],
-                         fmt(m["mean"]), fmt(m["standard_error"]), fmt(m["standard_deviation"]), fmt(m["q05"]),
-                         fmt(m["q25"]), fmt(m["median"]), fmt(m["q75"]), fmt(m["q95"])])
-    return table(["dp", "label", "metric", "n", "missing", "mean", "s.e.", "s.d.", "q05", "q25", "median", "q75",
-                  "q95"], rows)
+    """Wide tables: a row per design point, a cell per metric (mean +- s.e., sd, median, 5-95% range)."""
+    groups = [list(data.manifest["key_metrics"]),
+              [f"perforation_{j}.fracture_length" for j in range(data.perforations)],
+              [f"perforation_{j}.radial_reach" for j in range(data.perforations)]]
+    parts = []
+    for names in groups:
+        rows = [[str(p["id"]), e(p["label"])] + [_metric_cell(data.metric_row(p["id"], n)) for n in names]
+                for p in data.points]
+        parts.append(table(["dp", "label"] + [e(n) for n in names], rows))
+    return "\n".join(parts)
 
 
 def comparisons(data):
@@ -208,8 +213,10 @@ def page(data, figures):
             f"<span class=ci>[{e(data.interval_name())} interval]</span> over the finished realisations.</p>",
             activation(data)]
     out += ["<h2>Cracks and lengths</h2>",
-            "<p>Lengths in metres. s.e. = standard error of the mean = s.d. / sqrt(n); quantiles by linear "
-            "interpolation between order statistics.</p>", metrics(data)]
+            "<p>Cells: mean &plusmn; standard error (s.d. / sqrt(n)), then the standard deviation, the median and "
+            "the 5%&ndash;95% quantile range (linear interpolation between order statistics). Lengths and reaches "
+            "in metres. Every metric of the store, with quartiles, is in <code>tables/metric_summary.csv</code>."
+            "</p>", metrics(data)]
     out += ["<h2>Comparisons</h2>", comparisons(data)]
     out += ["<h2>Realisations needed</h2>",
             f"<p>Realisations each design point needs so that every probability's {e(data.interval_name())} "

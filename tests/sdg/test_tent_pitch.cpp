@@ -190,7 +190,8 @@ TEST(TentPitch, CausalEveryPitchAndReachesEndTimeOnObtuseMesh) {
   const mesh::Mesh m = testing::obtuse_mesh(20, 30, 2.0);
   double largest = 0.0;
   for (int t = 0; t < static_cast<int>(m.triangle_count()); ++t) largest = std::max(largest, testing::largest_angle(m, t));
-  ASSERT_GT(largest, 120.0 * std::numbers::pi / 180);
+  std::printf("[ obtuse mesh ] largest angle %.1f degrees\n", largest * 180 / std::numbers::pi);
+  ASSERT_GT(largest, 150.0 * std::numbers::pi / 180);
   PitchOptions options{.wave_speed = c_d, .safety = 1.0, .end_time = 2e-3, .flat_times = {}, .threads = 1};
   expect_causal_progress_to_end(m, options, "obtuse");
 }

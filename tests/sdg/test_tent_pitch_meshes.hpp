@@ -47,9 +47,11 @@ inline mesh::Mesh poor_mesh(int nx, int ny, double grading, double shear, double
   return m;
 }
 
-/// A uniform grid whose odd rows are shifted by half a cell and whose rows
-/// are squashed: every triangle has an angle of about 2 atan(2 * aspect)
-/// (obtuse for aspect > 0.5; 127 degrees for aspect = 1, hy = hx / 2).
+/// A uniform grid whose odd rows are shifted by half a cell, with rows
+/// squashed to hy = hx / (2 aspect). In even rows the triangles are isosceles
+/// with apex angle 2 atan(aspect) (127 degrees for aspect = 2); odd rows are
+/// parallelograms cut along their long diagonal, with angles up to
+/// 180 - atan(2 hy / hx) degrees (153 for aspect = 2).
 inline mesh::Mesh obtuse_mesh(int nx, int ny, double aspect) {
   mesh::Mesh m;
   const double hx = 1.0 / nx, hy = hx / (2.0 * aspect);

@@ -1,0 +1,126 @@
+// `sdgfrac campaign SPEC.toml --store DIR [--workers N] [--new] [--retry-failed]`:
+// runs every realisation of a campaign (docs/campaigns.md), threads on one
+// machine or, under `mpirun -np N`, rank 0 coordinating the other ranks.
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "sdgfrac/campaign/campaign_run.hpp"
+#include "sdgfrac/campaign/execute.hpp"
+#include "sdgfrac/campaign/scheduler.hpp"
+#include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/store/store.hpp"
+
+namespace sdgfrac::cli {
+
+namespace {
+
+struct CampaignArguments {
+  std::string spec;
+  std::string store;
+  int workers = -1;  // -1: [campaign] workers, else the default
+  bool start_new = false;
+  bool retry_failed = false;
+  bool quiet = false;
+};
+
+int default_workers(const campaign::CampaignSpec& spec, const CampaignArguments& args, bool mpi) {
+  if (args.workers >= 0) return args.workers;
+  if (spec.workers > 0) return spec.workers;
+  if (mpi) return 1;  // under mpirun: one rank per core, rank 0 also runs one realisation at a time
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+int run_campaign(const CampaignArguments& args) {
+  campaign::MpiSession mpi;
+  const bool use_mpi = mpi.active() && mpi.size() > 1;
+
+  if (mpi.rank() != 0) {
+    // Worker rank: the spec text comes from rank 0 (which also checked it).
+    std::string message;
+    if (!mpi.broadcast(false, message)) return 2;
+    const auto split = message.find('\n');
+    const auto spec = campaign::parse_campaign_spec(message.substr(split + 1), message.substr(0, split));
+    const auto points = campaign::design_points(spec);
+    campaign::run_mpi_worker(spec, points, mpi.rank());
+    return 0;
+  }
+
+  campaign::CampaignSpec spec;
+  std::optional<campaign::PreparedStore> prepared;
+  try {
+    if (args.workers < -1) throw InputError("--workers", "N", std::to_string(args.workers), "must be >= 0");
+    spec = campaign::load_campaign_spec(args.spec);
+    prepared = campaign::prepare_store(spec, args.spec, args.store, args.start_new, args.retry_failed);
+  } catch (...) {
+    std::string none;
+    mpi.broadcast(false, none);
+    throw;
+  }
+  std::string message = spec.source + "\n" + spec.text;
+  mpi.broadcast(true, message);
+
+  store::Store& store = *prepared->store;
+  const int workers = default_workers(spec, args, use_mpi);
+  if (workers == 0 && !use_mpi) throw InputError("--workers", "N", "0", "needs >= 1 without mpirun");
+  const auto points = campaign::design_points(spec);
+  const auto jobs = campaign::pending_jobs(store);
+  const long total = static_cast<long>(spec.realisation_count());
+
+  if (!prepared->moved_aside.empty()) std::cerr << "sdgfrac: moved the old contents of the store to " << prepared->moved_aside << "\n";
+  std::cerr << "campaign '" << spec.name << "': " << points.size() << " design points x " << spec.realisations_per_point
+            << " realisations = " << total << "; " << (prepared->resumed ? "resuming, " : "") << jobs.size()
+            << " to run";
+  if (prepared->requeued) std::cerr << " (" << prepared->requeued << " interrupted or failed, redone)";
+  std::cerr << "; " << workers << " worker thread(s)" << (use_mpi ? " on rank 0 + " + std::to_string(mpi.size() - 1) + " MPI ranks" : "")
+            << "; store " << args.store << "\n";
+
+  store::SessionRecord session;
+  session.started_at = store::utc_now();
+  session.host = campaign::host_name();
+  session.ranks = use_mpi ? mpi.size() : 1;
+  session.workers = workers + (use_mpi ? mpi.size() - 1 : 0);
+  const auto session_id = store.begin_session(session);
+
+  campaign::Progress progress(std::cerr, isatty(STDERR_FILENO) != 0, total, total - static_cast<long>(jobs.size()));
+  campaign::StoreSink sink(store, args.quiet ? nullptr : &progress);
+  campaign::DispatchOptions options;
+  options.local_workers = workers;
+  options.use_mpi = use_mpi;
+  try {
+    campaign::run_jobs(spec, points, jobs, options, sink);
+  } catch (const std::exception& e) {
+    std::cerr << "\nsdgfrac: failed: " << e.what() << "\n";
+    mpi.abort(1);
+  }
+  if (!args.quiet) progress.close();
+  store.end_session(session_id, store::utc_now());
+
+  std::cout << "campaign '" << spec.name << "' in " << args.store << ": " << sink.done() << " done and " << sink.failed()
+            << " failed in this run\n";
+  campaign::print_summary(store, std::cout);
+  return 0;
+}
+
+}  // namespace
+
+void register_campaign_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<CampaignArguments>();
+  CLI::App* cmd = app.add_subcommand("campaign", "Run (or resume) a Monte Carlo campaign into a store directory");
+  cmd->add_option("spec", args->spec, "Campaign spec (TOML, docs/campaigns.md)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--store", args->store, "Store directory (campaign.sqlite + bulk/)")->required();
+  cmd->add_option("--workers", args->workers,
+                  "Concurrent realisations on this process (default: [campaign] workers, else the number of cores; "
+                  "1 under mpirun)");
+  cmd->add_flag("--new", args->start_new,
+                "Start a new campaign even if DIR holds another one (its contents move to DIR/previous-<timestamp>)");
+  cmd->add_flag("--retry-failed", args->retry_failed, "On resume, run the failed realisations again");
+  cmd->add_flag("--quiet", args->quiet, "No progress display");
+  cmd->callback([&action, args] { action = [args] { return run_campaign(*args); }; });
+}
+
+}  // namespace sdgfrac::cli

@@ -1,0 +1,71 @@
+// `sdgfrac status DIR`: progress of a campaign store by status and design
+// point, the failures with their reasons, and an ETA from mean wall times.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "sdgfrac/campaign/campaign_run.hpp"
+#include "sdgfrac/campaign/progress.hpp"
+#include "sdgfrac/store/store.hpp"
+
+namespace sdgfrac::cli {
+
+namespace {
+
+struct StatusArguments {
+  std::string dir;
+};
+
+int run_status(const StatusArguments& args) {
+  const auto store = store::Store::open(args.dir);
+  const auto c = store.campaign();
+  const auto counts = store.status_counts();
+  int total = 0;
+  for (const auto& [status, n] : counts) total += n;
+  std::cout << "campaign '" << c.name << "' (spec " << c.spec_path << ", hash " << c.spec_hash << ")\n";
+  std::cout << "created " << c.created_at << " by sdgfrac " << c.program_version << " (git " << c.git_revision
+            << "), master seed " << c.master_seed << "\n";
+  std::cout << "realisations: " << total << " total, " << counts.at(store::Status::done) << " done, "
+            << counts.at(store::Status::failed) << " failed, " << counts.at(store::Status::running) << " running, "
+            << counts.at(store::Status::queued) << " queued\n";
+
+  // ETA: the remaining realisations of each design point at that point's mean
+  // wall time (the campaign mean where a point has none yet), divided by the
+  // workers of the latest session.
+  const auto points = store.point_summaries();
+  double work = 0, all_wall = 0;
+  int all_done = 0;
+  for (const auto& p : points)
+    if (std::isfinite(p.mean_wall_time)) all_wall += p.mean_wall_time * p.done, all_done += p.done;
+  const double campaign_mean = all_done ? all_wall / all_done : std::nan("");
+  for (const auto& p : points)
+    work += (p.queued + p.running) * (std::isfinite(p.mean_wall_time) ? p.mean_wall_time : campaign_mean);
+  const auto sessions = store.sessions();
+  const int workers = sessions.empty() ? 1 : std::max(1, sessions.back().workers);
+  const int remaining = counts.at(store::Status::queued) + counts.at(store::Status::running);
+  if (remaining == 0)
+    std::cout << "complete\n";
+  else
+    std::cout << "ETA: " << campaign::Progress::duration_text(work / workers) << " for " << remaining
+              << " realisations on " << workers << " worker(s) (mean wall times per design point)\n";
+  if (!sessions.empty())
+    std::cout << "sessions: " << sessions.size() << ", last started " << sessions.back().started_at << " on "
+              << sessions.back().host << (sessions.back().finished_at.empty() ? " (not finished: running or killed)" : "")
+              << "\n";
+  std::cout << "\n";
+  campaign::print_summary(store, std::cout, 1000000);
+  return 0;
+}
+
+}  // namespace
+
+void register_status_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<StatusArguments>();
+  CLI::App* cmd = app.add_subcommand("status", "Progress, failures and ETA of a campaign store");
+  cmd->add_option("dir", args->dir, "Store directory")->required();
+  cmd->callback([&action, args] { action = [args] { return run_status(*args); }; });
+}
+
+}  // namespace sdgfrac::cli

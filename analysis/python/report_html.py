@@ -144,55 +144,64 @@ def comparisons(data):
         elif factor not in data.manifest["compared_factors"]:
             parts.append(f"<h3>{title}</h3><p><b>Not available:</b> factor <code>{e(factor)}</code> has a single "
                          f"level (or no matching design points).</p>")
+    P = data.perforations
+    headline = ["mean active_perforations", "P(K = 0)", f"P(K = {P})", "mean crack_count", "mean fracture_length",
+                "mean radial_reach"]
     for factor in data.manifest["compared_factors"]:
         title = {data.roles["nucleation"]: "Deterministic vs stochastic nucleation",
                  data.roles["anisotropy"]: "Anisotropy"}.get(factor, "Factor")
-        parts.append(f"<h3>{title}: <code>{e(factor)}</code></h3>")
-        groups = []
-        for r in rows:
-            if r["factor"] == factor and r["group"] not in groups:
+        sel = [r for r in rows if r["factor"] == factor]
+        groups, levels = [], []
+        for r in sel:
+            if r["group"] not in groups:
                 groups.append(r["group"])
+            if r["level"] not in levels:
+                levels.append(r["level"])
+        quantities = [q for q in headline if any(r["quantity"] == q for r in sel)]
+        head1 = "<tr><th rowspan=2>other factors</th>" + "".join(
+            f"<th colspan={len(levels)}>{e(q)}</th>" for q in quantities) + "</tr>"
+        head2 = "<tr>" + "".join(f"<th>{e(lv)}</th>" for _ in quantities for lv in levels) + "</tr>"
+        body = []
         for g in groups:
-            sel = [r for r in rows if r["factor"] == factor and r["group"] == g]
-            levels, quantities = [], []
-            for r in sel:
-                if r["level"] not in levels:
-                    levels.append(r["level"])
-                if r["quantity"] not in quantities:
-                    quantities.append(r["quantity"])
-            body = []
+            cells = [f"<td style='text-align:left'>{e(g)}</td>"]
             for q in quantities:
-                cells = [e(q), ""]
                 for lv in levels:
-                    c = [r for r in sel if r["quantity"] == q and r["level"] == lv]
+                    c = [r for r in sel if r["group"] == g and r["quantity"] == q and r["level"] == lv]
                     if c and to_number(c[0]["n"]) > 0:
-                        cells.append(f"{fmt(c[0]['estimate'])} <span class=ci>[{fmt(c[0]['lower'])}, "
-                                     f"{fmt(c[0]['upper'])}] n={c[0]['n']}</span>")
+                        cells.append(f"<td>{fmt(c[0]['estimate'])}<br><span class=ci>[{fmt(c[0]['lower'])}, "
+                                     f"{fmt(c[0]['upper'])}]</span></td>")
                     else:
-                        cells.append("&mdash;")
-                body.append(cells)
-            parts.append(f"<p>at {e(g)}</p>")
-            parts.append(table(["quantity", ""] + [f"{e(factor)} = {e(lv)}" for lv in levels], body))
+                        cells.append("<td>&mdash;</td>")
+            body.append("<tr>" + "".join(cells) + "</tr>")
+        parts.append(f"<h3>{title}: <code>{e(factor)}</code></h3>")
+        parts.append(f"<p>Columns: {e(factor)} = {', '.join(e(lv) for lv in levels)}; rows: the levels of the other "
+                     f"factors held fixed. Every quantity (all P(K = k)) is in <code>tables/comparisons.csv</code>."
+                     f"</p>")
+        parts.append("<table><thead>" + head1 + head2 + "</thead><tbody>" + "".join(body) + "</tbody></table>")
     return "\n".join(parts)
 
 
 def requirements(data):
+    """One row per design point: the binding probability, then the realisations each key mean needs."""
+    means = [f"mean {m}" for m in data.manifest["key_metrics"]]
     rows = []
     for p in data.points:
         reqs = data.rows("required_realisations", design_point_id=p["id"])
         props = [r for r in reqs if r["kind"] == "proportion" and r["required"] != ""]
+        cells = [str(p["id"]), e(p["label"])]
         if props:
             worst = max(props, key=lambda r: to_number(r["required"]))
-            rows.append([str(p["id"]), e(p["label"]), e(worst["quantity"]) + " (binding)", fmt(worst["estimate"]),
-                         worst["n"], fmt(worst["half_width_now"]), fmt(worst["target_half_width"]),
-                         worst["required"], f"<b>{worst['additional']}</b>"])
-        for r in reqs:
-            if r["kind"] == "mean":
-                rows.append([str(p["id"]), e(p["label"]), e(r["quantity"]), fmt(r["estimate"]), r["n"],
-                             fmt(r["half_width_now"]), fmt(r["target_half_width"]), r["required"] or "&mdash;",
-                             r["additional"] or "&mdash;"])
-    return table(["dp", "label", "quantity", "estimate", "n", "half-width now", "target", "required n",
-                  "more needed"], rows)
+            cells += [worst["n"], f"{e(worst['quantity'])} = {fmt(worst['estimate'])}", fmt(worst["half_width_now"]),
+                      worst["required"], f"<b>{worst['additional']}</b>"]
+        else:
+            cells += ["0", "&mdash;", "&mdash;", "&mdash;", "&mdash;"]
+        for m in means:
+            r = [x for x in reqs if x["quantity"] == m]
+            cells.append(f"{r[0]['additional']} <span class=ci>(of {r[0]['required']})</span>"
+                         if r and r[0]["required"] != "" else "&mdash;")
+        rows.append(cells)
+    return table(["dp", "label", "n", "binding probability", "half-width now", "required n", "more needed"] +
+                 [f"more for {e(m)}" for m in means], rows)
 
 
 def page(data, figures):
@@ -212,6 +221,9 @@ def page(data, figures):
             f"<p>K is the number of active perforations of a realisation. Cells: estimate "
             f"<span class=ci>[{e(data.interval_name())} interval]</span> over the finished realisations.</p>",
             activation(data)]
+    out.append("<h2>Figures</h2>")
+    for path, caption in figures:
+        out.append(f"<figure><img src='{e(path)}' alt='{e(path)}'><figcaption>{e(caption)}</figcaption></figure>")
     out += ["<h2>Cracks and lengths</h2>",
             "<p>Cells: mean &plusmn; standard error (s.d. / sqrt(n)), then the standard deviation, the median and "
             "the 5%&ndash;95% quantile range (linear interpolation between order statistics). Lengths and reaches "
@@ -223,9 +235,6 @@ def page(data, figures):
             f"interval has half-width &le; {fmt(o['half_width'])} (the binding one shown), and each mean's "
             f"Student-t interval half-width &le; {fmt(100 * o['mean_relative_half_width'])}% of the mean; computed "
             f"at the current estimates.</p>", requirements(data)]
-    out.append("<h2>Figures</h2>")
-    for path, caption in figures:
-        out.append(f"<figure><img src='{e(path)}' alt='{e(path)}'><figcaption>{e(caption)}</figcaption></figure>")
     out += ["<h2>How to read the intervals</h2>",
             "<p>A 95% interval for a probability is a range built so that, over repeated campaigns, 95% of such "
             "ranges cover the true probability. The Wilson score interval (default) is close to that coverage "

@@ -55,9 +55,10 @@ bool faces_open(const RiemannTarget& bonded, const Eigen::Vector2d& open_tractio
 }
 
 RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus,
-                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode) {
+                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode,
+                              double opening) {
   const RiemannTarget bonded = sdg::bonded_target(plus, minus);
-  if (faces_open(bonded, open_traction)) {
+  if (opening > 0.0 || faces_open(bonded, open_traction)) {
     if (mode) *mode = ContactMode::separation;
     return sdg::separation_target(plus, minus, open_traction);  // eq. (4)
   }
@@ -74,11 +75,11 @@ RiemannTarget blend_targets(const RiemannTarget& bonded, const RiemannTarget& de
 }
 
 InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& minus, double damage,
-                                   const Eigen::Vector2d& open_traction, double friction) {
+                                   const Eigen::Vector2d& open_traction, double friction, double opening) {
   InterfaceTargets t;
   t.open_traction = open_traction;
   t.bonded = sdg::bonded_target(plus, minus);
-  if (faces_open(t.bonded, open_traction)) {
+  if (opening > 0.0 || faces_open(t.bonded, open_traction)) {
     t.debonded = sdg::separation_target(plus, minus, open_traction);
     t.debonded_mode = ContactMode::separation;
   } else {
@@ -89,9 +90,9 @@ InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& m
 }
 
 DebondedMode select_debonded_mode(const RiemannSide& plus, const RiemannSide& minus,
-                                  const Eigen::Vector2d& open_traction, double friction) {
+                                  const Eigen::Vector2d& open_traction, double friction, double opening) {
   const RiemannTarget bonded = sdg::bonded_target(plus, minus);
-  if (faces_open(bonded, open_traction)) return {ContactMode::separation, 0.0};
+  if (opening > 0.0 || faces_open(bonded, open_traction)) return {ContactMode::separation, 0.0};
   const double limit = friction * std::abs(bonded.traction[0] - open_traction[0]);
   const double excess = bonded.traction[1] - open_traction[1];
   if (std::abs(excess) <= limit) return {ContactMode::contact_stick, 0.0};

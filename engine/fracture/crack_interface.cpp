@@ -131,7 +131,7 @@ std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const Inte
     InterfacePoint next = advance_point(p, a, b, iv.end, model_, strength_at(edge, xi), rule);
     next.time = iv.end;
     if (c.perforation) next.damage = 1.0;
-    next.mode = select_debonded_mode(p1, m1, S1, model_.friction);  // for the next tent
+    next.mode = select_debonded_mode(p1, m1, S1, model_.friction, next.jump[0]);  // for the next tent
     out[q] = next;
   }
   return out;

@@ -186,3 +186,16 @@ TEST(LaggedMode, FixedModeEqualsSelectedSolutionWhenTheModeIsRight) {
     EXPECT_LT((fixed.velocity_minus - direct.velocity_minus).norm(), 1e-12);
   }
 }
+
+TEST(Contact, OpenGapMeansSeparationEvenUnderCompression) {
+  // Faces 2 um apart, pushed together: no contact until the gap closes.
+  const auto p = side({-3e6, 1e6}, {0.1, 0}), m = side({-3e6, 1e6}, {-0.1, 0});
+  ContactMode closed, open;
+  debonded_target(p, m, Vector2d::Zero(), 0.6, &closed, 0.0);
+  const RiemannTarget t = debonded_target(p, m, Vector2d::Zero(), 0.6, &open, 2e-6);
+  EXPECT_NE(closed, ContactMode::separation);
+  EXPECT_EQ(open, ContactMode::separation);
+  EXPECT_EQ(t.traction, Vector2d::Zero());
+  EXPECT_LT(t.velocity_minus[0] - t.velocity_plus[0], 0.0);  // the gap closes
+  EXPECT_EQ(select_debonded_mode(p, m, Vector2d::Zero(), 0.6, 2e-6).mode, ContactMode::separation);
+}

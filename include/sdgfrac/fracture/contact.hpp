@@ -48,9 +48,13 @@ RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus,
 bool faces_open(const RiemannTarget& bonded, const Eigen::Vector2d& open_traction);
 
 /// Debonded solution s_D, v_D±: separation (4) with S when the faces would
-/// open, contact (stick or slip) when they would interpenetrate.
+/// open, contact (stick or slip) when they would interpenetrate. `opening` is
+/// the normal jump delta^1 already there: while it is positive the faces are
+/// apart and cannot touch, so the solution is separation whatever the traction
+/// (contact needs a closed gap).
 RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus,
-                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode = nullptr);
+                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode = nullptr,
+                              double opening = 0.0);
 
 /// Macroscopic targets, eq. (5): s* = (1-D) s_B + D s_D, v*± = (1-D) v_B + D v_D±.
 RiemannTarget blend_targets(const RiemannTarget& bonded, const RiemannTarget& debonded, double damage);
@@ -67,7 +71,7 @@ struct InterfaceTargets {
 };
 
 InterfaceTargets interface_targets(const RiemannSide& plus, const RiemannSide& minus, double damage,
-                                   const Eigen::Vector2d& open_traction, double friction);
+                                   const Eigen::Vector2d& open_traction, double friction, double opening = 0.0);
 
 /// The debonded mode the traces select (separation / stick / slip) and, for
 /// slip, the direction +-1 of the friction traction (the sign of s_ST^2 - S^2).
@@ -76,7 +80,7 @@ struct DebondedMode {
   double slip_direction = 0.0;
 };
 DebondedMode select_debonded_mode(const RiemannSide& plus, const RiemannSide& minus,
-                                  const Eigen::Vector2d& open_traction, double friction);
+                                  const Eigen::Vector2d& open_traction, double friction, double opening = 0.0);
 
 /// Debonded solution in a given (lagged) mode. For a fixed mode it is an
 /// AFFINE function of the traces, as the tent kernel's EdgeTargetModel

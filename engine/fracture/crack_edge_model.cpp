@@ -1,0 +1,23 @@
+// The tent kernel's edge-target hook for crack edges.
+#include "sdgfrac/fracture/crack_edge_model.hpp"
+
+namespace sdgfrac::fracture {
+
+sdg::RiemannTarget CrackEdgeModel::target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
+                                          const sdg::RiemannSide& minus) const {
+  // Both layers use the same frame: n from triangles[0] to triangles[1],
+  // tangent = n rotated by +90 deg = vertices[0] -> vertices[1], s = xi.
+  return cracks_->targets(at.edge, at.s, at.t, plus, minus).macroscopic;
+}
+
+void CrackEdgeModel::advance(const sdg::EdgeSweep& sweep) {
+  auto interval = [&sweep](double xi) { return SweptInterval{sweep.t_old(xi), sweep.t_new(xi)}; };
+  auto traces = [&sweep](double xi, double t) {
+    std::pair<RiemannSide, RiemannSide> sides;
+    sweep.traces(xi, t, sides.first, sides.second);
+    return sides;
+  };
+  cracks_->advance(sweep.edge, interval, traces);
+}
+
+}  // namespace sdgfrac::fracture

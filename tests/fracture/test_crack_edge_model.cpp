@@ -1,0 +1,128 @@
+// The fracture layer through the tent kernel's edge-target hook: a line of
+// crack edges across the unit square. Undamaged (D = 0) it must leave a plane
+// P pulse exactly as bonded material does; fully debonded with free faces
+// (D = 1, S = 0) it must reflect the pulse as a free surface (exact solution:
+// incident + inverted reflected pulse on the left, rest on the right) and
+// open by twice the pulse's displacement.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+#include "sdgfrac/sdg/plane_wave.hpp"
+
+using namespace sdgfrac;
+using namespace sdgfrac::fracture;
+using sdg::State;
+
+namespace {
+
+const double amplitude = 1e-5, width = 0.3, x_crack = 0.5;
+
+// sin^2 tensile pulse on [0.1, 0.4] at t = 0, moving +x.
+double pulse(double xi) {
+  const double a = 0.1;
+  if (xi <= a || xi >= a + width) return 0.0;
+  const double s = std::sin(M_PI * (xi - a) / width);
+  return amplitude * s * s;
+}
+
+struct CrackLine {
+  Material material;
+  sdg::ElasticMedium medium = sdg::ElasticMedium::from(material);
+  sdg::PlaneWave incident{medium, sdg::WaveType::pressure, 0.0, pulse};
+  // Reflected from a free surface at x_crack: P wave along -x with w_r(eta) = -w(2 x0 + eta).
+  sdg::PlaneWave reflected{medium, sdg::WaveType::pressure, M_PI, [](double eta) { return -pulse(2 * x_crack + eta); }};
+  int n = 16;
+  mesh::Mesh mesh;
+  std::vector<int> line;  // crack edges along x = 0.5
+
+  explicit CrackLine(bool tag_as_perforation) {
+    mesh = mesh::structured_rectangle(0, 0, 1, 1, n, n);
+    std::vector<mesh::TaggedEdge> tagged;
+    for (std::size_t e = 0; e < mesh.edge_count(); ++e) {
+      const auto& v = mesh.edges[e].vertices;
+      if (std::abs(mesh.vertices[v[0]].x() - x_crack) < 1e-12 && std::abs(mesh.vertices[v[1]].x() - x_crack) < 1e-12) {
+        line.push_back(static_cast<int>(e));
+        if (tag_as_perforation) tagged.push_back({v[0], v[1], mesh::EdgeTag::perforation, 0});
+      }
+    }
+    if (tag_as_perforation) mesh::build_topology(mesh, tagged);
+  }
+  double end_time() const { return 0.45 / medium.dilatational_speed(); }
+};
+
+}  // namespace
+
+TEST(CrackEdgeModelInKernel, UndamagedCrackLineIsInvisibleToAPlaneWave) {
+  CrackLine s(false);
+  ASSERT_EQ(s.line.size(), 16u);
+  auto run_with = [&](bool with_cracks) {
+    Loading loading;
+    CrackInterface cracks(s.mesh, DamageModel{}, loading, std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
+    for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
+    CrackEdgeModel model(cracks);
+    sdg::RunSetup setup;
+    setup.mesh = &s.mesh;
+    setup.material = s.material;
+    setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
+    setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
+    if (with_cracks) setup.edge_model = &model, setup.edge_model_advance = &model;
+    sdg::ElastodynamicsRun run(setup);
+    run.run(s.end_time());
+    for (int e : s.line) EXPECT_EQ(cracks.damage_at(e, 0.5), 0.0);  // strength infinite strength: never damaged
+    return run.energy_norm_error(s.incident, s.end_time()) / run.energy_norm(s.incident, s.end_time());
+  };
+  const double bonded = run_with(false), cracked = run_with(true);
+  std::printf("relative energy-norm error: bonded %.6e, D = 0 crack line %.6e\n", bonded, cracked);
+  EXPECT_NEAR(cracked, bonded, 1e-9 * bonded);
+}
+
+TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensByTwiceThePulse) {
+  CrackLine s(true);
+  Loading loading;
+  loading.peak_pressure = 0.0;  // dry faces: S = 0
+  CrackInterface cracks(s.mesh, DamageModel{}, loading, std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
+  CrackEdgeModel model(cracks);
+  auto exact = [&](const mesh::Point& x, double t) -> State {
+    if (x.x() > x_crack) return State::Zero();
+    return s.incident(x, t) + s.reflected(x, t);
+  };
+  sdg::RunSetup setup;
+  setup.mesh = &s.mesh;
+  setup.material = s.material;
+  setup.boundary.outer = sdg::BoundaryCondition::absorbing(exact);
+  setup.initial = [&](const mesh::Point& x) { return exact(x, 0.0); };
+  setup.edge_model = &model;
+  setup.edge_model_advance = &model;
+  sdg::ElastodynamicsRun run(setup);
+  run.run(s.end_time());
+  const double rel = run.energy_norm_error(exact, s.end_time()) / run.energy_norm(exact, s.end_time());
+  // Opening: delta^1 = int 2 c_d w dt at the face = 2 int w dxi = amplitude * width.
+  double opening = 0;
+  for (int e : s.line) opening += cracks.crack(e).points[1].jump[0] / s.line.size();
+  const double expected = amplitude * width;
+  std::printf("free crack: relative energy-norm error %.4e; mean opening %.4e m (exact %.4e); dissipated %.3e J/m\n",
+              rel, opening, expected, cracks.dissipated_energy());
+  EXPECT_LT(rel, 0.15);  // the bonded plane-wave run on this mesh errs by 0.145
+  EXPECT_NEAR(opening, expected, 0.03 * expected);
+  // Pulse energy (lambda + 2 mu) A^2 (3/8) width per unit height.
+  const double pulse_energy = (s.medium.lambda + 2 * s.medium.mu) * amplitude * amplitude * 0.375 * width;
+  // s* = S = 0 on open free faces: no dissipation, up to the lag of the contact mode
+  // (one tent) in the noise ahead of the pulse.
+  EXPECT_LT(std::abs(cracks.dissipated_energy()), 1e-6 * pulse_energy);
+  // Nothing crosses the open crack: the right half stays at rest.
+  const auto averages = run.cell_averages();
+  double right = 0, left = 0;
+  for (std::size_t t = 0; t < s.mesh.triangle_count(); ++t) {
+    double cx = 0;
+    for (int v : s.mesh.triangles[t]) cx += s.mesh.vertices[v].x() / 3;
+    const double e = s.medium.energy_density(averages[t]) * mesh::triangle_area(s.mesh, static_cast<int>(t));
+    (cx > x_crack ? right : left) += e;
+  }
+  std::printf("cell-average energy: left %.4e J/m, right %.4e J/m (pulse %.4e J/m)\n", left, right, pulse_energy);
+  EXPECT_LT(right, 1e-3 * left);
+}

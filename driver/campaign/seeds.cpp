@@ -41,7 +41,9 @@ std::uint64_t derive_substream(std::uint64_t seed, std::string_view name) {
 }
 
 double unit_interval(std::uint64_t word) {
-  return (static_cast<double>(word >> 11) + 0.5) * 0x1.0p-53;
+  // 52 bits: (k + 1/2) 2^-52 is exact for every k < 2^52, so the largest
+  // value is 1 - 2^-53 < 1 (with 53 bits, 1 - 2^-54 would round to 1).
+  return (static_cast<double>(word >> 12) + 0.5) * 0x1.0p-52;
 }
 
 std::vector<std::pair<std::string, std::uint64_t>> RealisationSeeds::named() const {

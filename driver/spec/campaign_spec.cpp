@@ -358,7 +358,7 @@ CampaignSpec load_campaign_spec(const std::filesystem::path& file) {
 std::string canonical_text(const CampaignSpec& c) {
   std::ostringstream s;
   s << "# fixed\n" << spec::to_toml(c.fixed);
-  s << "[campaign]\nname = " << c.name << "\nmaster_seed = " << c.master_seed
+  s << "[campaign]\nmaster_seed = " << c.master_seed
     << "\nrealisations_per_point = " << c.realisations_per_point << "\nwall_time_limit = " << shortest(c.wall_time_limit)
     << "\nperturb_mesh = " << (c.perturb_mesh ? "true" : "false") << "\n";
   s << "[store]\nbulk = " << bulk_policy_name(c.bulk) << "\n[grid]\n";

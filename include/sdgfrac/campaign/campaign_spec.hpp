@@ -74,7 +74,7 @@ CampaignSpec load_campaign_spec(const std::filesystem::path& file);
 
 /// Everything that determines the campaign's results, in canonical form:
 /// the fixed spec (spec::to_toml) and the reserved tables, without comments,
-/// formatting or `workers`. Equal canonical texts = same campaign.
+/// formatting, `name` or `workers`. Equal canonical texts = same campaign.
 std::string canonical_text(const CampaignSpec& spec);
 
 /// 128-bit hex digest (two independent 64-bit hash chains) of a text.

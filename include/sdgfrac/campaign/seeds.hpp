@@ -29,7 +29,7 @@ std::uint64_t derive_seed(std::uint64_t master_seed, std::uint64_t design_point,
 std::uint64_t derive_substream(std::uint64_t seed, std::string_view name);
 
 /// Uniform number in the open interval (0, 1) from a 64-bit word: the upper
-/// 53 bits, centred in their cell.
+/// 52 bits, centred in their cell.
 double unit_interval(std::uint64_t word);
 
 /// The derived seeds of one realisation, by stream name.

@@ -9,6 +9,7 @@ namespace sdgfrac::cli {
 using Action = std::function<int()>;
 
 void register_mesh_command(CLI::App& app, Action& action);
+void register_simulate_command(CLI::App& app, Action& action);
 void register_campaign_command(CLI::App& app, Action& action);
 void register_status_command(CLI::App& app, Action& action);
 void register_rerun_command(CLI::App& app, Action& action);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
                                         sdgfrac::git_revision + ")");
   sdgfrac::cli::Action action;
   sdgfrac::cli::register_mesh_command(app, action);
+  sdgfrac::cli::register_simulate_command(app, action);
   sdgfrac::cli::register_campaign_command(app, action);
   sdgfrac::cli::register_status_command(app, action);
   sdgfrac::cli::register_rerun_command(app, action);

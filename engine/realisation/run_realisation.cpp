@@ -1,0 +1,137 @@
+// run_realisation (DESIGN §1): one realisation of the wellbore problem, from
+// the spec to the metrics. Mesh -> strength field (12) -> crack interfaces
+// (perforations: pressurised, debonded, with contact) -> causal SDG run from
+// the Kirsch state -> crack-network metrics and energies.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/fracture/crack_interface.hpp"
+#include "sdgfrac/fracture/crack_metrics.hpp"
+#include "sdgfrac/fracture/strength.hpp"
+#include "sdgfrac/mesh/wellbore_mesh.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+#include "sdgfrac/sdg/kirsch.hpp"
+
+namespace sdgfrac {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Boundary conditions of the paper's problem (DESIGN §2): pressure p(t) on
+/// the wall; far field absorbing against the Kirsch state (or its traction).
+sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec) {
+  const InSituStress in_situ = spec.in_situ;
+  const double a = spec.geometry.wellbore_radius;
+  auto kirsch = [in_situ, a](const mesh::Point& x, double) { return sdg::kirsch_state(in_situ, a, x); };
+  const Loading loading = spec.loading;
+  sdg::BoundaryConditions bc;
+  bc.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing ? sdg::BoundaryCondition::absorbing(kirsch)
+                                                                       : sdg::BoundaryCondition::traction_of(kirsch);
+  bc.wellbore = sdg::BoundaryCondition::pressure([loading](double t) { return loading.pressure(t); });
+  bc.perforation = sdg::PerforationFaces::pressurised;  // overridden by the crack interface model
+  bc.perforation_pressure = [loading](double t) { return loading.pressure(t); };
+  return bc;
+}
+
+/// Energy of the initial state, to report strain energy relative to it.
+struct EnergyWatch : sdg::FlatFrontObserver {
+  void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
+    sdg::FrontEnergy e = run.energy();
+    if (!std::isfinite(e.kinetic) || !std::isfinite(e.strain))
+      throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
+  }
+};
+
+}  // namespace
+
+RealisationResult run_realisation(const RealisationSpec& spec, Observer* observer) {
+  const Clock::time_point start = Clock::now();
+  RealisationResult result;
+
+  mesh::MeshOptions mesh_options = spec.mesh;
+  mesh_options.perturbation_seed = spec.seeds.mesh;
+  result.mesh = mesh::make_wellbore_mesh(spec.geometry, mesh_options);
+  const mesh::Mesh& mesh = result.mesh;
+
+  result.vertex_strength = fracture::sample_strength_field(mesh, spec.nucleation, spec.seeds.strength);
+  result.metrics.weakest_strength = *std::min_element(result.vertex_strength.begin(), result.vertex_strength.end());
+  result.metrics.triangles = static_cast<std::int64_t>(mesh.triangle_count());
+
+  fracture::CrackInterface cracks(mesh, spec.damage, spec.loading, result.vertex_strength);
+  fracture::CrackEdgeModel crack_model(cracks);
+
+  sdg::RunSetup setup;
+  setup.mesh = &mesh;
+  setup.material = spec.material;
+  setup.order = spec.numerics.order;
+  setup.safety = spec.numerics.causality_safety;
+  setup.threads = spec.numerics.threads;
+  setup.boundary = wellbore_boundary(spec);
+  const InSituStress in_situ = spec.in_situ;
+  const double radius = spec.geometry.wellbore_radius;
+  setup.initial = [in_situ, radius](const mesh::Point& x) { return sdg::kirsch_state(in_situ, radius, x); };
+  setup.edge_model = &crack_model;
+  setup.edge_model_advance = &crack_model;
+  const double limit = spec.numerics.wall_time_limit;
+  bool over_time = false;
+  setup.keep_going = [observer, limit, start, &over_time] {
+    if (limit > 0 && seconds_since(start) > limit) {
+      over_time = true;
+      return false;
+    }
+    return observer ? observer->keep_going() : true;
+  };
+
+  sdg::ElastodynamicsRun run(setup);
+  const sdg::FrontEnergy initial = run.energy();
+  EnergyWatch watch;
+  std::vector<double> flat_times = spec.output.snapshot_times;
+  if (spec.output.energy_interval > 0)
+    for (double t = spec.output.energy_interval; t < spec.numerics.end_time; t += spec.output.energy_interval)
+      flat_times.push_back(t);
+  std::sort(flat_times.begin(), flat_times.end());
+  flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
+  const sdg::PitchStatistics stats = run.run(spec.numerics.end_time, flat_times, &watch);
+  if (run.stopped()) {
+    if (over_time) throw RunAborted("wall-time limit of " + std::to_string(limit) + " s reached");
+    throw RunAborted("stopped by the caller");
+  }
+
+  Metrics& m = result.metrics;
+  m.tents = stats.tents;
+  m.tetrahedra = stats.tetrahedra;
+  m.simulated_time = spec.numerics.end_time;
+  const sdg::FrontEnergy final_energy = run.energy();
+  m.kinetic_energy = final_energy.kinetic;
+  m.strain_energy = final_energy.strain - initial.strain;
+  m.input_work = run.boundary_work() + cracks.fluid_work();
+  m.dissipated_energy = cracks.dissipated_energy();
+  const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy);
+  m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
+
+  for (const sdg::EnergyRecord& r : run.energy_history())
+    result.energy_history.push_back({r.time, r.boundary_work, r.kinetic, r.strain - initial.strain, not_computed});
+
+  result.cracks = cracks.network();
+  fracture::NetworkOptions network;
+  network.activation_length = spec.activation_length;
+  network.wellbore_radius = spec.geometry.wellbore_radius;
+  m.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
+  for (std::size_t k = 0; k < m.perforations.size(); ++k) m.perforations[k].index = static_cast<int>(k);
+  fracture::assign_perforations(mesh, result.cracks, network);
+  fracture::network_metrics(mesh, result.cracks, network, m);
+  m.wall_time = seconds_since(start);
+  if (observer) observer->progress(spec.numerics.end_time, m.tents);
+  return result;
+}
+
+}  // namespace sdgfrac

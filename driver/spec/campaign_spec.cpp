@@ -288,7 +288,7 @@ void parse_sample_tables(const std::string& file, const toml::table& t, Campaign
 
 /// Re-throws a check of the fixed spec with the line of the offending key.
 [[noreturn]] void rethrow_with_line(const InputError& e, const toml::table& doc, const std::string& file) {
-  if (auto n = doc.at_path(e.key()).node()) throw InputError(at(file, n->source()), e.key(), e.value(), e.problem());
+  if (auto n = doc.at_path(e.key()).node()) throw InputError(at(file, n->source()), e.key(), value_text(*n), e.problem());
   throw;
 }
 

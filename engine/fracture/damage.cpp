@@ -15,14 +15,14 @@ std::string str(double x) { return std::to_string(x); }
 
 double effective_stress(const Eigen::Vector2d& bonded_traction, double beta_s) {
   const double normal = positive_part(bonded_traction[0]);  // <s_B^1>_+, eq. (8)
-  const double shear = beta_s * std::abs(bonded_traction[1]);
-  return std::hypot(normal, shear);
+  const double shear = beta_s * bonded_traction[1];
+  return std::sqrt(normal * normal + shear * shear);  // stresses never overflow a square: no hypot needed
 }
 
 double effective_jump(const Eigen::Vector2d& jump, double beta_delta) {
   const double opening = positive_part(jump[0]);  // <delta_1>_+, eq. (9): no damage by interpenetration
   const double sliding = beta_delta * jump[1];
-  return std::hypot(opening, sliding);
+  return std::sqrt(opening * opening + sliding * sliding);
 }
 
 double ramp(double x, double lo, double hi) {

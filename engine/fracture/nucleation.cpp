@@ -55,8 +55,19 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
   if (samples < 8) throw std::invalid_argument("effective_stress_maxima: needs at least 8 samples");
   const int n = samples;
   const double h = pi / n;
+  // Samples by the double-angle forms s_n = m + r cos 2theta + sigma_xy sin 2theta,
+  // s_t = -r sin 2theta + sigma_xy cos 2theta (m, r: mean and half difference of
+  // the normal stresses), rotating (cos 2theta, sin 2theta) by 2h each step.
+  const double m = 0.5 * (stress(0, 0) + stress(1, 1)), r = 0.5 * (stress(0, 0) - stress(1, 1));
+  const double sxy = 0.5 * (stress(0, 1) + stress(1, 0));
+  const double cr = std::cos(2 * h), sr = std::sin(2 * h);
   std::vector<double> f(n);
-  for (int k = 0; k < n; ++k) f[k] = plane_effective_stress(stress, k * h, beta_s);
+  double c2 = 1.0, s2 = 0.0;
+  for (int k = 0; k < n; ++k) {
+    f[k] = effective_stress({m + r * c2 + sxy * s2, -r * s2 + sxy * c2}, beta_s);
+    const double c = c2 * cr - s2 * sr;
+    s2 = s2 * cr + c2 * sr, c2 = c;
+  }
   const double fmax = *std::max_element(f.begin(), f.end());
   const double fmin = *std::min_element(f.begin(), f.end());
   std::vector<EffectiveStressMaximum> maxima;
@@ -103,9 +114,18 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
   return maxima;
 }
 
+double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s) {
+  // s(theta)^2 = <s_n>_+^2 + beta^2 s_t^2 <= max(1, beta^2) |sigma n|^2 <= max(1, beta^2) max |lambda_i|^2.
+  const double m = 0.5 * (stress(0, 0) + stress(1, 1)), r = 0.5 * (stress(0, 0) - stress(1, 1));
+  const double sxy = 0.5 * (stress(0, 1) + stress(1, 0));
+  const double radius = std::hypot(r, sxy);  // Mohr circle
+  return std::max(1.0, beta_s) * (std::abs(m) + radius);
+}
+
 std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, double beta_s, double strength,
                                                    int samples) {
   std::vector<EffectiveStressMaximum> requests;
+  if (effective_stress_bound(stress, beta_s) <= strength) return requests;  // no plane can exceed s_bar
   for (const auto& m : effective_stress_maxima(stress, beta_s, samples))
     if (m.effective_stress > strength) requests.push_back(m);  // s(theta) exceeds s_bar(V): active crack tip
   return requests;

@@ -2,7 +2,9 @@
 // for stress states whose answer is derived by hand, and the edge choice.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "sdgfrac/fracture/nucleation.hpp"
 
@@ -132,4 +134,27 @@ TEST(Nucleation, BoundaryEdgesAreNeverChosen) {
   const auto choice = best_aligned_edge(m, 0, 0.0, none);
   ASSERT_TRUE(choice.has_value());
   EXPECT_EQ(m.edges[choice->edge].tag, mesh::EdgeTag::interior);
+}
+
+TEST(Nucleation, BoundIsAboveEveryPlaneAndTightForUniaxialTension) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 3e6);
+  for (int k = 0; k < 200; ++k) {
+    const double xy = g(rng);
+    Eigen::Matrix2d s;
+    s << g(rng), xy, xy, g(rng);
+    for (double beta : {0.0, 1.0, 2.0}) {
+      const double bound = effective_stress_bound(s, beta);
+      for (int i = 0; i < 180; ++i) ASSERT_LE(plane_effective_stress(s, i * pi / 180, beta), bound * (1 + 1e-12));
+      // The sampled maxima agree with a brute-force scan of 20000 planes.
+      double brute = 0;
+      for (int i = 0; i < 20000; ++i) brute = std::max(brute, plane_effective_stress(s, i * pi / 20000, beta));
+      double best = 0;
+      for (const auto& m : effective_stress_maxima(s, beta)) best = std::max(best, m.effective_stress);
+      ASSERT_NEAR(best, brute, 1e-6 * std::max(brute, 1.0)) << "beta " << beta;
+    }
+  }
+  Eigen::Matrix2d t;
+  t << 4e6, 0, 0, 0;
+  EXPECT_NEAR(effective_stress_bound(t, 1.0), 4e6, 1e-6);
 }

@@ -42,8 +42,13 @@ struct EffectiveStressMaximum {
 std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress, double beta_s,
                                                             int samples = 360);
 
+/// An upper bound of s(theta) over all planes: max(1, beta_s) max |principal
+/// stress| (|sigma n| <= max |lambda_i|). Below s_bar no plane can nucleate.
+double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s);
+
 /// The crack requests at a vertex: the local maxima that exceed the vertex
 /// strength s_bar (V is then an active crack tip); several give branching.
+/// Returns at once when effective_stress_bound is below s_bar.
 std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, double beta_s, double strength,
                                                    int samples = 360);
 

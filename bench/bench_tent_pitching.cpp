@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
-#include <chrono>
+#include <ctime>
 
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/tent_pitcher.hpp"
@@ -23,6 +23,10 @@ const mesh::Mesh& default_mesh() {
   return m;
 }
 
+/// Process CPU time of all threads [s]: on a shared machine the rate per
+/// CPU second is the meaningful figure; wall-time rates depend on the load.
+double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
 /// The cheapest possible solve: touch the tent so nothing is optimised away.
 class TrivialSolve : public sdg::TentSolveCallback {
  public:
@@ -36,6 +40,7 @@ void BM_AdvanceFront(benchmark::State& state) {
   const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = end_time,
                                   .flat_times = {}, .threads = static_cast<int>(state.range(0))};
   std::int64_t tents = 0, tetrahedra = 0;
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
     TrivialSolve solve;
     const sdg::PitchStatistics stats = sdg::advance_front(m, options, solve);
@@ -43,23 +48,27 @@ void BM_AdvanceFront(benchmark::State& state) {
     tetrahedra += stats.tetrahedra;
     benchmark::DoNotOptimize(solve.checksum.load());
   }
+  const double cpu = process_cpu_seconds() - cpu_start;
   state.counters["tents/s"] = benchmark::Counter(static_cast<double>(tents), benchmark::Counter::kIsRate);
   state.counters["tets/s"] = benchmark::Counter(static_cast<double>(tetrahedra), benchmark::Counter::kIsRate);
+  state.counters["tents/cpu_s"] = static_cast<double>(tents) / cpu;
   state.counters["triangles"] = static_cast<double>(m.triangle_count());
   state.counters["tents/iter"] = static_cast<double>(tents) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_AdvanceFront)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-/// A solve that costs about what the p = 1 target allows: 4 us of busy work
-/// per tetrahedron (250,000 tetrahedra per second per core). Shows how much
-/// of the second thread the scheduler turns into speed.
+/// A solve with a fixed amount of arithmetic per tetrahedron (a dependent
+/// chain of 2000 multiply-adds, a few microseconds: the order of the p = 1
+/// target of 4 us per tetrahedron). With it the rate per CPU second shows
+/// the scheduler's overhead, and the wall-time rate the use of the second
+/// thread (when the machine is otherwise idle).
 class BusySolve : public sdg::TentSolveCallback {
  public:
   void solve(const sdg::Tent& tent) override {
-    const auto until = std::chrono::steady_clock::now() +
-                       std::chrono::nanoseconds(4000 * static_cast<std::int64_t>(tent.triangles.size()));
-    while (std::chrono::steady_clock::now() < until) {
-    }
+    double x = 1.0 + 1e-9 * tent.vertex;
+    const int n = 2000 * static_cast<int>(tent.triangles.size());
+    for (int i = 0; i < n; ++i) x = x * 0.999999 + 1e-7;
+    benchmark::DoNotOptimize(x);
   }
 };
 
@@ -68,13 +77,16 @@ void BM_AdvanceFrontBusySolve(benchmark::State& state) {
   const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = 5e-6,
                                   .flat_times = {}, .threads = static_cast<int>(state.range(0))};
   std::int64_t tetrahedra = 0;
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
     BusySolve solve;
     tetrahedra += sdg::advance_front(m, options, solve).tetrahedra;
   }
+  const double cpu = process_cpu_seconds() - cpu_start;
   state.counters["tets/s"] = benchmark::Counter(static_cast<double>(tetrahedra), benchmark::Counter::kIsRate);
+  state.counters["tets/cpu_s"] = static_cast<double>(tetrahedra) / cpu;
 }
-BENCHMARK(BM_AdvanceFrontBusySolve)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_AdvanceFrontBusySolve)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// The pitcher alone (no scheduler), for gamma = state.range(0) / 100.
 void BM_PitchOnly(benchmark::State& state) {
@@ -82,6 +94,7 @@ void BM_PitchOnly(benchmark::State& state) {
   const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = end_time, .flat_times = {}, .threads = 1};
   const double gamma = static_cast<double>(state.range(0)) / 100.0;
   std::int64_t tents = 0;
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
     sdg::TentPitcher pitcher(m, options, gamma);
     sdg::Tent tent;
@@ -90,6 +103,7 @@ void BM_PitchOnly(benchmark::State& state) {
     tents += pitcher.tents_pitched();
   }
   state.counters["tents/s"] = benchmark::Counter(static_cast<double>(tents), benchmark::Counter::kIsRate);
+  state.counters["tents/cpu_s"] = static_cast<double>(tents) / (process_cpu_seconds() - cpu_start);
   // Tents per vertex per simulated microsecond: the cost of the front's
   // progress at this gamma.
   state.counters["tents/vertex/us"] = static_cast<double>(tents) / static_cast<double>(state.iterations()) /

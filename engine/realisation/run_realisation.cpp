@@ -42,12 +42,19 @@ sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec) {
   return bc;
 }
 
-/// Energy of the initial state, to report strain energy relative to it.
+/// Energy history on every flat front (strain energy relative to the
+/// initial Kirsch state); a non-finite energy fails the run.
 struct EnergyWatch : sdg::FlatFrontObserver {
+  const fracture::CrackInterface* cracks = nullptr;
+  double initial_strain = 0;
+  std::vector<EnergySample> history;
+
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     sdg::FrontEnergy e = run.energy();
     if (!std::isfinite(e.kinetic) || !std::isfinite(e.strain))
       throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
+    history.push_back({t, run.boundary_work() + cracks->fluid_work(), e.kinetic, e.strain - initial_strain,
+                       cracks->dissipated_energy()});
   }
 };
 
@@ -94,6 +101,9 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   sdg::ElastodynamicsRun run(setup);
   const sdg::FrontEnergy initial = run.energy();
   EnergyWatch watch;
+  watch.cracks = &cracks;
+  watch.initial_strain = initial.strain;
+  watch.history.push_back({0.0, 0.0, initial.kinetic, 0.0, 0.0});
   std::vector<double> flat_times = spec.output.snapshot_times;
   if (spec.output.energy_interval > 0)
     for (double t = spec.output.energy_interval; t < spec.numerics.end_time; t += spec.output.energy_interval)
@@ -118,8 +128,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy);
   m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
 
-  for (const sdg::EnergyRecord& r : run.energy_history())
-    result.energy_history.push_back({r.time, r.boundary_work, r.kinetic, r.strain - initial.strain, not_computed});
+  result.energy_history = std::move(watch.history);
 
   result.cracks = cracks.network();
   fracture::NetworkOptions network;

@@ -17,7 +17,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int batch_size = 64;               // tents pitched between polls of keep_going()
-constexpr std::int64_t window_size = 1024;   // tents pitched but not yet retired (memory bound)
+constexpr std::int64_t window_size = tent_window;  // tents pitched but not yet retired (memory bound)
 constexpr double progress_period = 0.5;      // [s] of wall time between progress() calls
 
 /// Calls progress() about every progress_period seconds.

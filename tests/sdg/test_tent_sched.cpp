@@ -100,6 +100,8 @@ class DependencyCheckingCallback : public TentSolveCallback {
     for (std::int64_t p : predecessors_[id]) {
       if (!finished_[static_cast<std::size_t>(p)].load(std::memory_order_acquire)) ++started_too_early;
     }
+    // Bounded window: everything tent_window tents back has completed.
+    if (tent.id >= tent_window && !finished_[id - tent_window].load(std::memory_order_acquire)) ++outside_window;
     for (int k : tent.triangles) {
       if (busy_[k].fetch_add(1) != 0) ++overlapping;
     }
@@ -136,11 +138,11 @@ class DependencyCheckingCallback : public TentSolveCallback {
   std::vector<double> value_;
   std::vector<std::int64_t> last_toucher_;
   std::vector<std::vector<std::int64_t>> predecessors_;
-  std::atomic<int> wrong_tent{0}, started_too_early{0}, overlapping{0}, flat_front_mismatch{0};
+  std::atomic<int> wrong_tent{0}, started_too_early{0}, overlapping{0}, flat_front_mismatch{0}, outside_window{0};
   std::atomic<int> running_{0}, max_running_{0};
 };
 
-TEST(TentSched, SolvesRespectTheDependencyGraphAndGiveIdenticalNumbers) {
+TEST(TentSched, SolvesRespectTheDependencyGraphStayInTheWindowAndGiveIdenticalNumbers) {
   const mesh::Mesh& m = test_mesh();
   RecordingCallback serial;
   advance_front(m, options_for(1), serial);
@@ -154,6 +156,7 @@ TEST(TentSched, SolvesRespectTheDependencyGraphAndGiveIdenticalNumbers) {
     EXPECT_EQ(run->started_too_early.load(), 0);
     EXPECT_EQ(run->overlapping.load(), 0);
     EXPECT_EQ(run->flat_front_mismatch.load(), 0);
+    EXPECT_EQ(run->outside_window.load(), 0);
     for (const auto& f : run->finished_) EXPECT_TRUE(f.load());
   }
   // Bitwise identical order-dependent results.

@@ -21,6 +21,12 @@
 
 namespace sdgfrac::sdg {
 
+/// With threads > 1, at most this many tents are pitched and not yet solved
+/// (the scheduler's ring): tent j is handed out only after every tent
+/// i <= j - tent_window has completed. Memory does not grow with the
+/// simulated time.
+inline constexpr std::int64_t tent_window = 1024;
+
 struct PitchOptions {
   double wave_speed;               ///< c_d, the fastest characteristic speed [m/s]
   double safety = 0.9;             ///< |grad tau| <= safety / c, in (0, 1]

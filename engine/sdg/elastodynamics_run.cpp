@@ -36,7 +36,10 @@ class RunCallback final : public TentSolveCallback {
       : solver_(solver), front_(front), ledger_(ledger), on_flat_(std::move(on_flat)), setup_(setup),
         end_time_(end_time), start_(std::chrono::steady_clock::now()) {}
 
-  void solve(const Tent& tent) override { solver_.solve(tent, front_, &ledger_); }
+  void solve(const Tent& tent) override {
+    solver_.solve(tent, front_, &ledger_);
+    if (setup_.after_tent) setup_.after_tent(tent, front_);
+  }
   void flat_front(double t) override { on_flat_(t); }
   bool keep_going() override { return setup_.keep_going ? setup_.keep_going() : true; }
   void progress(double min_time, std::int64_t tents) override {

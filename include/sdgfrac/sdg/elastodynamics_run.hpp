@@ -33,6 +33,10 @@ struct RunSetup {
   EdgeTargetModel* edge_model_advance = nullptr;
   bool progress_line = false;  ///< a progress line on stderr (simulated time, tents/s)
   std::function<bool()> keep_going;  ///< optional: false stops the run
+  /// Optional: called after each tent is solved, with the front holding the
+  /// tent's new top (crack nucleation at the pitched vertex). Runs on the
+  /// scheduler's threads; may only touch state of the tent's star (edges of V).
+  std::function<void(const Tent&, const FrontSolution&)> after_tent;
 };
 
 struct FrontEnergy {

@@ -173,7 +173,11 @@ TentPitcher::TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, do
   entries.reserve(mesh.vertex_count());
   for (int v = 0; v < static_cast<int>(mesh.vertex_count()); ++v) {
     stars_.push_back(vertex_star(mesh, v));
-    if (!stars_.back().triangles.empty()) entries.emplace_back(0.0, v);
+    if (stars_.back().triangles.empty()) {
+      isolated_.push_back(v);
+    } else {
+      entries.emplace_back(0.0, v);
+    }
   }
   queue_ = decltype(queue_)(std::greater<Entry>(), std::move(entries));
 }
@@ -186,6 +190,7 @@ TentPitcher::Step TentPitcher::next(Tent& tent) {
     // The lowest vertex is at the cap and no vertex is ever raised above
     // it: the whole front is flat at the cap.
     flat_time_ = cap;
+    for (int isolated : isolated_) front_.set_time(isolated, cap);  // no triangle: nothing to solve
     if (++cap_index_ == caps_.size()) finished_ = true;
     return Step::flat_front;
   }
@@ -204,6 +209,14 @@ TentPitcher::Step TentPitcher::next(Tent& tent) {
   };
   for (int attempt = 0; attempt < 60 && !causal_at(t_new); ++attempt) {
     t_new = t_old + (t_new - t_old) * (1.0 - std::min(0.5, std::ldexp(1e-12, attempt)));
+  }
+  if (!(t_new > t_old)) {
+    // Round-off in a near tie (a neighbour a few ulps above V): the argument
+    // of tent_pitcher.hpp guarantees that rising to the lowest neighbour is
+    // admissible when that neighbour is strictly higher.
+    double lowest_neighbour = std::numeric_limits<double>::infinity();
+    for (int n : star.neighbours) lowest_neighbour = std::min(lowest_neighbour, front_.time(n));
+    if (lowest_neighbour > t_old && lowest_neighbour <= cap && causal_at(lowest_neighbour)) t_new = lowest_neighbour;
   }
   if (!(t_new > t_old) || !causal_at(t_new)) {
     throw std::logic_error("tent pitching: vertex " + std::to_string(v) + " at t = " + to_text(t_old) +

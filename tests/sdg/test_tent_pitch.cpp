@@ -257,6 +257,21 @@ TEST(TentPitch, EveryVertexEventuallyAdvancesFromTheLowestFirst) {
   EXPECT_TRUE(pitcher.front().is_flat(1e-4));
 }
 
+TEST(TentPitch, VertexOfNoTriangleFollowsTheFlatFronts) {
+  mesh::Mesh m;
+  m.vertices = {mesh::Point(0, 0), mesh::Point(1, 0), mesh::Point(0, 1), mesh::Point(5, 5)};
+  m.triangles = {{0, 1, 2}};
+  mesh::build_topology(m, {});
+  PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = 1e-3, .flat_times = {4e-4}, .threads = 1};
+  CheckingCallback check(m, options, default_progress_factor);
+  advance_front(m, options, check);
+  EXPECT_EQ(check.flat_fronts, (std::vector<double>{4e-4, 1e-3}));
+  TentPitcher pitcher(m, options);
+  Tent tent;
+  while (pitcher.next(tent) != TentPitcher::Step::flat_front) ASSERT_NE(tent.vertex, 3);
+  EXPECT_TRUE(pitcher.front().is_flat(4e-4));
+}
+
 TEST(TentPitch, InvalidOptionsAreInputErrors) {
   const mesh::Mesh m = mesh::structured_rectangle(0, 0, 1, 1, 2, 2);
   const PitchOptions good{.wave_speed = c_d, .safety = 0.9, .end_time = 1e-3, .flat_times = {}, .threads = 1};

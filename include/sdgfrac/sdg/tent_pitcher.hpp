@@ -81,6 +81,7 @@ class TentPitcher {
   using Entry = std::pair<double, int>;  // (tau, vertex): lowest first, ties by index
   Front front_;
   std::vector<VertexStar> stars_;
+  std::vector<int> isolated_;  // vertices of no triangle: never pitched, set to each flat time
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue_;
   std::vector<double> caps_;  // flat times then end time, strictly ascending
   std::size_t cap_index_ = 0;

@@ -32,13 +32,25 @@ CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model,
   update_connectivity();
 }
 
-std::vector<int> CrackInterface::crack_edges() const { return order_; }
-std::size_t CrackInterface::crack_count() const { return order_.size(); }
+std::vector<int> CrackInterface::crack_edges() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return order_;
+}
 
-std::vector<bool> CrackInterface::cracked_edges() const {
+std::size_t CrackInterface::crack_count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return order_.size();
+}
+
+std::vector<bool> CrackInterface::cracked_edges_unlocked() const {
   std::vector<bool> flags(slots_.size(), false);
   for (int e : order_) flags[e] = true;
   return flags;
+}
+
+std::vector<bool> CrackInterface::cracked_edges() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return cracked_edges_unlocked();
 }
 
 const CrackEdge& CrackInterface::crack(int edge) const {
@@ -60,13 +72,14 @@ void CrackInterface::add_crack(int edge, double tau_vertex0, double tau_vertex1)
     p.time = (1 - xi) * tau_vertex0 + xi * tau_vertex1;  // on the front
     c.points.push_back(p);  // D = 0: the mode has no weight until the first update selects it
   }
+  std::lock_guard<std::mutex> lock(mutex_);
   slots_[edge] = std::move(c);
   order_.push_back(edge);
   update_connectivity();
 }
 
 void CrackInterface::update_connectivity() {
-  const std::vector<bool> flags = wellbore_connected(*mesh_, cracked_edges());
+  const std::vector<bool> flags = wellbore_connected(*mesh_, cracked_edges_unlocked());
   for (std::size_t e = 0; e < flags.size(); ++e)
     std::atomic_ref<std::uint8_t>(connected_[e]).store(flags[e] ? 1 : 0, std::memory_order_relaxed);
 }
@@ -172,6 +185,7 @@ void CrackInterface::advance_facet(int edge, int pitched_vertex, double t_bottom
 }
 
 double CrackInterface::dissipated_energy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   double total = 0;
   for (int e : order_) {
     const CrackEdge& c = slots_[e];
@@ -182,6 +196,7 @@ double CrackInterface::dissipated_energy() const {
 }
 
 double CrackInterface::fluid_work() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   double total = 0;
   for (int e : order_) {
     const CrackEdge& c = slots_[e];
@@ -192,6 +207,7 @@ double CrackInterface::fluid_work() const {
 }
 
 CrackNetwork CrackInterface::network() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   CrackNetwork net;
   for (int e : order_) {
     const CrackEdge& c = slots_[e];

@@ -36,6 +36,28 @@ double golden_max(F f, double a, double b) {
   return 0.5 * (a + b);
 }
 
+// Planes where s(theta) can have a smooth extremum or a kink, from
+// d(s^2)/dtheta = 4 s_t ((1 - beta^2) s_n + beta^2 m) on the tensile branch
+// and 4 beta^2 s_t (m - s_n) on the compressive one (s_n = m + R cos(2theta - phi),
+// s_t = -R sin(2theta - phi)): principal planes (s_t = 0), maximum-shear planes
+// (s_n = m), s_n = beta^2 m / (beta^2 - 1), and the kinks s_n = 0.
+std::vector<double> candidate_planes(double m, double r, double sxy, double beta_s) {
+  std::vector<double> out;
+  const double R = std::hypot(r, sxy);
+  if (!(R > 0)) return out;
+  const double phi = std::atan2(sxy, r);
+  auto add = [&](double two_theta) { out.push_back(wrap_pi(0.5 * two_theta)); };
+  add(phi), add(phi + pi), add(phi + pi / 2), add(phi - pi / 2);
+  auto level = [&](double value) {  // s_n = value
+    const double c = (value - m) / R;
+    if (std::abs(c) <= 1) add(phi + std::acos(c)), add(phi - std::acos(c));
+  };
+  level(0.0);
+  const double b2 = beta_s * beta_s;
+  if (std::abs(b2 - 1) > 1e-12) level(b2 * m / (b2 - 1));
+  return out;
+}
+
 }  // namespace
 
 Eigen::Vector2d plane_normal(double theta) { return {std::cos(theta), std::sin(theta)}; }
@@ -97,13 +119,26 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
     if (runs.empty() || std::abs(at(k) - at(k - 1)) > tol) runs.push_back({k, k});
     else runs.back().last = k;
   }
+  const std::vector<double> candidates = candidate_planes(m, r, sxy, beta_s);
   for (const Run& r : runs) {
     const bool rises_in = at(r.first) > at(r.first - 1);
     const bool falls_out = at(r.last) > at(r.last + 1);
     if (!rises_in || !falls_out) continue;
     if (r.first == r.last) {  // isolated maximum: refine between the sampled neighbours
-      const double theta = golden_max([&](double th) { return plane_effective_stress(stress, th, beta_s); },
-                                      (r.first - 1) * h, (r.first + 1) * h);
+      auto s_of = [&](double th) { return plane_effective_stress(stress, th, beta_s); };
+      const double lo = (r.first - 1) * h, hi = (r.first + 1) * h;
+      double theta = golden_max(s_of, lo, hi);
+      // Golden section finds a smooth maximum only to ~sqrt(eps); an analytic
+      // candidate plane inside the bracket that is at least as high is exact.
+      double best = s_of(theta);
+      for (double c : candidates) {
+        double u = c;  // bring into the bracket, which may straddle 0 or pi
+        while (u < lo) u += pi;
+        while (u > hi) u -= pi;
+        if (u < lo || u > hi) continue;
+        const double v = s_of(u);
+        if (v >= best - 1e-12 * fmax) theta = u, best = std::max(best, v);
+      }
       maxima.push_back(make(theta, 0.0));
     } else {  // flat maximum: its middle
       maxima.push_back(make(0.5 * (r.first + r.last) * h, (r.last - r.first) * h));

@@ -28,8 +28,8 @@ TEST(Nucleation, UniaxialTensionPeaksOnPlaneNormalToTheLoadWithValueT) {
   // s(theta) = T |cos theta| (normal T cos^2, shear T |cos sin|): one maximum at theta = 0.
   const auto maxima = effective_stress_maxima(s, 1.0);
   ASSERT_EQ(maxima.size(), 1u);
-  EXPECT_NEAR(line_misalignment(maxima[0].normal_angle, 0.0), 0.0, 1e-7);
-  EXPECT_NEAR(maxima[0].crack_angle, pi / 2, 1e-7);  // the crack runs along y
+  EXPECT_NEAR(line_misalignment(maxima[0].normal_angle, 0.0), 0.0, 1e-12);
+  EXPECT_NEAR(maxima[0].crack_angle, pi / 2, 1e-12);  // the crack runs along y
   EXPECT_NEAR(maxima[0].effective_stress, T, 1e-6);
   EXPECT_NEAR(plane_effective_stress(s, pi / 3, 1.0), T * 0.5, 1e-6);
 }
@@ -40,7 +40,7 @@ TEST(Nucleation, RotatedUniaxialTensionPeaksAtTheRotationAngle) {
   for (double a : {0.1, 0.7, 1.3, 2.0, 3.0}) {
     const auto maxima = effective_stress_maxima(rotated(s, a), 1.0);
     ASSERT_EQ(maxima.size(), 1u) << a;
-    EXPECT_NEAR(line_misalignment(maxima[0].normal_angle, a), 0.0, 1e-7) << a;
+    EXPECT_NEAR(line_misalignment(maxima[0].normal_angle, a), 0.0, 1e-12) << a;
     EXPECT_NEAR(maxima[0].effective_stress, 3e6, 1e-6);
   }
 }
@@ -61,7 +61,7 @@ TEST(Nucleation, PureShearWithUnitShearFactorHasFlatMaximumCentredOnPrincipalPla
   // With beta_s = 0 only the normal traction counts: an isolated maximum at pi/4 too.
   const auto normal_only = effective_stress_maxima(s, 0.0);
   ASSERT_EQ(normal_only.size(), 1u);
-  EXPECT_NEAR(normal_only[0].normal_angle, pi / 4, 1e-7);
+  EXPECT_NEAR(normal_only[0].normal_angle, pi / 4, 1e-12);
   EXPECT_EQ(normal_only[0].plateau_width, 0.0);
 }
 
@@ -73,8 +73,8 @@ TEST(Nucleation, UniaxialCompressionGivesTwoConjugateShearRequests) {
   s << 0, 0, 0, -C;
   const auto requests = crack_requests(s, 1.0, 3e6);
   ASSERT_EQ(requests.size(), 2u);
-  EXPECT_NEAR(requests[0].normal_angle, pi / 4, 1e-7);
-  EXPECT_NEAR(requests[1].normal_angle, 3 * pi / 4, 1e-7);
+  EXPECT_NEAR(requests[0].normal_angle, pi / 4, 1e-12);
+  EXPECT_NEAR(requests[1].normal_angle, 3 * pi / 4, 1e-12);
   EXPECT_NEAR(requests[0].effective_stress, C / 2, 1e-6);
   EXPECT_NEAR(requests[1].effective_stress, C / 2, 1e-6);
   EXPECT_TRUE(crack_requests(s, 1.0, 6e6).empty());  // below the strength: no request
@@ -88,7 +88,7 @@ TEST(Nucleation, MaximumAcrossThePeriodIsFoundOnce) {
   s << 3e6, 0, 0, 0;
   const auto maxima = effective_stress_maxima(rotated(s, pi - 1e-4), 1.0);
   ASSERT_EQ(maxima.size(), 1u);
-  EXPECT_NEAR(line_misalignment(maxima[0].normal_angle, pi - 1e-4), 0.0, 1e-7);
+  EXPECT_NEAR(line_misalignment(maxima[0].normal_angle, pi - 1e-4), 0.0, 1e-12);
 }
 
 TEST(Nucleation, IsotropicTensionIsOneFlatRequest) {

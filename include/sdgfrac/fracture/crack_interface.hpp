@@ -18,9 +18,11 @@
 // Threads: per-edge state lives in fixed slots, so target()/advance() on one
 // edge never race with add_crack() or advance() on another (concurrent tents
 // have disjoint stars); the wellbore-connection flags that add_crack may
-// change on other edges are atomics.
+// change on other edges are atomics; the list of crack edges is guarded by a
+// mutex (add_crack from concurrent tents is safe).
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -122,14 +124,16 @@ class CrackInterface {
 
  private:
   DamageTargetRule default_rule() const;
-  void update_connectivity();
+  void update_connectivity();  // with mutex_ held
+  std::vector<bool> cracked_edges_unlocked() const;
   const mesh::Mesh* mesh_;
   DamageModel model_;
   Loading loading_;
   std::vector<double> strength_;
   EdgeQuadrature rule_;
   std::vector<CrackEdge> slots_;         ///< one per mesh edge; edge = -1 when not a crack
-  std::vector<int> order_;               ///< crack edges in creation order
+  std::vector<int> order_;               ///< crack edges in creation order (guarded by mutex_)
+  mutable std::mutex mutex_;             ///< serialises add_crack and the readers of order_
   std::vector<std::uint8_t> connected_;  ///< per mesh edge, accessed through std::atomic_ref
 };
 

@@ -1,0 +1,114 @@
+// Nucleation and propagation after a tent: requests become crack edges along
+// the requested directions, forward from tips, once per request.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "crack_mesh.hpp"
+#include "sdgfrac/fracture/crack_growth.hpp"
+
+using namespace sdgfrac;
+using namespace sdgfrac::fracture;
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+Eigen::Matrix2d stress(double sxx, double syy, double sxy) {
+  Eigen::Matrix2d s;
+  s << sxx, sxy, sxy, syy;
+  return s;
+}
+
+Eigen::Vector2d edge_direction(const mesh::Mesh& m, int edge, int from) {
+  const auto& v = m.edges[edge].vertices;
+  return (m.vertices[v[0] == from ? v[1] : v[0]] - m.vertices[from]).normalized();
+}
+}  // namespace
+
+TEST(CrackGrowth, TensionNucleatesOneEdgeAcrossTheLoadAndOnlyOnce) {
+  auto g = grid::make_grid_cracks(12, 0, 0);
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  const int V = g.id(3, 4);  // an odd vertex: axis edges only
+  auto front = [](int) { return 2e-6; };
+  const auto made = growth.check_vertex(V, 5e-6, stress(4e6, 0, 0), front);
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_NEAR(std::abs(edge_direction(g.mesh, made[0].edge, V).y()), 1.0, 1e-12);  // crack along y
+  EXPECT_NEAR(made[0].misalignment, 0.0, 1e-12);
+  EXPECT_NEAR(made[0].effective_stress, 4e6, 1e-3);
+  EXPECT_FALSE(made[0].at_tip);
+  EXPECT_TRUE(cracks.is_crack(made[0].edge));
+  // Its points start on the front: t_top at V, 2 us at the far vertex.
+  const auto& ev = g.mesh.edges[made[0].edge].vertices;
+  const double t0 = ev[0] == V ? 5e-6 : 2e-6, t1 = ev[1] == V ? 5e-6 : 2e-6;
+  const auto& pts = cracks.crack(made[0].edge).points;
+  for (std::size_t q = 0; q < pts.size(); ++q) {
+    const double xi = cracks.quadrature().points[q];
+    EXPECT_NEAR(pts[q].time, (1 - xi) * t0 + xi * t1, 1e-18);
+    EXPECT_EQ(pts[q].damage, 0.0);
+  }
+  // Still above strength at the next tent: V is now the end of a crack, and
+  // the crack grows on the other way along the same line (bilateral growth) ...
+  const auto other = growth.check_vertex(V, 6e-6, stress(4e6, 0, 0), front);
+  ASSERT_EQ(other.size(), 1u);
+  EXPECT_TRUE(other[0].at_tip);
+  EXPECT_NEAR(edge_direction(g.mesh, other[0].edge, V).dot(edge_direction(g.mesh, made[0].edge, V)), -1.0, 1e-12);
+  // ... after which both ways are served: nothing new.
+  EXPECT_TRUE(growth.check_vertex(V, 7e-6, stress(4e6, 0, 0), front).empty());
+  // Below strength: nothing.
+  EXPECT_TRUE(growth.check_vertex(g.id(8, 9), 6e-6, stress(2.9e6, 0, 0), front).empty());
+  EXPECT_EQ(growth.events().size(), 2u);
+}
+
+TEST(CrackGrowth, PerforationTipPropagatesForwardAlongItsLine) {
+  auto g = grid::make_grid_cracks(12, 1, 2);  // perforation along +x, tip (8,6)
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  const int tip = g.mesh.perforation_tips[0];
+  ASSERT_EQ(tip, g.id(8, 6));
+  const auto away = growth_direction(cracks, tip);
+  ASSERT_TRUE(away.has_value());
+  EXPECT_NEAR(away->x(), 1.0, 1e-12);
+  // Opening stress across the perforation's line: the crack runs along x, forward.
+  const auto made = growth.check_vertex(tip, 1e-5, stress(0, 5e6, 0), [](int) { return 0.0; });
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0].edge, g.edge(8, 6, 9, 6));
+  EXPECT_TRUE(made[0].at_tip);
+  EXPECT_NEAR(made[0].misalignment, 0.0, 1e-12);
+  // The new tip continues at its own pitch; the old tip is served.
+  EXPECT_TRUE(growth.check_vertex(tip, 2e-5, stress(0, 5e6, 0), [](int) { return 0.0; }).empty());
+  const auto next = growth.check_vertex(g.id(9, 6), 2e-5, stress(0, 5e6, 0), [](int) { return 0.0; });
+  ASSERT_EQ(next.size(), 1u);
+  EXPECT_EQ(next[0].edge, g.edge(9, 6, 10, 6));
+}
+
+TEST(CrackGrowth, TipGrowsOnlyForwardAlongAnObliqueRequest) {
+  auto g = grid::make_grid_cracks(12, 1, 2);
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  const int tip = g.mesh.perforation_tips[0];  // (8,6), an even vertex: both diagonals
+  // Tension T along (1,1)/sqrt2: the crack line is at 135 deg. Both diagonals
+  // (7,7) and (9,5) lie on it; only (9,5) is ahead of the tip.
+  const double T = 5e6;
+  const auto made = growth.check_vertex(tip, 1e-5, stress(T / 2, T / 2, T / 2), [](int) { return 0.0; });
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0].edge, g.edge(8, 6, 9, 5));
+  EXPECT_NEAR(made[0].misalignment, 0.0, 1e-12);
+}
+
+TEST(CrackGrowth, ConjugateShearRequestsBranchIntoTwoEdges) {
+  auto g = grid::make_grid_cracks(12, 0, 0);
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  const int V = g.id(6, 6);  // even vertex: both diagonals
+  // Uniaxial compression 10 MPa along y: maxima C/2 = 5 MPa on planes at 45 and 135 deg.
+  const auto made = growth.check_vertex(V, 1e-5, stress(0, -10e6, 0), [](int) { return 0.0; });
+  ASSERT_EQ(made.size(), 2u);
+  for (const auto& e : made) {
+    const Eigen::Vector2d d = edge_direction(g.mesh, e.edge, V);
+    EXPECT_NEAR(std::abs(d.x()), std::abs(d.y()), 1e-12);  // diagonal edges
+    EXPECT_NEAR(e.misalignment, 0.0, 1e-12);
+  }
+  EXPECT_NE(made[0].edge, made[1].edge);
+  EXPECT_NEAR(line_misalignment(made[0].crack_angle, made[1].crack_angle), pi / 2, 1e-12);
+}

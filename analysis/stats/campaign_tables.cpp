@@ -356,7 +356,22 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
     if (tables.comparisons.size() > before) tables.compared_factors.push_back(f);
   }
 
-  tables.gallery = choose_gallery(store, tables.points, options.gallery, P);
+  if (options.gallery_ids.empty()) {
+    tables.gallery = choose_gallery(store, tables.points, options.gallery, P);
+  } else {
+    for (const auto id : options.gallery_ids) {
+      const auto it = std::find_if(store.realisations.begin(), store.realisations.end(),
+                                   [&](const RealisationRecord& r) { return r.id == id; });
+      if (it == store.realisations.end())
+        tables.notes.push_back("gallery: realisation " + std::to_string(id) + " is not in the store");
+      else if (!it->done())
+        tables.notes.push_back("gallery: realisation " + std::to_string(id) + " is " + it->status + ", not drawn");
+      else if (!it->bulk_file_exists)
+        tables.notes.push_back("gallery: realisation " + std::to_string(id) + " has no bulk file");
+      else
+        tables.gallery.push_back({it->id, it->design_point_id, it->realisation_index, active_count(*it, P)});
+    }
+  }
 
   // What is missing, in plain words.
   if (!store.campaign.present) tables.notes.push_back("the campaign table has no row: provenance unknown");
@@ -397,7 +412,7 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
     tables.notes.push_back("metric " + name + " is missing (NULL or absent) in " + std::to_string(missing) +
                            " finished realisation(s)");
   }
-  if (options.gallery > 0 && tables.gallery.empty())
+  if ((options.gallery > 0 || !options.gallery_ids.empty()) && tables.gallery.empty())
     tables.notes.push_back("no finished realisation with a bulk file: the crack-pattern gallery is empty");
   return tables;
 }

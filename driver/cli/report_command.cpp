@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "sdgfrac/analysis/report.hpp"
@@ -24,6 +25,7 @@ struct ReportArguments {
   double half_width = 0.05;
   double mean_relative_half_width = 0.10;
   int gallery = 6;
+  std::vector<std::int64_t> gallery_ids;
   bool no_figures = false;
 };
 
@@ -56,6 +58,7 @@ int run_report(const ReportArguments& args) {
   request.tables.half_width = args.half_width;
   request.tables.mean_relative_half_width = args.mean_relative_half_width;
   request.tables.gallery = args.gallery;
+  request.tables.gallery_ids = args.gallery_ids;
   request.figures = !args.no_figures;
   // The interpreter the build found (numpy, matplotlib, h5py), unless overridden.
   request.python = environment("SDGFRAC_PYTHON");
@@ -89,6 +92,8 @@ void register_report_command(CLI::App& app, Action& action) {
   cmd->add_option("--mean-half-width", args->mean_relative_half_width,
                   "Target half-width of the means, relative to the mean (default 0.10)");
   cmd->add_option("--gallery", args->gallery, "Realisations drawn in the crack-pattern gallery (default 6)");
+  cmd->add_option("--realisation", args->gallery_ids,
+                  "Draw this realisation in the gallery instead of the automatic choice (repeatable)");
   cmd->add_flag("--no-figures", args->no_figures, "Tables and summary only (no Python, no HTML)");
   cmd->callback([&action, args] { action = [args] { return run_report(*args); }; });
 }

@@ -160,3 +160,18 @@ TEST_F(SqlStore, NotesSayWhatIsMissing) {
 TEST(StoreReader, DirectoryWithoutStoreIsAStoreError) {
   EXPECT_THROW(sa::read_store(fs::temp_directory_path() / "no_such_sdgfrac_store"), sa::StoreError);
 }
+
+TEST_F(SqlStore, ChosenGalleryRealisationsAreDrawnOrExplained) {
+  sa::TableOptions options;
+  options.gallery_ids = {1, 3, 4, 99};
+  const auto tables = sa::compute_tables(sa::read_store(dir_), options);
+  ASSERT_EQ(tables.gallery.size(), 1u);
+  EXPECT_EQ(tables.gallery[0].realisation_id, 1);
+  const auto said = [&](const std::string& words) {
+    return std::any_of(tables.notes.begin(), tables.notes.end(),
+                       [&](const std::string& n) { return n.find(words) != std::string::npos; });
+  };
+  EXPECT_TRUE(said("realisation 3 is failed"));
+  EXPECT_TRUE(said("realisation 4 has no bulk file"));
+  EXPECT_TRUE(said("realisation 99 is not in the store"));
+}

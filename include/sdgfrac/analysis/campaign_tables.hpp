@@ -21,7 +21,8 @@ struct TableOptions {
   IntervalMethod method = IntervalMethod::wilson;
   double half_width = 0.05;                ///< target half-width of every proportion's interval
   double mean_relative_half_width = 0.10;  ///< target half-width of a mean, relative to |mean|
-  int gallery = 6;                         ///< realisations to draw
+  int gallery = 6;                         ///< realisations to draw (chosen automatically)
+  std::vector<std::int64_t> gallery_ids;   ///< realisations to draw instead, when not empty
   int default_perforations = 4;            ///< when the store has no perforation rows
 };
 

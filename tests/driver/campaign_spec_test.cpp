@@ -184,3 +184,28 @@ TEST(CampaignSpec, TomlSyntaxErrorsNameTheLine) {
   const std::string msg = error_of("[campaign]\nmaster_seed = = 1\n");
   EXPECT_NE(msg.find("bad.toml:2"), std::string::npos) << msg;
 }
+
+TEST(CampaignSpec, PerturbMeshDrawsTheMeshStreamIntoBothSeeds) {
+  std::string text = base;
+  text.replace(text.find("master_seed"), 0, "perturb_mesh = true\n");
+  const auto on = parse_campaign_spec(text, "m.toml");
+  const auto off = parse_campaign_spec(base, "m.toml");
+  const auto p_on = plan_realisation(on, design_points(on)[0], 1);
+  const auto p_off = plan_realisation(off, design_points(off)[0], 1);
+  EXPECT_NE(p_on.spec.seeds.mesh, 0u);
+  EXPECT_EQ(p_on.spec.seeds.mesh, p_on.spec.mesh.perturbation_seed);
+  EXPECT_EQ(p_on.spec.seeds.mesh, derive_seed(7, 0, 1, "mesh"));
+  EXPECT_EQ(p_off.spec.seeds.mesh, 0u);
+  // The strength stream does not depend on the mesh switch.
+  EXPECT_EQ(p_on.spec.seeds.strength, p_off.spec.seeds.strength);
+  EXPECT_NE(on.hash, off.hash);
+}
+
+TEST(CampaignSpec, SeedsJsonRoundTrips) {
+  const auto s = realisation_seeds(1, 2, 3, true);
+  const auto back = parse_seeds_json(seeds_json(s));
+  EXPECT_EQ(back.strength, s.strength);
+  EXPECT_EQ(back.mesh, s.mesh);
+  EXPECT_EQ(back.sample, s.sample);
+  EXPECT_THROW(parse_seeds_json("{\"strength\": \"1\"}"), std::runtime_error);
+}

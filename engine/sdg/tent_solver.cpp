@@ -50,16 +50,32 @@ template <int P>
 class TentKernel final : public TentSolver {
   using Ref = ReferenceTetrahedron<P>;
   static constexpr int nb = Ref::nb, nf = Ref::nf, nd = 5 * nb;
-  using System = TentSystem<nd>;
+  using System = TentSystem<nd, nf>;
+  using Characteristic = typename System::Characteristic;
 
  public:
   explicit TentKernel(const TentSolverSetup& setup)
       : ref_(Ref::get()), mesh_(*setup.mesh), medium_(setup.medium), bc_(*setup.boundary),
-        model_(setup.edge_model), model_advance_(setup.edge_model_advance) {
+        model_(setup.edge_model), model_advance_(setup.edge_model_advance), dense_(setup.dense_reference) {
     fx_ = medium_.flux_matrix({1, 0, 0});
     fy_ = medium_.flux_matrix({0, 1, 0});
     a_ = medium_.time_matrix();
     z_ = medium_.impedance();
+    // Edge frames and the (constant) affine maps of the default targets.
+    frames_.resize(mesh_.edge_count());
+    default_jacobian_.resize(mesh_.edge_count());
+    for (std::size_t e = 0; e < mesh_.edge_count(); ++e) {
+      frames_[e] = edge_frame(mesh_, static_cast<int>(e));
+      Facet f;
+      f.edge = static_cast<int>(e);
+      f.kind = default_kind(f.edge);
+      f.frame = frames_[e];
+      EdgePoint at;
+      at.edge = f.edge;
+      at.x = 0.5 * (mesh_.vertices[mesh_.edges[e].vertices[0]] + mesh_.vertices[mesh_.edges[e].vertices[1]]);
+      Vector6 offset;
+      global_affine(f, at, default_jacobian_[e], offset);
+    }
   }
 
   int order() const override { return P; }
@@ -85,10 +101,13 @@ class TentKernel final : public TentSolver {
   };
 
   FacetKind kind_of(int e) const {
+    if (mesh_.edges[e].triangles[1] >= 0 && model_ && model_->overrides(e)) return FacetKind::model;
+    return default_kind(e);
+  }
+  FacetKind default_kind(int e) const {
     const auto& ed = mesh_.edges[e];
     if (ed.triangles[1] < 0)
       return bc_.on(ed.tag).kind == BoundaryKind::absorbing ? FacetKind::boundary_absorbing : FacetKind::boundary_traction;
-    if (model_ && model_->overrides(e)) return FacetKind::model;
     if (ed.tag == mesh::EdgeTag::perforation && bc_.perforation == PerforationFaces::pressurised)
       return FacetKind::pressurised;
     return FacetKind::bonded;
@@ -149,11 +168,30 @@ class TentKernel final : public TentSolver {
     offset = rout * y0;
   }
 
+  /// Only the offset of the affine map (the targets at zero traces), global components.
+  Vector6 global_offset(const Facet& f, const EdgePoint& at) const {
+    const Vector6 y0 = local_target(f, at, Vector8::Zero());
+    Vector6 out;
+    for (int b = 0; b < 3; ++b) out.template segment<2>(2 * b) = f.frame.R * y0.template segment<2>(2 * b);
+    return out;
+  }
+
+  /// The affine map of a facet at a point: the precomputed constant one of
+  /// the default targets, or probed from the model.
+  void facet_affine(const Facet& f, const EdgePoint& at, Affine& jac, Vector6& offset) const {
+    if (f.kind == FacetKind::model) {
+      global_affine(f, at, jac, offset);
+    } else {
+      jac = default_jacobian_[f.edge];
+      offset = has_data(f.kind) ? global_offset(f, at) : Vector6::Zero();
+    }
+  }
+
   /// Facet operators for this tetrahedron's side: own (5x5 on q_K), across
-  /// (5x5 on the neighbour's q) and data (5) such that F_hat = own q_K +
-  /// across q_nb + data.
+  /// (5x4 on the neighbour's trace (sigma n, v)) and data (5) such that
+  /// F_hat = own q_K + across tr(q_nb) + data.
   void facet_operators(const Facet& f, const Affine& jac, const Vector6& offset, FluxMatrix& own,
-                       FluxMatrix& across, State& data) const {
+                       Eigen::Matrix<double, 5, 4>& across, State& data) const {
     const Eigen::Vector2d& n = f.frame.n;
     Eigen::Matrix<double, 4, 5> tr = Eigen::Matrix<double, 4, 5>::Zero();  // q -> (sigma n, v)
     tr(0, 0) = n.x(), tr(0, 2) = n.y(), tr(1, 2) = n.x(), tr(1, 1) = n.y();
@@ -164,7 +202,7 @@ class TentKernel final : public TentSolver {
     const int own_col = f.plus ? 0 : 4, nb_col = f.plus ? 4 : 0, vrow = f.plus ? 2 : 4;
     const double sgn = f.plus ? 1.0 : -1.0;  // outward normal = sgn n
     own = sgn * (gs * jac.template block<2, 4>(0, own_col) + gv * jac.template block<2, 4>(vrow, own_col)) * tr;
-    across = sgn * (gs * jac.template block<2, 4>(0, nb_col) + gv * jac.template block<2, 4>(vrow, nb_col)) * tr;
+    across = sgn * (gs * jac.template block<2, 4>(0, nb_col) + gv * jac.template block<2, 4>(vrow, nb_col));
     data = sgn * (gs * offset.template segment<2>(0) + gv * offset.template segment<2>(vrow));
   }
 
@@ -183,14 +221,49 @@ class TentKernel final : public TentSolver {
 
   bool has_data(FacetKind k) const { return k != FacetKind::bonded; }
 
+  /// The trace map q -> (sigma n, v) of an edge.
+  static Characteristic trace_map(const Eigen::Vector2d& n) {
+    Characteristic tr = Characteristic::Zero();
+    tr(0, 0) = n.x(), tr(0, 2) = n.y(), tr(1, 2) = n.x(), tr(1, 1) = n.y();
+    tr(2, 3) = 1, tr(3, 4) = 1;
+    return tr;
+  }
+
+  /// Factors a constant across-operator E4 tr(q) as E F^T q with the fewest
+  /// characteristics: r = 2 when it sees only s + sign Z v (bonded, eq. (3)),
+  /// r = 0 when it vanishes (separation), else r = 4.
+  int factor_across(const Facet& f, const Eigen::Matrix<double, 5, 4>& e4, Eigen::Matrix<double, 5, 4>& e,
+                    Characteristic& ft) const {
+    const Characteristic tr = trace_map(f.frame.n);
+    const double scale = e4.cwiseAbs().maxCoeff();
+    if (scale == 0) return 0;
+    const Eigen::Matrix2d zg = f.frame.R * z_.asDiagonal() * f.frame.R.transpose();
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Matrix<double, 5, 2> ev = e4.leftCols<2>() * (sign * zg);
+      if ((ev - e4.rightCols<2>()).cwiseAbs().maxCoeff() <= 1e-12 * scale * z_[0]) {
+        e.setZero();
+        e.leftCols<2>() = e4.leftCols<2>();
+        ft.setZero();
+        ft.template topRows<2>() = tr.template topRows<2>() + sign * zg * tr.template bottomRows<2>();
+        return 2;
+      }
+    }
+    e = e4;
+    ft = tr;
+    return 4;
+  }
+
   const Ref& ref_;
   const mesh::Mesh& mesh_;
   ElasticMedium medium_;
   const BoundaryConditions& bc_;
   const EdgeTargetModel* model_;
   EdgeTargetModel* model_advance_;
+  bool dense_;
   FluxMatrix fx_, fy_, a_;
   Eigen::Vector2d z_;
+  std::vector<EdgeFrame> frames_;
+  std::vector<Affine> default_jacobian_;
 };
 
 template <int P>
@@ -239,7 +312,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       const auto& ed = mesh_.edges[f.edge];
       f.plus = ed.triangles[0] == g.triangle;
       f.kind = kind_of(f.edge);
-      f.frame = edge_frame(mesh_, f.edge);
+      f.frame = frames_[f.edge];
       f.area = 0.5 * g.det * g.grad[f.face].norm();  // |a_k| = 3 |K| |grad lambda_k|
       f.neighbour = -1;
       const int other = f.plus ? ed.triangles[1] : ed.triangles[0];
@@ -285,27 +358,35 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       const auto& ffk = ref_.face_functions[f.face];
       const auto& rule = ref_.face_rules[f.face];
       const FluxMatrix phin = (f.plus ? 1.0 : -1.0) * medium_.flux_matrix({f.frame.n.x(), f.frame.n.y(), 0.0});
-      auto* across = f.neighbour >= 0 ? &system.coupling(k, j, f.neighbour) : nullptr;
-      const auto& ffn = f.neighbour >= 0 ? ref_.face_functions[f.face == 2 ? 1 : 2] : ffk;
+      const auto& ffn = ref_.face_functions[f.face == 2 ? 1 : 2];
       const int nq = static_cast<int>(rule.points.size());
       Affine jac;
       Vector6 offset;
-      FluxMatrix own, nbr;
+      FluxMatrix own;
+      Eigen::Matrix<double, 5, 4> nbr, e;
+      Characteristic ft;
       State data;
       if (f.kind != FacetKind::model) {
         // Constant affine map along the facet (same impedances everywhere);
         // data (loads, exterior states) vary and are integrated by quadrature.
-        global_affine(f, point_on(g, f, rule.points[0]), jac, offset);
+        jac = default_jacobian_[f.edge];
+        offset.setZero();
         facet_operators(f, jac, offset, own, nbr, data);
         for (int l = 0; l < nf; ++l)
-          for (int m = 0; m < nf; ++m) {
-            const double w = f.area * ref_.face_mass(l, m);
-            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * (own - phin);
-            if (across) across->template block<5, 5>(5 * ffk[l], 5 * ffn[m]) += w * nbr;
+          for (int m = 0; m < nf; ++m)
+            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += f.area * ref_.face_mass(l, m) * (own - phin);
+        if (f.neighbour >= 0) {
+          const int rank = factor_across(f, nbr, e, ft);
+          if (rank > 0) {
+            auto& c = system.begin_coupling(k, j, f.neighbour, rank, ft, ffn);
+            for (int l = 0; l < nf; ++l)
+              for (int m = 0; m < nf; ++m)
+                c.u.block(5 * ffk[l], rank * m, 5, rank) += f.area * ref_.face_mass(l, m) * e.leftCols(rank);
           }
+        }
         if (has_data(f.kind))
           for (int q = 0; q < nq; ++q) {
-            global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+            offset = global_offset(f, point_on(g, f, rule.points[q]));
             facet_operators(f, jac, offset, own, nbr, data);
             for (int l = 0; l < nf; ++l)
               rhs.template segment<5>(5 * ffk[l]) -= rule.weights[q] * f.area * rule.face_basis(l, q) * data;
@@ -314,6 +395,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         for (int l = 0; l < nf; ++l)
           for (int m = 0; m < nf; ++m)
             diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+        auto& c = system.begin_coupling(k, j, f.neighbour, 4, trace_map(f.frame.n), ffn);
         for (int q = 0; q < nq; ++q) {
           global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
           facet_operators(f, jac, offset, own, nbr, data);
@@ -324,7 +406,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
             for (int m = 0; m < nf; ++m) {
               const double w = wl * rule.face_basis(m, q);
               diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * own;
-              if (across) across->template block<5, 5>(5 * ffk[l], 5 * ffn[m]) += w * nbr;
+              c.u.block(5 * ffk[l], 4 * m, 5, 4) += w * nbr;
             }
           }
         }
@@ -332,7 +414,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
     }
   }
 
-  system.solve();
+  if (dense_) system.solve_dense(); else system.solve();
 
   // New front: the traces of the new tetrahedra on their top faces (face 0).
   for (int k = 0; k < n; ++k) {
@@ -359,7 +441,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         for (std::size_t q = 0; q < rule.points.size(); ++q) {
           State qk = State::Zero();
           for (int l = 0; l < nf; ++l) qk += rule.face_basis(l, q) * c.template segment<5>(5 * ffk[l]);
-          global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+          facet_affine(f, point_on(g, f, rule.points[q]), jac, offset);
           Vector8 x = Vector8::Zero();
           x << traction(qk, f.frame.n), velocity(qk), Eigen::Vector4d::Zero();
           const Vector6 y = jac * x + offset;

@@ -24,6 +24,7 @@ struct TentSolverSetup {
   const BoundaryConditions* boundary = nullptr;
   const EdgeTargetModel* edge_model = nullptr;  ///< optional: overrides targets of some interior edges
   EdgeTargetModel* edge_model_advance = nullptr;  ///< optional: receives advance() (usually the same object)
+  bool dense_reference = false;  ///< solve the assembled tent matrix densely (slow; to test the fast solve)
 };
 
 /// Per-edge energy bookkeeping, written only by tents of the edge's two

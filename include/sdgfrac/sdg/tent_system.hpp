@@ -1,40 +1,70 @@
 #pragma once
-// The linear system of one tent: one block row per tetrahedron,
-//     D_k c_k + sum_j C_kj c_{n(k,j)} = r_k,
-// with D_k the tetrahedron's own operator, C_kj the coupling through its
-// vertical facet j (j = 0: over edge VA, j = 1: over edge VB) to the
-// tetrahedron n(k, j) of the same tent across it (bonded targets), r_k the
-// inflow and boundary data. Solved directly (see solve()).
+// The linear system of one tent: one block row per tetrahedron k,
+//     D_k c_k + sum_j C_kj c_{o(k,j)} = r_k,
+// D_k the tetrahedron's own operator (ND x ND), r_k its inflow and boundary
+// data, C_kj the coupling through its vertical facet j (0: over edge VA,
+// 1: over edge VB) to the tetrahedron o(k, j) across it in the same tent.
+//
+// The couplings are low rank and stored factored, C_kj = U_kj V_kj^T: the
+// Riemann targets see the neighbour only through its facet trace, and the
+// bonded targets (3) only through the one characteristic combination the
+// neighbour sends into the edge (s + Z v from side -, s - Z v from side +,
+// 2 components per point), so V_kj^T c_o = (F^T (c_o at face function m))_m
+// with F^T of r = 2 rows (bonded) or 4 rows (general affine targets).
+//
+// solve(): capacitance (Woodbury) form. With y_kj = V_kj^T c_o,
+//     c_k = D_k^-1 r_k - sum_j D_k^-1 U_kj y_kj,
+//     y_kj + V_kj^T sum_j' D_o^-1 U_oj' y_oj' = V_kj^T D_o^-1 r_o,
+// a dense system of size sum r * nf (72 for p = 1 around a vertex of degree
+// 6) instead of 5 nb n (120). solve_dense() assembles the full matrix, for tests.
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 namespace sdgfrac::sdg {
 
-template <int ND>
+template <int ND, int NF>
 class TentSystem {
  public:
   using Block = Eigen::Matrix<double, ND, ND>;
   using Vector = Eigen::Matrix<double, ND, 1>;
+  using Factor = Eigen::Matrix<double, ND, Eigen::Dynamic, 0, ND, 4 * NF>;  ///< U: ND x r nf
+  using Characteristic = Eigen::Matrix<double, 4, 5>;                      ///< F^T, r rows used
+
+  struct Coupling {
+    int other = -1;                    ///< o(k, j), -1 = none
+    int rank = 0;                      ///< r
+    Characteristic ft;                 ///< F^T
+    std::array<int, NF> functions{};   ///< the neighbour's face functions on the facet
+    Factor u;                          ///< columns (m, c): face function m, characteristic c
+  };
 
   void reset(int n);
   int size() const { return n_; }
   Block& diagonal(int k) { return diag_[k]; }
   Vector& rhs(int k) { return rhs_[k]; }
-  /// Coupling of tetrahedron k through its facet j to tetrahedron `other` (zeroed by reset).
-  Block& coupling(int k, int j, int other);
-  /// Solves the system; afterwards solution(k) holds c_k.
-  void solve();
+  Coupling& coupling(int k, int j) { return coupling_[2 * k + j]; }
+  /// Starts coupling (k, j) to `other` with rank r and characteristic map F^T (zeroes U).
+  Coupling& begin_coupling(int k, int j, int other, int rank, const Characteristic& ft,
+                           const std::array<int, NF>& functions);
+
+  void solve();        ///< capacitance form (see above)
+  void solve_dense();  ///< the full matrix, partial-pivoting LU (reference)
   const Vector& solution(int k) const { return x_[k]; }
 
  private:
   int n_ = 0;
   std::vector<Block> diag_;
-  std::vector<Vector> rhs_, x_;
-  std::vector<Block> coupling_;     ///< 2 per tetrahedron
-  std::vector<int> neighbour_;      ///< 2 per tetrahedron, -1 = none
-  Eigen::MatrixXd dense_;
-  Eigen::VectorXd dense_rhs_;
+  std::vector<Vector> rhs_, x_, z_;
+  std::vector<Coupling> coupling_;
+  std::vector<Factor> zu_;                        ///< D_k^-1 U_kj
+  std::vector<Eigen::PartialPivLU<Block>> lu_;
+  std::vector<int> offset_;                       ///< row of y_kj in the capacitance system
+  Eigen::MatrixXd cap_;
+  Eigen::VectorXd cap_rhs_, y_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> cap_lu_;
 };
 
 }  // namespace sdgfrac::sdg

@@ -112,6 +112,8 @@ std::vector<Entry> make_entries() {
       number("nucleation.weibull_min", D::stress, FIELD(nucleation.weibull_min), "s_min, eq. (12)"),
       number("nucleation.weibull_reference_area", D::area, FIELD(nucleation.weibull_reference_area),
              "A_0, eq. (12)"),
+      number("nucleation.max_misalignment", D::angle, FIELD(nucleation.max_misalignment),
+             "largest angle between a requested crack and the mesh edge that takes it"),
       integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis"),
       number("numerics.end_time", D::time, FIELD(numerics.end_time), "simulated time"),
       number("numerics.causality_safety", D::dimensionless, FIELD(numerics.causality_safety),
@@ -396,6 +398,8 @@ void validate(const RealisationSpec& s, const std::string& source) {
   if (s.nucleation.model == NucleationModel::weibull && !(s.nucleation.weibull_min >= s.damage.s_lo))
     refuse(source, "nucleation.weibull_min", s.nucleation.weibull_min, "must not be below damage.s_lo");
   positive("nucleation.weibull_reference_area", s.nucleation.weibull_reference_area);
+  if (!(s.nucleation.max_misalignment > 0 && s.nucleation.max_misalignment <= std::numbers::pi / 2))
+    refuse(source, "nucleation.max_misalignment", s.nucleation.max_misalignment, "must be in (0, 90deg]");
   if (s.numerics.order < 1 || s.numerics.order > 3)
     refuse(source, "numerics.order", s.numerics.order, "must be 1, 2 or 3");
   positive("numerics.end_time", s.numerics.end_time);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/engine/crack_growth.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
 #include "sdgfrac/fracture/crack_interface.hpp"
 #include "sdgfrac/fracture/crack_metrics.hpp"
@@ -48,6 +49,10 @@ struct EnergyWatch : sdg::FlatFrontObserver {
   const fracture::CrackInterface* cracks = nullptr;
   double initial_strain = 0;
   std::vector<EnergySample> history;
+  // Activation of perforations (DESIGN §6), checked on every flat front.
+  fracture::NetworkOptions network;
+  const Loading* loading = nullptr;
+  Metrics* metrics = nullptr;
 
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     sdg::FrontEnergy e = run.energy();
@@ -55,6 +60,8 @@ struct EnergyWatch : sdg::FlatFrontObserver {
       throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
     history.push_back({t, run.boundary_work() + cracks->fluid_work(), e.kinetic, e.strain - initial_strain,
                        cracks->dissipated_energy()});
+    const auto growth = fracture::perforation_growth(run.mesh(), cracks->network(), network);
+    fracture::record_activation(growth, t, loading->pressure(t), network.activation_length, *metrics);
   }
 };
 
@@ -86,6 +93,10 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const InSituStress in_situ = spec.in_situ;
   const double radius = spec.geometry.wellbore_radius;
   setup.initial = [in_situ, radius](const mesh::Point& x) { return sdg::kirsch_state(in_situ, radius, x); };
+  CrackGrowth growth(mesh, cracks, spec.damage.beta_s, spec.nucleation.max_misalignment);
+  setup.after_tent = [&growth](const sdg::Tent& tent, const sdg::FrontSolution& front) {
+    growth.after_tent(tent, front);
+  };
   setup.edge_model = &crack_model;
   setup.edge_model_advance = &crack_model;
   const double limit = spec.numerics.wall_time_limit;
@@ -104,10 +115,19 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   watch.cracks = &cracks;
   watch.initial_strain = initial.strain;
   watch.history.push_back({0.0, 0.0, initial.kinetic, 0.0, 0.0});
+  watch.network.activation_length = spec.activation_length;
+  watch.network.wellbore_radius = spec.geometry.wellbore_radius;
+  watch.loading = &spec.loading;
+  watch.metrics = &result.metrics;
+  result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
+  for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
+    result.metrics.perforations[k].index = static_cast<int>(k);
   std::vector<double> flat_times = spec.output.snapshot_times;
-  if (spec.output.energy_interval > 0)
-    for (double t = spec.output.energy_interval; t < spec.numerics.end_time; t += spec.output.energy_interval)
-      flat_times.push_back(t);
+  // Flat fronts for the energy history and the activation times: every
+  // energy_interval, or 40 per run when none is asked for.
+  const double interval =
+      spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
+  for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
   std::sort(flat_times.begin(), flat_times.end());
   flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
   const sdg::PitchStatistics stats = run.run(spec.numerics.end_time, flat_times, &watch);
@@ -131,13 +151,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   result.energy_history = std::move(watch.history);
 
   result.cracks = cracks.network();
-  fracture::NetworkOptions network;
-  network.activation_length = spec.activation_length;
-  network.wellbore_radius = spec.geometry.wellbore_radius;
-  m.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
-  for (std::size_t k = 0; k < m.perforations.size(); ++k) m.perforations[k].index = static_cast<int>(k);
-  fracture::assign_perforations(mesh, result.cracks, network);
-  fracture::network_metrics(mesh, result.cracks, network, m);
+  fracture::assign_perforations(mesh, result.cracks, watch.network);
+  fracture::network_metrics(mesh, result.cracks, watch.network, m);
   m.wall_time = seconds_since(start);
   if (observer) observer->progress(spec.numerics.end_time, m.tents);
   return result;

@@ -64,6 +64,7 @@ struct Nucleation {
   double weibull_scale = 3.8e6;           ///< s_0 [Pa]
   double weibull_min = 0.5e6;             ///< s_min [Pa]
   double weibull_reference_area = 1.0;    ///< A_0 [m^2]
+  double max_misalignment = 0.5235987755982988;  ///< largest angle between a requested crack and its mesh edge [rad] (30 deg)
 };
 
 enum class OuterBoundary { absorbing, traction };

@@ -66,6 +66,34 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   return made;
 }
 
+Eigen::Matrix2d vertex_stress(const mesh::Mesh& mesh, const sdg::FrontSolution& front, int vertex) {
+  Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
+  double area = 0;
+  for (int k = mesh.vertex_triangle_offset[vertex]; k < mesh.vertex_triangle_offset[vertex + 1]; ++k) {
+    const int t = mesh.vertex_triangles[k];
+    Eigen::Vector3d corner = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 3; ++i)
+      if (mesh.triangles[t][i] == vertex) corner[i] = 1.0;
+    const sdg::State q = front.evaluate(t, corner);
+    const double w = mesh::triangle_area(mesh, t);
+    Eigen::Matrix2d s;
+    s << q[0], q[2], q[2], q[1];
+    sum += w * s;
+    area += w;
+  }
+  return area > 0 ? Eigen::Matrix2d(sum / area) : Eigen::Matrix2d::Zero();
+}
+
+std::vector<GrowthEvent> CrackGrowth::check_tent(const sdg::Tent& tent, const sdg::FrontSolution& front) {
+  const Eigen::Matrix2d sigma = vertex_stress(cracks_->mesh(), front, tent.vertex);
+  auto front_time = [&tent](int v) {
+    for (std::size_t k = 0; k < tent.neighbours.size(); ++k)
+      if (tent.neighbours[k] == v) return tent.neighbour_times[k];
+    return tent.t_top;  // V itself
+  };
+  return check_vertex(tent.vertex, tent.t_top, sigma, front_time);
+}
+
 std::vector<GrowthEvent> CrackGrowth::events() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return events_;

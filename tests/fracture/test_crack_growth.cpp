@@ -112,3 +112,42 @@ TEST(CrackGrowth, ConjugateShearRequestsBranchIntoTwoEdges) {
   EXPECT_NE(made[0].edge, made[1].edge);
   EXPECT_NEAR(line_misalignment(made[0].crack_angle, made[1].crack_angle), pi / 2, 1e-12);
 }
+
+TEST(CrackGrowth, VertexStressIsTheFrontStressAndCheckTentUsesNeighbourTimes) {
+  auto g = grid::make_grid_cracks(12, 0, 0);
+  sdg::FrontSolution front(1, g.mesh.triangle_count());
+  // A linear stress field: the area-weighted corner average at V is its value at V.
+  front.project(g.mesh, [](const mesh::Point& x) {
+    sdg::State q;
+    q << 4e6 + 1e6 * x.x(), -1e6 + 2e6 * x.y(), 0.5e6 * x.x(), 0.0, 0.0;
+    return q;
+  });
+  const int V = g.id(3, 4);
+  const mesh::Point xv = g.mesh.vertices[V];
+  const Eigen::Matrix2d s = vertex_stress(g.mesh, front, V);
+  EXPECT_NEAR(s(0, 0), 4e6 + 1e6 * xv.x(), 1e-3);
+  EXPECT_NEAR(s(1, 1), -1e6 + 2e6 * xv.y(), 1e-3);
+  EXPECT_NEAR(s(0, 1), 0.5e6 * xv.x(), 1e-3);
+  EXPECT_EQ(s(0, 1), s(1, 0));
+  // A tent at V to 5 us with neighbours at 1..4 us.
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  sdg::Tent tent;
+  tent.vertex = V;
+  tent.t_bottom = 0, tent.t_top = 5e-6;
+  for (int k = g.mesh.vertex_neighbour_offset[V]; k < g.mesh.vertex_neighbour_offset[V + 1]; ++k) {
+    tent.neighbours.push_back(g.mesh.vertex_neighbours[k]);
+    tent.neighbour_times.push_back(1e-6 * static_cast<double>(tent.neighbours.size()));
+  }
+  const auto made = growth.check_tent(tent, front);  // sigma_xx ~ 3.3 MPa > 3 MPa: a crack along y
+  ASSERT_EQ(made.size(), 1u);
+  const auto& ev = g.mesh.edges[made[0].edge].vertices;
+  const int far = ev[0] == V ? ev[1] : ev[0];
+  double far_time = -1;
+  for (std::size_t k = 0; k < tent.neighbours.size(); ++k)
+    if (tent.neighbours[k] == far) far_time = tent.neighbour_times[k];
+  const auto& pts = cracks.crack(made[0].edge).points;
+  const double xi = cracks.quadrature().points[0];
+  const double t_v0 = ev[0] == V ? 5e-6 : far_time, t_v1 = ev[1] == V ? 5e-6 : far_time;
+  EXPECT_NEAR(pts[0].time, (1 - xi) * t_v0 + xi * t_v1, 1e-18);
+}

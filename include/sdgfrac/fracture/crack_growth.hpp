@@ -23,6 +23,8 @@
 
 #include "sdgfrac/fracture/crack_interface.hpp"
 #include "sdgfrac/fracture/nucleation.hpp"
+#include "sdgfrac/sdg/front_solution.hpp"
+#include "sdgfrac/sdg/tent.hpp"
 
 namespace sdgfrac::fracture {
 
@@ -55,6 +57,12 @@ class CrackGrowth {
   std::vector<GrowthEvent> check_vertex(int vertex, double t_top, const Eigen::Matrix2d& stress,
                                         const FrontTime& front_time);
 
+  /// check_vertex for a solved tent: V = tent.vertex at tent.t_top, the
+  /// stress at V from the front over its star (vertex_stress), the far ends'
+  /// times from tent.neighbour_times. The one call a per-tent hook of the SDG
+  /// run needs.
+  std::vector<GrowthEvent> check_tent(const sdg::Tent& tent, const sdg::FrontSolution& front);
+
   /// Every edge made so far, in the order made (deterministic for one thread;
   /// with threads sort by (time, edge) before use).
   std::vector<GrowthEvent> events() const;
@@ -65,6 +73,10 @@ class CrackGrowth {
   mutable std::mutex mutex_;  // guards events_ only
   std::vector<GrowthEvent> events_;
 };
+
+/// Stress at vertex V on the current front: the traces of V's star triangles
+/// at V (discontinuous in DG), averaged with the triangles' areas as weights.
+Eigen::Matrix2d vertex_stress(const mesh::Mesh& mesh, const sdg::FrontSolution& front, int vertex);
 
 /// Mean unit direction from V's crack neighbours to V (the way a crack at V
 /// can grow), or nullopt when V is on no crack edge.

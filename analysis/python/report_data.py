@@ -60,6 +60,11 @@ class ReportData:
             return math.nan
         return float(f["value"])
 
+    def short_label(self, point):
+        """The factor levels ("10us / weibull"), or the label when there are no factors."""
+        parts = [self.factor_text(point, name) for name in self.manifest["factor_names"]]
+        return " / ".join(parts) if parts else point["label"]
+
     def curve_key(self, point):
         """Levels of every factor except the ramp time: one curve per key."""
         parts = [f"{name}={self.factor_text(point, name)}"

@@ -129,7 +129,7 @@ def active_count_bars(data):
         rows = data.rows("active_count", design_point_id=p["id"])
         if not rows or to_number(rows[0]["trials"]) <= 0:
             continue
-        labels.append(f"{p['id']}: {_short(p['label'])}")
+        labels.append(f"{p['id']}: {_short(data.short_label(p), 36)}")
         fractions.append([to_number(r["estimate"]) for r in sorted(rows, key=lambda r: int(r["k"]))])
     if not labels:
         data.notes.append("active_count_bars.png: no finished realisation with a known K")
@@ -225,7 +225,7 @@ def convergence(data, limit=12):
             ax.fill_between(n, [to_number(r["lower"]) for r in series], [to_number(r["upper"]) for r in series],
                             color=colours[k], alpha=0.18, lw=0)
         ax.set_ylim(-0.03, 1.03)
-        ax.set_title(f"{p['id']}: {_short(p['label'], 40)}", fontsize=8)
+        ax.set_title(f"{p['id']}: {_short(data.short_label(p), 40)}", fontsize=8)
         ax.set_xlabel("finished realisations n")
         ax.set_ylabel("running P(K = k)")
         ax.grid(alpha=0.3)

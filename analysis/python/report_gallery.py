@@ -83,7 +83,7 @@ def gallery(data):
         point = data.point(pick["design_point_id"])
         k = pick["active_perforations"]
         ax.set_title(f"realisation {rid} (dp {pick['design_point_id']}, #{pick['realisation_index']})\n"
-                     f"{_short(point['label'] if point else '', 36)}; K = "
+                     f"{_short(data.short_label(point) if point else '', 36)}; K = "
                      f"{'?' if k is None or (isinstance(k, float) and math.isnan(k)) else int(k)}", fontsize=8)
         ax.tick_params(labelsize=7)
         inset = ax.inset_axes([0.70, 0.70, 0.29, 0.29])

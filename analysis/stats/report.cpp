@@ -50,15 +50,31 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
   out << "P(K = k): probability of k active perforations ("
       << (tables.options.method == IntervalMethod::wilson ? "Wilson" : "Clopper-Pearson") << " " << percent
       << "% intervals in the report); E[...]: means\n";
+  // Short labels: the factor levels in factor-name order ("10us weibull"), the label without factors.
+  std::vector<std::string> labels;
+  for (const auto& record : store.design_points) {
+    std::string s;
+    for (const auto& name : store.factor_names) {
+      const auto it = record.factors.find(name);
+      s += (s.empty() ? "" : " ") + (it == record.factors.end() ? std::string("-") : it->second.text);
+    }
+    labels.push_back(s.empty() ? record.label : s);
+  }
+  if (!store.factor_names.empty()) {
+    out << "levels of:";
+    for (const auto& name : store.factor_names) out << " " << name;
+    out << "\n";
+  }
   std::size_t width = 12;
-  for (const auto& p : tables.points) width = std::max(width, std::min<std::size_t>(36, p.label.size() + 1));
-  out << "  dp " << padded("label", width) << " done fail";
+  for (const auto& l : labels) width = std::max(width, std::min<std::size_t>(36, l.size() + 1));
+  out << "  dp " << padded(store.factor_names.empty() ? "label" : "levels", width) << " done fail";
   for (int k = 0; k <= tables.perforations; ++k) out << "  P(K=" << k << ")";
   out << "   E[K] cracks  length[m]   more n\n";
-  for (const auto& p : tables.points) {
+  for (std::size_t i = 0; i < tables.points.size(); ++i) {
+    const auto& p = tables.points[i];
     char head[32];
     std::snprintf(head, sizeof head, "%4d ", p.id);
-    out << head << padded(p.label, width);
+    out << head << padded(labels[i], width);
     char counts[32];
     std::snprintf(counts, sizeof counts, "%5lld%5lld", static_cast<long long>(p.done), static_cast<long long>(p.failed));
     out << counts;

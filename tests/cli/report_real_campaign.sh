@@ -61,7 +61,7 @@ done
 if kill -0 "$campaign_pid" 2>/dev/null; then
   "$sdgfrac" report "$store" --out "$work/during" --no-figures > "$work/during.txt"
   grep -q 'queued or running' "$work/during.txt" || { echo "report of a running campaign should say what is unfinished" >&2; cat "$work/during.txt" >&2; exit 1; }
-  echo "report while the campaign ran: ok ($(done_count) done at the time)"
+  echo "report while the campaign ran: ok"
 else
   echo "note: the campaign finished before a report could be made while it ran" >&2
 fi

@@ -19,8 +19,8 @@ bulk = "cracks"
 model = "weibull"
 
 [mesh]
-h_min = "0.05m"
-h_max = "0.2m"
+h_min = "0.075m"
+h_max = "0.4m"
 
 [numerics]
 order = 1

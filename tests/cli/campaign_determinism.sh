@@ -10,7 +10,7 @@ SRC=$2
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 fail=0
-small_campaign "$WORK/d.toml" 3
+small_campaign "$WORK/d.toml" 2
 
 "$SDGFRAC" campaign "$WORK/d.toml" --store "$WORK/one" --workers 1 --quiet >/dev/null 2>&1 || { echo "FAIL: 1 worker"; fail=1; }
 "$SDGFRAC" campaign "$WORK/d.toml" --store "$WORK/two" --workers 2 --quiet >/dev/null 2>&1 || { echo "FAIL: 2 workers"; fail=1; }

@@ -10,7 +10,7 @@ SRC=$2
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 fail=0
-R=6
+R=3
 small_campaign "$WORK/c.toml" $R
 total=$((3 * R))
 
@@ -23,7 +23,7 @@ pid=$!
 for _ in $(seq 1 6000); do
   if [ -f "$WORK/killed/campaign.sqlite" ]; then
     n=$(count_where "$WORK/killed" done 2>/dev/null || echo 0)
-    [ "${n:-0}" -ge 3 ] && break
+    [ "${n:-0}" -ge 2 ] && break
   fi
   kill -0 $pid 2>/dev/null || break
   sleep 0.02

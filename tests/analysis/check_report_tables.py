@@ -133,7 +133,8 @@ def main():
                                                                   f"SQL {sd}")
             check(close(num(r["standard_error"]), sd / math.sqrt(n), 1e-7), f"dp {dp} {metric}: standard error")
         checked += 1
-    check(checked > 0, "no metric summary was checked")
+    (finished,), = q("SELECT COUNT(*) FROM realisations WHERE status = 'done'")
+    check(checked > 0 or finished == 0, "no metric summary was checked")
 
     # Realisations needed: the Wilson sample-size quadratic at each estimate.
     for r in rows(args.report, "required_realisations"):

@@ -65,4 +65,16 @@ for figure in activation_vs_ramp active_count_bars distributions convergence gal
   test -s "$work/broken/report/figures/$figure.png" || { echo "missing figure $figure.png" >&2; exit 1; }
 done
 grep -q 'What is missing' "$work/broken/report/index.html"
+# Nothing finished yet (all queued, no metric rows) and optional tables dropped: still a report.
+"$python" "$fixture" "$work/queued" --variant broken --per-point 2
+"$python" -c "import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.executescript(\"UPDATE realisations SET status = 'queued'; DELETE FROM metrics; DELETE FROM perforations;\"); db.commit()" "$work/queued/campaign.sqlite"
+"$sdgfrac" report "$work/queued" --out "$work/queued_report" > "$work/queued.txt"
+grep -q 'has no finished realisations yet' "$work/queued.txt"
+grep -q 'has no finished realisations yet' "$work/queued_report/index.html"
+"$python" "$checker" "$work/queued" "$work/queued_report"
+"$python" "$fixture" "$work/dropped" --variant broken --per-point 2
+"$python" -c "import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.executescript('DROP TABLE perforations; DROP TABLE design_point_factors; DROP TABLE campaign;'); db.commit()" "$work/dropped/campaign.sqlite"
+"$sdgfrac" report "$work/dropped" --out "$work/dropped_report" --no-figures > "$work/dropped.txt"
+grep -q "table 'perforations' is absent" "$work/dropped.txt"
+grep -q "the campaign table has no row" "$work/dropped.txt"
 echo "report end-to-end: ok"

@@ -25,13 +25,13 @@ namespace {
 const char* trivial_spec = R"(
 [campaign]
 master_seed = 1
-realisations_per_point = 50
+realisations_per_point = 10
 [grid]
 "nucleation.model" = ["deterministic", "weibull"]
 [store]
 bulk = "cracks"
 [mesh]
-h_min = "0.1m"
+h_min = "0.075m"
 h_max = "0.4m"
 [numerics]
 order = 1

@@ -43,10 +43,16 @@ int run_campaign(const CampaignArguments& args) {
     // Worker rank: the spec text comes from rank 0 (which also checked it).
     std::string message;
     if (!mpi.broadcast(false, message)) return 2;
-    const auto split = message.find('\n');
-    const auto spec = campaign::parse_campaign_spec(message.substr(split + 1), message.substr(0, split));
-    const auto points = campaign::design_points(spec);
-    campaign::run_mpi_worker(spec, points, mpi.rank());
+    try {
+      const auto split = message.find('\n');
+      const auto spec = campaign::parse_campaign_spec(message.substr(split + 1), message.substr(0, split));
+      const auto points = campaign::design_points(spec);
+      campaign::run_mpi_worker(spec, points, mpi.rank());
+    } catch (const std::exception& e) {
+      // Rank 0 would wait for this rank forever: take the whole job down.
+      std::cerr << "sdgfrac: rank " << mpi.rank() << " failed: " << e.what() << "\n";
+      mpi.abort(1);
+    }
     return 0;
   }
 

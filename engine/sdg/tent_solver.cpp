@@ -319,6 +319,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       if (other >= 0)
         for (int m = 0; m < n; ++m)
           if (tent.triangles[m] == other) f.neighbour = m;
+      system.set_neighbour(k, j, f.neighbour);
       if (ed.triangles[1] >= 0 && f.neighbour < 0) throw std::logic_error("tent: star is missing a triangle");
     }
   }

@@ -15,8 +15,12 @@
 // solve(): capacitance (Woodbury) form. With y_kj = V_kj^T c_o,
 //     c_k = D_k^-1 r_k - sum_j D_k^-1 U_kj y_kj,
 //     y_kj + V_kj^T sum_j' D_o^-1 U_oj' y_oj' = V_kj^T D_o^-1 r_o,
-// a dense system of size sum r * nf (72 for p = 1 around a vertex of degree
-// 6) instead of 5 nb n (120). solve_dense() assembles the full matrix, for tests.
+// a system of size sum r * nf (72 for p = 1 around a vertex of degree 6)
+// instead of 5 nb n (120). Grouping the y of both sides of each facet, it
+// is block tridiagonal around the star (cyclic around an interior vertex):
+// it is eliminated group by group in ring order (partial-pivoting LU of each
+// diagonal group block), which fills only the last group's row and column.
+// solve_dense() assembles and factors the full matrix, for tests.
 #include <array>
 #include <vector>
 
@@ -50,6 +54,9 @@ class TentSystem {
   Coupling& begin_coupling(int k, int j, int other, int rank, const Characteristic& ft,
                            const std::array<int, NF>& functions);
 
+  /// The tetrahedron across facet j of k (-1 on the boundary), coupled or not:
+  /// the ring order of the star, used to order the capacitance elimination.
+  void set_neighbour(int k, int j, int other) { across_[2 * k + j] = other; }
   void solve();        ///< capacitance form (see above)
   void solve_dense();  ///< the full matrix, partial-pivoting LU (reference)
   const Vector& solution(int k) const { return x_[k]; }
@@ -59,6 +66,10 @@ class TentSystem {
   std::vector<Block> diag_;
   std::vector<Vector> rhs_, x_, z_;
   std::vector<Coupling> coupling_;
+  std::vector<int> across_;                       ///< 2 per tetrahedron
+  // Group elimination of the capacitance system.
+  std::vector<std::vector<int>> group_rows_;
+  void solve_capacitance_by_groups(int size);
   std::vector<Factor> zu_;                        ///< D_k^-1 U_kj
   std::vector<Eigen::PartialPivLU<Block>> lu_;
   std::vector<int> offset_;                       ///< row of y_kj in the capacitance system

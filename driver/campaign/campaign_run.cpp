@@ -1,5 +1,9 @@
 #include "sdgfrac/campaign/campaign_run.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -26,13 +30,16 @@ std::string timestamp_for_dir() {
 
 bool is_previous(const fs::path& p) { return p.filename().string().rfind("previous-", 0) == 0; }
 
+/// Entries a store directory keeps when its contents are moved aside.
+bool stays(const fs::path& p) { return is_previous(p) || p.filename() == lock_file_name; }
+
 /// Moves every entry of dir (except earlier previous-* folders) into dir/previous-<timestamp>.
 std::string move_aside(const fs::path& dir) {
   fs::path target = dir / ("previous-" + timestamp_for_dir());
   for (int k = 1; fs::exists(target); ++k) target = dir / ("previous-" + timestamp_for_dir() + "-" + std::to_string(k));
   std::vector<fs::path> entries;
   for (const auto& e : fs::directory_iterator(dir))
-    if (!is_previous(e.path())) entries.push_back(e.path());
+    if (!stays(e.path())) entries.push_back(e.path());
   if (entries.empty()) return {};
   fs::create_directories(target);
   for (const auto& e : entries) fs::rename(e, target / e.filename());
@@ -42,11 +49,28 @@ std::string move_aside(const fs::path& dir) {
 bool has_entries(const fs::path& dir) {
   if (!fs::exists(dir)) return false;
   for (const auto& e : fs::directory_iterator(dir))
-    if (!is_previous(e.path())) return true;
+    if (!stays(e.path())) return true;
   return false;
 }
 
 }  // namespace
+
+StoreLock::StoreLock(const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path file = dir / lock_file_name;
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open " + file.string());
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError("--store", "DIR", dir.string(),
+                     "another `sdgfrac campaign` is running on this store (it holds " + file.string() + ")");
+  }
+}
+
+StoreLock::~StoreLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+}
 
 store::CampaignRecord campaign_record(const CampaignSpec& spec, const fs::path& spec_path) {
   store::CampaignRecord c;

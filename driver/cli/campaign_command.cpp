@@ -58,9 +58,13 @@ int run_campaign(const CampaignArguments& args) {
 
   campaign::CampaignSpec spec;
   std::optional<campaign::PreparedStore> prepared;
+  std::optional<campaign::StoreLock> lock;
   try {
     if (args.workers < -1) throw InputError("--workers", "N", std::to_string(args.workers), "must be >= 0");
     spec = campaign::load_campaign_spec(args.spec);
+    if (std::filesystem::exists(args.store) && !std::filesystem::is_directory(args.store))
+      throw InputError("--store", "DIR", args.store, "exists and is not a directory");
+    lock.emplace(args.store);
     prepared = campaign::prepare_store(spec, args.spec, args.store, args.start_new, args.retry_failed);
   } catch (...) {
     std::string none;

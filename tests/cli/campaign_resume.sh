@@ -28,6 +28,11 @@ for _ in $(seq 1 6000); do
   kill -0 $pid 2>/dev/null || break
   sleep 0.02
 done
+# A second campaign on the same store while the first runs is refused (exit 2).
+"$SDGFRAC" campaign "$WORK/c.toml" --store "$WORK/killed" --quiet >/dev/null 2>"$WORK/second.err"
+rc=$?
+if [ $rc -eq 2 ] && grep -q "another" "$WORK/second.err"; then echo "ok   concurrent campaign on the store refused: $(cat "$WORK/second.err")";
+else echo "FAIL: concurrent campaign on the store: exit $rc: $(cat "$WORK/second.err")"; fail=1; fi
 kill -KILL $pid 2>/dev/null
 wait $pid 2>/dev/null
 done_at_kill=$(count_where "$WORK/killed" done)

@@ -16,6 +16,21 @@
 
 namespace sdgfrac::campaign {
 
+/// DIR/campaign.lock, held (flock) by the one `sdgfrac campaign` process
+/// that may write the store; a second one is refused with InputError
+/// instead of redoing the first one's running realisations. Creates DIR.
+inline constexpr const char* lock_file_name = "campaign.lock";
+class StoreLock {
+ public:
+  explicit StoreLock(const std::filesystem::path& dir);
+  ~StoreLock();
+  StoreLock(const StoreLock&) = delete;
+  StoreLock& operator=(const StoreLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 struct PreparedStore {
   std::optional<store::Store> store;
   bool resumed = false;         ///< the store already held this campaign

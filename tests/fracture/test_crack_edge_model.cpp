@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
@@ -125,4 +126,40 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
   }
   std::printf("cell-average energy: left %.4e J/m, right %.4e J/m (pulse %.4e J/m)\n", left, right, pulse_energy);
   EXPECT_LT(right, 1e-3 * left);
+}
+
+TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
+  // DESIGN §1: same spec, same numbers, whatever the scheduling. Damaging
+  // crack line (finite strength) so that D, jump, energies and modes all move.
+  CrackLine s(false);
+  auto run_on = [&](int threads) {
+    Loading loading;
+    CrackInterface cracks(s.mesh, DamageModel{}, loading, std::vector<double>(s.mesh.vertex_count(), 0.1e6));
+    for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
+    CrackEdgeModel model(cracks);
+    sdg::RunSetup setup;
+    setup.mesh = &s.mesh;
+    setup.material = s.material;
+    setup.threads = threads;
+    setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
+    setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
+    setup.edge_model = &model;
+    setup.edge_model_advance = &model;
+    sdg::ElastodynamicsRun run(setup);
+    run.run(s.end_time());
+    std::vector<double> state;
+    for (int e : s.line)
+      for (const auto& p : cracks.crack(e).points)
+        state.insert(state.end(), {p.damage, p.jump[0], p.jump[1], p.time, p.dissipated, p.fluid_work});
+    state.push_back(cracks.dissipated_energy());
+    return state;
+  };
+  const auto one = run_on(1), two = run_on(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << i;
+  double max_damage = 0;
+  for (std::size_t i = 0; i + 1 < one.size(); i += 6) max_damage = std::max(max_damage, one[i]);
+  std::printf("damaging crack line: max D %.3f, dissipated %.4e J/m\n", max_damage, one.back());
+  EXPECT_GT(max_damage, 0.1);       // the pulse (0.22 MPa) damages the 0.1 MPa-strong line
+  EXPECT_GT(one.back(), 0.0);       // and that dissipates energy
 }

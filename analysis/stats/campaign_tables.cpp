@@ -337,6 +337,20 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
     if (point.done == 0)
       tables.notes.push_back("design point " + std::to_string(point.id) + " (" + point.label +
                              ") has no finished realisations yet");
+    // Identical repeats (e.g. deterministic nucleation without mesh perturbation): say so.
+    bool identical = point.done >= 2;
+    for (const auto& name : key_metrics()) {
+      const auto* m = point.metric(name);
+      if (!m || m->summary.count < 2 || m->summary.standard_deviation != 0.0) identical = false;
+    }
+    for (std::size_t k = 0; identical && k < point.active_count.size(); ++k)
+      if (point.active_count[k].successes != 0 && point.active_count[k].successes != point.active_count[k].trials)
+        identical = false;
+    if (identical)
+      tables.notes.push_back("design point " + std::to_string(point.id) + " (" + point.label + "): all " +
+                             std::to_string(point.done) +
+                             " finished realisations have identical outcomes (a deterministic model repeats one "
+                             "run): its probabilities are 0 or 1 and its intervals reflect only the count");
     tables.points.push_back(std::move(point));
   }
 

@@ -175,3 +175,25 @@ TEST_F(SqlStore, ChosenGalleryRealisationsAreDrawnOrExplained) {
   EXPECT_TRUE(said("realisation 4 has no bulk file"));
   EXPECT_TRUE(said("realisation 99 is not in the store"));
 }
+
+TEST_F(SqlStore, IdenticalRepeatsOfADesignPointAreNoted) {
+  EXPECT_FALSE(noted("identical outcomes"));  // dp 0 differs in crack_count (5, 7)
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((dir_ / "campaign.sqlite").c_str(), &db), SQLITE_OK);
+  const int rc = sqlite3_exec(db,
+                              "UPDATE metrics SET value = 5 WHERE realisation_id = 2 AND name = 'crack_count';"
+                              "INSERT INTO metrics VALUES (1, 'microcracks', 1), (2, 'microcracks', 1),"
+                              " (1, 'branching_events', 0), (2, 'branching_events', 0), (1, 'fracture_length', 0.5),"
+                              " (2, 'fracture_length', 0.5), (1, 'radial_reach', 0.2), (2, 'radial_reach', 0.2);",
+                              nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  ASSERT_EQ(rc, SQLITE_OK);
+  const auto tables = sa::compute_tables(sa::read_store(dir_), {});
+  const auto count = std::count_if(tables.notes.begin(), tables.notes.end(), [](const std::string& n) {
+    return n.find("identical outcomes") != std::string::npos;
+  });
+  EXPECT_EQ(count, 1);
+  EXPECT_TRUE(std::any_of(tables.notes.begin(), tables.notes.end(), [](const std::string& n) {
+    return n.find("design point 0 (deterministic): all 2 finished realisations have identical") != std::string::npos;
+  }));
+}

@@ -112,7 +112,7 @@ void BM_WellboreRun(benchmark::State& state) {
   state.counters["tets/s"] = benchmark::Counter(static_cast<double>(tets), benchmark::Counter::kIsRate);
   state.counters["simulated_us"] = static_cast<double>(state.range(1));
 }
-BENCHMARK(BM_WellboreRun)->Args({1, 20})->Args({2, 20})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_WellboreRun)->Args({1, 20})->Args({2, 20})->Args({1, 100})->Args({2, 100})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

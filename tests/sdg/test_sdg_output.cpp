@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/snapshot_writer.hpp"
 
@@ -49,4 +50,15 @@ TEST(SnapshotWriter, WritesCellAveragesEnergyHistoryAndXdmfTimeSeries) {
   EXPECT_NE(text.str().find("energy_density"), std::string::npos);
   EXPECT_NE(text.str().find("Temporal"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST(ElastodynamicsRun, InvalidOrderOrMaterialIsAnInputError) {
+  const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 2, 2);
+  RunSetup setup;
+  setup.mesh = &mesh;
+  setup.order = 4;
+  EXPECT_THROW(ElastodynamicsRun{setup}, sdgfrac::InputError);
+  setup.order = 1;
+  setup.material.poisson_ratio = 0.5;
+  EXPECT_THROW(ElastodynamicsRun{setup}, sdgfrac::InputError);
 }

@@ -75,7 +75,6 @@ class TentSystem {
   std::vector<int> offset_;                       ///< row of y_kj in the capacitance system
   Eigen::MatrixXd cap_;
   Eigen::VectorXd cap_rhs_, y_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> cap_lu_;
 };
 
 }  // namespace sdgfrac::sdg

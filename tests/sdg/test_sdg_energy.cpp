@@ -89,3 +89,27 @@ TEST(Determinism, OneAndTwoThreadsAndRepeatedRunsGiveBitIdenticalFronts) {
     EXPECT_EQ(a.history[i].strain, b.history[i].strain);
   }
 }
+
+TEST(EnergyBalance, EnergyGainIsTheBoundaryWorkLessANonNegativeSmallDissipation) {
+  // A pressure ramp on every side of a square at rest: the boundary work W
+  // (int s*.v* over the boundary facets) goes into kinetic + strain energy,
+  // minus the numerical dissipation of the scheme (>= 0, small when resolved).
+  const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 12, 12);
+  RunSetup setup;
+  setup.mesh = &mesh;
+  const double cd = sdgfrac::Material{}.dilatational_speed();
+  const double ramp = 0.5 / cd;
+  setup.boundary.outer = BoundaryCondition::pressure([=](double t) { return 1e6 * std::min(t / ramp, 1.0); });
+  ElastodynamicsRun run(setup);
+  std::vector<double> flats{0.25 / cd, 0.5 / cd, 0.75 / cd};
+  run.run(1.0 / cd, flats);
+  const auto& h = run.energy_history();
+  ASSERT_EQ(h.size(), 5u);
+  for (std::size_t i = 1; i < h.size(); ++i) {
+    const double gain = h[i].kinetic + h[i].strain - h[0].kinetic - h[0].strain;
+    std::printf("  t = %.2f m/c_d: energy gain %.5e J/m, boundary work %.5e J/m\n", h[i].time * cd, gain, h[i].boundary_work);
+    EXPECT_GT(h[i].boundary_work, 0.0);
+    EXPECT_LE(gain, h[i].boundary_work * (1 + 1e-12));
+    EXPECT_GE(gain, 0.95 * h[i].boundary_work);
+  }
+}

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "sdgfrac/engine/realisation.hpp"
-#include "sdgfrac/engine/crack_growth.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/fracture/crack_interface.hpp"
 #include "sdgfrac/fracture/crack_metrics.hpp"
 #include "sdgfrac/fracture/strength.hpp"
@@ -93,9 +93,14 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const InSituStress in_situ = spec.in_situ;
   const double radius = spec.geometry.wellbore_radius;
   setup.initial = [in_situ, radius](const mesh::Point& x) { return sdg::kirsch_state(in_situ, radius, x); };
-  CrackGrowth growth(mesh, cracks, spec.damage.beta_s, spec.nucleation.max_misalignment);
-  setup.after_tent = [&growth](const sdg::Tent& tent, const sdg::FrontSolution& front) {
-    growth.after_tent(tent, front);
+  // Nucleation and propagation at every pitched vertex (Fig. 2), except on
+  // the outer boundary, which stands for the far field.
+  fracture::GrowthOptions growth_options;
+  growth_options.max_misalignment = spec.nucleation.max_misalignment;
+  fracture::CrackGrowth growth(cracks, growth_options);
+  setup.after_tent = [&growth, &mesh](const sdg::Tent& tent, const sdg::FrontSolution& front) {
+    if (mesh.vertex_tags[static_cast<std::size_t>(tent.vertex)] & mesh::vertex_outer_boundary) return;
+    growth.check_tent(tent, front);
   };
   setup.edge_model = &crack_model;
   setup.edge_model_advance = &crack_model;

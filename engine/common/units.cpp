@@ -10,24 +10,28 @@ namespace sdgfrac {
 
 namespace {
 
+/// A unit: SI value = number * multiplier / divisor. Sub-units divide by an
+/// exact power of ten so that "10us" gives exactly the double nearest 1e-5.
 struct Unit {
   std::string_view symbol;
   Dimension dimension;
-  double to_si;
+  double multiplier;
+  double divisor = 1.0;
 };
 
 constexpr double deg = std::numbers::pi / 180.0;
 
 constexpr std::array units{
-    Unit{"m", Dimension::length, 1.0},          Unit{"cm", Dimension::length, 1e-2},
-    Unit{"mm", Dimension::length, 1e-3},        Unit{"um", Dimension::length, 1e-6},
-    Unit{"s", Dimension::time, 1.0},            Unit{"ms", Dimension::time, 1e-3},
-    Unit{"us", Dimension::time, 1e-6},          Unit{"ns", Dimension::time, 1e-9},
+    Unit{"m", Dimension::length, 1.0},          Unit{"cm", Dimension::length, 1.0, 1e2},
+    Unit{"mm", Dimension::length, 1.0, 1e3},    Unit{"um", Dimension::length, 1.0, 1e6},
+    Unit{"s", Dimension::time, 1.0},            Unit{"ms", Dimension::time, 1.0, 1e3},
+    Unit{"us", Dimension::time, 1.0, 1e6},      Unit{"ns", Dimension::time, 1.0, 1e9},
+    Unit{"min", Dimension::time, 60.0},         Unit{"h", Dimension::time, 3600.0},
     Unit{"Pa", Dimension::stress, 1.0},         Unit{"kPa", Dimension::stress, 1e3},
     Unit{"MPa", Dimension::stress, 1e6},        Unit{"GPa", Dimension::stress, 1e9},
     Unit{"kg/m^3", Dimension::density, 1.0},    Unit{"kg/m3", Dimension::density, 1.0},
     Unit{"m^2", Dimension::area, 1.0},          Unit{"m2", Dimension::area, 1.0},
-    Unit{"cm^2", Dimension::area, 1e-4},        Unit{"mm^2", Dimension::area, 1e-6},
+    Unit{"cm^2", Dimension::area, 1.0, 1e4},    Unit{"mm^2", Dimension::area, 1.0, 1e6},
     Unit{"J/m^2", Dimension::energy_per_area, 1.0},
     Unit{"J/m2", Dimension::energy_per_area, 1.0},
     Unit{"deg", Dimension::angle, deg},         Unit{"rad", Dimension::angle, 1.0},
@@ -61,7 +65,7 @@ std::optional<double> parse_quantity(std::string_view text, Dimension d) {
   double number = 0.0;
   const char* first = text.data();
   const char* last = text.data() + text.size();
-  if (*first == '+') ++first;
+  if (*first == '+' && last - first > 1 && first[1] != '-') ++first;
   auto [end, ec] = std::from_chars(first, last, number);
   if (ec != std::errc{} || !std::isfinite(number)) return std::nullopt;
   std::string_view suffix = trim(std::string_view(end, static_cast<size_t>(last - end)));
@@ -69,7 +73,7 @@ std::optional<double> parse_quantity(std::string_view text, Dimension d) {
   for (const Unit& u : units)
     if (u.symbol == suffix) {
       if (u.dimension != d) return std::nullopt;
-      return number * u.to_si;
+      return number * u.multiplier / u.divisor;
     }
   return std::nullopt;
 }

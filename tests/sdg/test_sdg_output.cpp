@@ -62,3 +62,16 @@ TEST(ElastodynamicsRun, InvalidOrderOrMaterialIsAnInputError) {
   setup.material.poisson_ratio = 0.5;
   EXPECT_THROW(ElastodynamicsRun{setup}, sdgfrac::InputError);
 }
+
+TEST(ElastodynamicsRun, ProgressLineReportsSimulatedTimeAndTentRate) {
+  const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 3, 3);
+  RunSetup setup;
+  setup.mesh = &mesh;
+  setup.progress_line = true;
+  ElastodynamicsRun run(setup);
+  testing::internal::CaptureStderr();
+  run.run(0.1 / run.medium().dilatational_speed());
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("sdg: t = "), std::string::npos) << err;
+  EXPECT_NE(err.find("tents/s"), std::string::npos) << err;
+}

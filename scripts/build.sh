@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Configure and build sdgfrac in ./build (Release). Usage: scripts/build.sh [cmake args...]
+# Configure and build sdgfrac in ./build (Release).
+# Usage: scripts/build.sh [target ...]   (default: everything, tests and benchmarks included)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" > build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
-cmake --build build -j"$jobs"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build-configure.log 2>&1 || { cat build-configure.log; exit 1; }
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build build -j"$jobs" "${targets[@]}"

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh
+bash scripts/build.sh sdgfrac
 store=out/demo-store
 ./build/bin/sdgfrac campaign campaigns/demo.toml --store "$store"
 ./build/bin/sdgfrac report "$store" --out out/demo-report

@@ -458,7 +458,6 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       const Geometry& g = geo[k];
       for (const Facet& f : g.facets) {
         if (f.kind != FacetKind::model || !f.plus) continue;  // once per edge: from its side +
-        const Geometry& h = geo[f.neighbour];
         const int nface = f.face == 2 ? 1 : 2;
         EdgeSweep sweep;
         sweep.edge = f.edge;
@@ -479,7 +478,6 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
           for (int l = 0; l < nf; ++l) out.template segment<5>(5 * l) = system.solution(f.neighbour).template segment<5>(5 * ref_.face_functions[nface][l]);
           return out;
         }();
-        (void)h;
         const EdgeFrame frame = f.frame;
         const Eigen::Vector2d z = z_;
         const double tb = tent.t_bottom, tt = tent.t_top;

@@ -1,10 +1,10 @@
 #include "sdgfrac/store/bulk.hpp"
 
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "sdgfrac/io/hdf5_file.hpp"
+#include "sdgfrac/io/xdmf.hpp"
 
 namespace sdgfrac::store {
 
@@ -27,57 +27,24 @@ void check_sizes(const BulkData& b) {
   if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
 }
 
-std::string dataitem(const std::string& h5, const std::string& path, std::size_t rows, std::size_t cols,
-                     const char* type) {
-  std::ostringstream s;
-  s << "<DataItem Format=\"HDF\" NumberType=\"" << type << "\" Precision=\"" << (std::string(type) == "Int" ? 4 : 8)
-    << "\" Dimensions=\"" << rows;
-  if (cols) s << " " << cols;
-  s << "\">" << h5 << ":" << path << "</DataItem>";
-  return s.str();
-}
-
 }  // namespace
 
 std::string xdmf_text(const std::string& h5, const BulkData& b) {
   const std::size_t n = b.vertices.size() / 2, m = b.triangles.size() / 3, e = b.edge_vertices.size() / 2,
                     k = b.crack_edges.size() / 2;
-  const std::string geometry = "<Geometry GeometryType=\"XY\">" + dataitem(h5, "/mesh/vertices", n, 2, "Float") +
-                               "</Geometry>";
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
-  x << "<Grid Name=\"mesh\" GridType=\"Uniform\">\n";
-  x << "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" << m << "\">"
-    << dataitem(h5, "/mesh/triangles", m, 3, "Int") << "</Topology>\n"
-    << geometry << "\n";
-  if (!b.strength.empty())
-    x << "<Attribute Name=\"strength\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << dataitem(h5, "/strength", n, 0, "Float") << "</Attribute>\n";
-  x << "</Grid>\n";
-  if (e > 0) {
-    x << "<Grid Name=\"edges\" GridType=\"Uniform\">\n";
-    x << "<Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << e << "\">"
-      << dataitem(h5, "/mesh/edge_vertices", e, 2, "Int") << "</Topology>\n"
-      << geometry << "\n";
-    x << "<Attribute Name=\"edge_tag\" AttributeType=\"Scalar\" Center=\"Cell\">"
-      << dataitem(h5, "/mesh/edge_tags", e, 0, "Int") << "</Attribute>\n";
-    x << "</Grid>\n";
-  }
-  if (k > 0) {
-    x << "<Grid Name=\"cracks\" GridType=\"Uniform\">\n";
-    x << "<Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << k << "\">"
-      << dataitem(h5, "/cracks/edges", k, 2, "Int") << "</Topology>\n"
-      << geometry << "\n";
-    x << "<Attribute Name=\"damage\" AttributeType=\"Scalar\" Center=\"Cell\">"
-      << dataitem(h5, "/cracks/damage", k, 0, "Float") << "</Attribute>\n";
-    x << "<Attribute Name=\"opening\" AttributeType=\"Scalar\" Center=\"Cell\">"
-      << dataitem(h5, "/cracks/opening", k, 0, "Float") << "</Attribute>\n";
-    x << "<Attribute Name=\"perforation\" AttributeType=\"Scalar\" Center=\"Cell\">"
-      << dataitem(h5, "/cracks/perforation", k, 0, "Int") << "</Attribute>\n";
-    x << "</Grid>\n";
-  }
-  x << "</Domain>\n</Xdmf>\n";
-  return x.str();
+  std::vector<io::XdmfGrid> grids;
+  io::XdmfGrid mesh{"mesh", "Triangle", "/mesh/triangles", m, "/mesh/vertices", n, {}};
+  if (!b.strength.empty()) mesh.attributes.push_back({"strength", "Node", "/strength", {n}, false});
+  grids.push_back(mesh);
+  if (e > 0)
+    grids.push_back({"edges", "Polyline", "/mesh/edge_vertices", e, "/mesh/vertices", n,
+                     {{"edge_tag", "Cell", "/mesh/edge_tags", {e}, true}}});
+  if (k > 0)
+    grids.push_back({"cracks", "Polyline", "/cracks/edges", k, "/mesh/vertices", n,
+                     {{"damage", "Cell", "/cracks/damage", {k}, false},
+                      {"opening", "Cell", "/cracks/opening", {k}, false},
+                      {"perforation", "Cell", "/cracks/perforation", {k}, true}}});
+  return io::xdmf_text(h5, grids);
 }
 
 std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,

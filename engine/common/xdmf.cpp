@@ -46,10 +46,8 @@ void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, c
 
 }  // namespace
 
-void write_xdmf(const std::filesystem::path& xdmf_path, const std::filesystem::path& hdf5_file,
-                const std::vector<XdmfGrid>& grids) {
+std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grids) {
   std::ostringstream out;
-  const std::string file = hdf5_file.filename().string();
   out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
   bool any_time = false;
   for (const XdmfGrid& g : grids) {
@@ -66,13 +64,19 @@ void write_xdmf(const std::filesystem::path& xdmf_path, const std::filesystem::p
     out << "    </Grid>\n";
   }
   out << "  </Domain>\n</Xdmf>\n";
+  return out.str();
+}
+
+void write_xdmf(const std::filesystem::path& xdmf_path, const std::filesystem::path& hdf5_file,
+                const std::vector<XdmfGrid>& grids) {
+  const std::string text = xdmf_text(hdf5_file.filename().string(), grids);
   // Write to a temporary name and rename, so a reader never sees half a file.
   std::filesystem::path tmp = xdmf_path;
   tmp += ".tmp";
   {
     std::ofstream f(tmp);
     if (!f) throw std::runtime_error("cannot write " + xdmf_path.string());
-    f << out.str();
+    f << text;
     if (!f) throw std::runtime_error("cannot write " + xdmf_path.string());
   }
   std::filesystem::rename(tmp, xdmf_path);

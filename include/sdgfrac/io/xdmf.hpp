@@ -26,6 +26,10 @@ struct XdmfGrid {
   double time = -1.0;                 ///< >= 0: part of a temporal collection
 };
 
+/// The XDMF text of the grids, referencing `hdf5_file_name` (a name relative
+/// to the XDMF file).
+std::string xdmf_text(const std::string& hdf5_file_name, const std::vector<XdmfGrid>& grids);
+
 /// Writes `xdmf_path` with the grids, referencing `hdf5_file` by its file name
 /// (the two files live side by side). Grids with time >= 0 form one temporal
 /// collection; the others are listed as they are.

@@ -34,7 +34,16 @@ CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model,
 
 std::vector<int> CrackInterface::crack_edges() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return order_;
+  return edges_in_mesh_order_unlocked();
+}
+
+// Concurrent tents may add cracks in any order; every listing and every sum
+// over crack edges goes by mesh edge index so that results do not depend on
+// the thread count.
+std::vector<int> CrackInterface::edges_in_mesh_order_unlocked() const {
+  std::vector<int> sorted = order_;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted;
 }
 
 std::size_t CrackInterface::crack_count() const {
@@ -187,7 +196,7 @@ void CrackInterface::advance_facet(int edge, int pitched_vertex, double t_bottom
 double CrackInterface::dissipated_energy() const {
   std::lock_guard<std::mutex> lock(mutex_);
   double total = 0;
-  for (int e : order_) {
+  for (int e : edges_in_mesh_order_unlocked()) {
     const CrackEdge& c = slots_[e];
     const double L = edge_frame(*mesh_, e).length;
     for (std::size_t q = 0; q < c.points.size(); ++q) total += rule_.weights[q] * L * c.points[q].dissipated;
@@ -198,7 +207,7 @@ double CrackInterface::dissipated_energy() const {
 double CrackInterface::fluid_work() const {
   std::lock_guard<std::mutex> lock(mutex_);
   double total = 0;
-  for (int e : order_) {
+  for (int e : edges_in_mesh_order_unlocked()) {
     const CrackEdge& c = slots_[e];
     const double L = edge_frame(*mesh_, e).length;
     for (std::size_t q = 0; q < c.points.size(); ++q) total += rule_.weights[q] * L * c.points[q].fluid_work;
@@ -209,7 +218,7 @@ double CrackInterface::fluid_work() const {
 CrackNetwork CrackInterface::network() const {
   std::lock_guard<std::mutex> lock(mutex_);
   CrackNetwork net;
-  for (int e : order_) {
+  for (int e : edges_in_mesh_order_unlocked()) {
     const CrackEdge& c = slots_[e];
     net.edges.push_back(mesh_->edges[e].vertices);
     double D = 0, opening = 0;

@@ -59,7 +59,7 @@ class CrackInterface {
   const DamageModel& model() const { return model_; }
   const EdgeQuadrature& quadrature() const { return rule_; }
   const std::vector<double>& vertex_strength() const { return strength_; }
-  /// Crack edges in the order they were made (perforations first).
+  /// Crack edges by mesh edge index (deterministic whatever the thread count).
   std::vector<int> crack_edges() const;
   std::size_t crack_count() const;
   /// Flag per mesh edge (for best_aligned_edge's exclusion).
@@ -124,6 +124,7 @@ class CrackInterface {
 
  private:
   DamageTargetRule default_rule() const;
+  std::vector<int> edges_in_mesh_order_unlocked() const;
   void update_connectivity();  // with mutex_ held
   std::vector<bool> cracked_edges_unlocked() const;
   const mesh::Mesh* mesh_;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/fracture/crack_interface.hpp"
@@ -15,7 +16,6 @@
 #include "sdgfrac/fracture/strength.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
-#include "sdgfrac/sdg/kirsch.hpp"
 
 namespace sdgfrac {
 
@@ -25,22 +25,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// Boundary conditions of the paper's problem (DESIGN §2): pressure p(t) on
-/// the wall; far field absorbing against the Kirsch state (or its traction).
-sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec) {
-  const InSituStress in_situ = spec.in_situ;
-  const double a = spec.geometry.wellbore_radius;
-  auto kirsch = [in_situ, a](const mesh::Point& x, double) { return sdg::kirsch_state(in_situ, a, x); };
-  const Loading loading = spec.loading;
-  sdg::BoundaryConditions bc;
-  bc.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing ? sdg::BoundaryCondition::absorbing(kirsch)
-                                                                       : sdg::BoundaryCondition::traction_of(kirsch);
-  bc.wellbore = sdg::BoundaryCondition::pressure([loading](double t) { return loading.pressure(t); });
-  bc.perforation = sdg::PerforationFaces::pressurised;  // overridden by the crack interface model
-  bc.perforation_pressure = [loading](double t) { return loading.pressure(t); };
-  return bc;
 }
 
 /// Energy history on every flat front (strain energy relative to the
@@ -89,10 +73,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   setup.order = spec.numerics.order;
   setup.safety = spec.numerics.causality_safety;
   setup.threads = spec.numerics.threads;
-  setup.boundary = wellbore_boundary(spec);
-  const InSituStress in_situ = spec.in_situ;
-  const double radius = spec.geometry.wellbore_radius;
-  setup.initial = [in_situ, radius](const mesh::Point& x) { return sdg::kirsch_state(in_situ, radius, x); };
+  setup.boundary = wellbore_boundary(spec);  // perforation faces: overridden by the crack interface model
+  setup.initial = [&spec](const mesh::Point& x) { return wellbore_initial_state(spec, x); };
   // Nucleation and propagation at every pitched vertex (Fig. 2), except on
   // the outer boundary, which stands for the far field.
   fracture::GrowthOptions growth_options;

@@ -1,0 +1,26 @@
+// Boundary conditions and initial state of the wellbore problem.
+#include "sdgfrac/engine/wellbore_boundary.hpp"
+
+#include "sdgfrac/sdg/kirsch.hpp"
+
+namespace sdgfrac {
+
+sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec) {
+  const InSituStress in_situ = spec.in_situ;
+  const double a = spec.geometry.wellbore_radius;
+  auto kirsch = [in_situ, a](const mesh::Point& x, double) { return sdg::kirsch_state(in_situ, a, x); };
+  const Loading loading = spec.loading;
+  sdg::BoundaryConditions bc;
+  bc.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing ? sdg::BoundaryCondition::absorbing(kirsch)
+                                                                       : sdg::BoundaryCondition::traction_of(kirsch);
+  bc.wellbore = sdg::BoundaryCondition::pressure([loading](double t) { return loading.pressure(t); });
+  bc.perforation = sdg::PerforationFaces::pressurised;
+  bc.perforation_pressure = [loading](double t) { return loading.pressure(t); };
+  return bc;
+}
+
+sdg::State wellbore_initial_state(const RealisationSpec& spec, const mesh::Point& x) {
+  return sdg::kirsch_state(spec.in_situ, spec.geometry.wellbore_radius, x);
+}
+
+}  // namespace sdgfrac

@@ -1,0 +1,19 @@
+#pragma once
+// Boundary conditions of the paper's wellbore problem (DESIGN §2, issue 3):
+// pressure p(t) = p_max min(t / t_r, 1) on the wall and on the perforation
+// faces; the far field absorbing against the Kirsch state (or carrying its
+// traction). Shared by run_realisation and the benchmarks, so that the runs
+// with and without fracture see the same loading.
+#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/sdg/boundary_conditions.hpp"
+
+namespace sdgfrac {
+
+/// The boundary conditions of `spec`'s wellbore problem. Perforation faces
+/// are pressurised by the kernel; a crack-interface model overrides them.
+sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec);
+
+/// The Kirsch in-situ state (zero velocity) of `spec` at x: the initial state.
+sdg::State wellbore_initial_state(const RealisationSpec& spec, const mesh::Point& x);
+
+}  // namespace sdgfrac

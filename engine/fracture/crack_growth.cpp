@@ -1,7 +1,9 @@
 // Nucleation and propagation after a tent (Fig. 2).
 #include "sdgfrac/fracture/crack_growth.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace sdgfrac::fracture {
 
@@ -23,19 +25,80 @@ std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, in
   return sum.normalized();
 }
 
-CrackGrowth::CrackGrowth(CrackInterface& cracks, GrowthOptions options) : cracks_(&cracks), options_(options) {}
+CrackGrowth::CrackGrowth(CrackInterface& cracks, GrowthOptions options)
+    : cracks_(&cracks), options_(options), made_at_(cracks.mesh().edge_count(), std::numeric_limits<double>::infinity()),
+      arrival_(cracks.mesh().vertex_count()) {
+  if (!(options_.max_tip_speed > 0))
+    throw std::invalid_argument("CrackGrowth: max_tip_speed must be positive (infinity: no limit)");
+  for (int e : cracks.crack_edges()) made_at_[static_cast<std::size_t>(e)] = cracks.crack(e).created;
+  // Perforations (and any crack present at the start) reached their vertices at their creation.
+  for (std::size_t v = 0; v < arrival_.size(); ++v) arrival_[v] = arrival_from_edges(static_cast<int>(v));
+}
+
+double CrackGrowth::made_time(int edge) const {
+  const double t = made_at_[static_cast<std::size_t>(edge)];
+  return std::isfinite(t) ? t : cracks_->crack(edge).created;  // a crack added by someone else
+}
+
+CrackArrival CrackGrowth::arrival_from_edges(int vertex) const {
+  const mesh::Mesh& m = cracks_->mesh();
+  CrackArrival a;
+  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
+    const int e = m.vertex_edges[k];
+    if (cracks_->is_crack(e)) a.time = std::min(a.time, made_time(e));
+  }
+  if (!std::isfinite(a.time)) return a;
+  // Forward: the way the crack came, from the far ends of the edges that
+  // brought it (made first) to V. Later edges out of V do not change it.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  int count = 0;
+  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
+    const int e = m.vertex_edges[k];
+    if (!cracks_->is_crack(e) || made_time(e) != a.time) continue;
+    const auto& v = m.edges[e].vertices;
+    sum += (m.vertices[vertex] - m.vertices[v[0] == vertex ? v[1] : v[0]]).normalized();
+    ++count;
+  }
+  // A crack that came through V both ways (a perforation's interior): any way off it is forward.
+  if (sum.norm() >= 1e-9 * count) a.forward = sum.normalized();
+  return a;
+}
+
+double CrackGrowth::arrival_seen_from(int vertex, int w) const {
+  // W's record from its last tent, and the crack edges W -> X of the triangles
+  // (V, W, X) of V's star: only tents at W or X (V's neighbours, never
+  // concurrent with V's tent) change those.
+  const mesh::Mesh& m = cracks_->mesh();
+  double t = arrival_[static_cast<std::size_t>(w)].time;
+  for (int k = m.vertex_triangle_offset[vertex]; k < m.vertex_triangle_offset[vertex + 1]; ++k) {
+    const auto& tri = m.triangles[m.vertex_triangles[k]];
+    if (tri[0] != w && tri[1] != w && tri[2] != w) continue;
+    int x = -1;
+    for (int i = 0; i < 3; ++i)
+      if (tri[i] != w && tri[i] != vertex) x = tri[i];
+    for (int j = m.vertex_edge_offset[w]; j < m.vertex_edge_offset[w + 1]; ++j) {
+      const int e = m.vertex_edges[j];
+      const auto& ev = m.edges[e].vertices;
+      if ((ev[0] == x || ev[1] == x) && cracks_->is_crack(e)) t = std::min(t, made_time(e));
+    }
+  }
+  return t;
+}
 
 std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, const Eigen::Matrix2d& stress,
-                                                   const FrontTime& front_time) {
+                                                   const FrontTime& front_time, std::int64_t tent) {
   std::vector<GrowthEvent> made;
+  const mesh::Mesh& m = cracks_->mesh();
+  // V's record: edges made at V by its neighbours since its last tent are in now.
+  arrival_[static_cast<std::size_t>(vertex)] = arrival_from_edges(vertex);
+  if (!options_.requests_on_outer_boundary && (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
+    return made;
   const double strength = cracks_->vertex_strength()[vertex];
   const auto requests = crack_requests(stress, cracks_->model().beta_s, strength, options_.samples);
   if (requests.empty()) return made;
-  const mesh::Mesh& m = cracks_->mesh();
-  const auto away = growth_direction(*cracks_, vertex);
-  bool on_crack = false;
-  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k)
-    on_crack = on_crack || cracks_->is_crack(m.vertex_edges[k]);
+  const CrackArrival here = arrival_[static_cast<std::size_t>(vertex)];
+  const bool on_crack = std::isfinite(here.time);
+  const auto& away = here.forward;
   for (const auto& r : requests) {
     // Already served by a crack edge of V running this way?
     bool served = false;
@@ -53,11 +116,40 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
       excluded[m.vertex_edges[k]] = cracks_->is_crack(m.vertex_edges[k]);
     const auto choice = best_aligned_edge(m, vertex, r.crack_angle, excluded, away);
     if (!choice || choice->misalignment > options_.max_misalignment) continue;
+    const int far = choice->far_vertex;
+    const double length = (m.vertices[far] - m.vertices[vertex]).norm();
+    // Which crack vertex this edge extends, and since when the crack is there.
+    int from = -1;
+    double t_from = 0;
+    if (on_crack) {
+      from = vertex, t_from = here.time;
+    } else if (const double t_far = arrival_seen_from(vertex, far); std::isfinite(t_far)) {
+      // A nucleus at V joining the crack at W = far: the crack advancing W -> V.
+      // It may not run backwards from W either (W's forward direction).
+      const auto& w_forward = arrival_[static_cast<std::size_t>(far)].forward;
+      if (w_forward && (m.vertices[vertex] - m.vertices[far]).dot(*w_forward) <= 0) continue;
+      from = far, t_from = t_far;
+    }
+    if (from >= 0 && t_top < t_from + length / options_.max_tip_speed) {  // the tip cannot be at the far end yet
+      deferred_.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
     const auto& ev = m.edges[choice->edge].vertices;
     const double t0 = ev[0] == vertex ? t_top : front_time(ev[0]);
     const double t1 = ev[1] == vertex ? t_top : front_time(ev[1]);
     cracks_->add_crack(choice->edge, t0, t1);
-    made.push_back({vertex, choice->edge, t_top, r.crack_angle, choice->misalignment, r.effective_stress, on_crack});
+    made_at_[static_cast<std::size_t>(choice->edge)] = t_top;
+    GrowthEvent event;
+    event.vertex = vertex;
+    event.edge = choice->edge;
+    event.time = t_top;
+    event.crack_angle = r.crack_angle;
+    event.misalignment = choice->misalignment;
+    event.effective_stress = r.effective_stress;
+    event.at_tip = on_crack;
+    event.from_vertex = from;
+    event.tent = tent;
+    made.push_back(event);
   }
   if (!made.empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -91,12 +183,39 @@ std::vector<GrowthEvent> CrackGrowth::check_tent(const sdg::Tent& tent, const sd
       if (tent.neighbours[k] == v) return tent.neighbour_times[k];
     return tent.t_top;  // V itself
   };
-  return check_vertex(tent.vertex, tent.t_top, sigma, front_time);
+  return check_vertex(tent.vertex, tent.t_top, sigma, front_time, tent.id);
 }
 
 std::vector<GrowthEvent> CrackGrowth::events() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return events_;
+  std::vector<GrowthEvent> sorted;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    sorted = events_;
+  }
+  // An edge is made once, so (time, edge) is a total order.
+  std::sort(sorted.begin(), sorted.end(), [](const GrowthEvent& a, const GrowthEvent& b) {
+    return a.time != b.time ? a.time < b.time : a.edge < b.edge;
+  });
+  return sorted;
+}
+
+double rayleigh_speed_ratio(double nu) {
+  if (!(nu > -1 && nu < 0.5)) throw std::invalid_argument("rayleigh_speed_ratio: Poisson ratio must be in (-1, 0.5)");
+  // Squared, the Rayleigh equation is y (y^3 - 8 y^2 + (24 - 16 k^2) y - 16 (1 - k^2)) = 0, y = x^2.
+  // The cubic is -16 (1 - k^2) < 0 at y = 0 and 1 at y = 1, and its root in (0, 1) solves the
+  // unsquared equation (whose two sides are then both positive).
+  const double k2 = (1 - 2 * nu) / (2 * (1 - nu));
+  auto cubic = [k2](double y) { return ((y - 8) * y + (24 - 16 * k2)) * y - 16 * (1 - k2); };
+  double lo = 0, hi = 1;
+  for (int i = 0; i < 100 && hi - lo > 1e-16; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (cubic(mid) < 0 ? lo : hi) = mid;
+  }
+  return std::sqrt(0.5 * (lo + hi));
+}
+
+double rayleigh_speed(const Material& material) {
+  return rayleigh_speed_ratio(material.poisson_ratio) * material.shear_speed();
 }
 
 }  // namespace sdgfrac::fracture

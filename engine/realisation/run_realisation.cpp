@@ -94,12 +94,15 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const double radius = spec.geometry.wellbore_radius;
   setup.initial = [in_situ, radius](const mesh::Point& x) { return sdg::kirsch_state(in_situ, radius, x); };
   // Nucleation and propagation at every pitched vertex (Fig. 2), except on
-  // the outer boundary, which stands for the far field.
+  // the outer boundary, which stands for the far field; crack tips advance
+  // at most at c_lim, by default the Rayleigh speed (docs/fracture.md).
   fracture::GrowthOptions growth_options;
   growth_options.max_misalignment = spec.nucleation.max_misalignment;
+  growth_options.max_tip_speed =
+      spec.nucleation.max_tip_speed > 0 ? spec.nucleation.max_tip_speed : fracture::rayleigh_speed(spec.material);
+  growth_options.requests_on_outer_boundary = false;
   fracture::CrackGrowth growth(cracks, growth_options);
-  setup.after_tent = [&growth, &mesh](const sdg::Tent& tent, const sdg::FrontSolution& front) {
-    if (mesh.vertex_tags[static_cast<std::size_t>(tent.vertex)] & mesh::vertex_outer_boundary) return;
+  setup.after_tent = [&growth](const sdg::Tent& tent, const sdg::FrontSolution& front) {
     growth.check_tent(tent, front);
   };
   setup.edge_model = &crack_model;
@@ -155,6 +158,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
 
   result.energy_history = std::move(watch.history);
 
+  result.growth_events = growth.events();
+  result.deferred_growth = growth.deferred();
   result.cracks = cracks.network();
   fracture::assign_perforations(mesh, result.cracks, watch.network);
   fracture::network_metrics(mesh, result.cracks, watch.network, m);

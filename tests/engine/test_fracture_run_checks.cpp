@@ -3,11 +3,9 @@
 //  - a single perforation under a slow isotropic load grows along its axis,
 //  - energy balance W = K + U + D at the end of a fracturing run.
 //
-// run_realisation's result holds the crack network at the end but not when
-// each edge was made, so traced_run() below repeats its pipeline
-// (docs/engine.md, the same library calls as engine/realisation/run_realisation.cpp)
-// and keeps fracture::CrackGrowth's events; the tip-speed test checks that
-// the repeated pipeline ends with exactly run_realisation's crack network.
+// Everything comes from run_realisation's result: the mesh, the crack
+// network at the end and the growth events (which vertex made which crack
+// edge when, in which tent).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,14 +18,7 @@
 #include <vector>
 
 #include "sdgfrac/engine/realisation.hpp"
-#include "sdgfrac/fracture/crack_edge_model.hpp"
-#include "sdgfrac/fracture/crack_growth.hpp"
-#include "sdgfrac/fracture/crack_interface.hpp"
-#include "sdgfrac/fracture/crack_metrics.hpp"
-#include "sdgfrac/fracture/strength.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
-#include "sdgfrac/sdg/elastodynamics_run.hpp"
-#include "sdgfrac/sdg/kirsch.hpp"
 
 using namespace sdgfrac;
 
@@ -50,96 +41,44 @@ double rayleigh_ratio(double nu) {
   return 0.5 * (lo + hi);
 }
 
-struct TracedRun {
-  mesh::Mesh mesh;
-  std::vector<fracture::GrowthEvent> events;
-  std::map<int, double> created;  ///< crack edge -> time made
-  std::map<int, double> broken;   ///< crack edge -> first flat front with mean D >= 0.99
-  CrackNetwork network;           ///< assign_perforations applied
-  double input_work = 0, kinetic = 0, strain = 0, dissipated = 0;
-  std::size_t edges_made = 0;
+/// A finished run and, per mesh edge, when and in which tent it became a
+/// crack (perforations: time 0, before every tent).
+struct FinishedRun {
+  RealisationResult result;
+  std::map<int, double> made;             ///< crack edge -> time made
+  std::map<int, std::int64_t> made_tent;  ///< crack edge -> tent that made it (-1: perforation)
 };
 
-/// On every flat front: first time each crack edge's mean D reaches 0.99.
-struct Watch : sdg::FlatFrontObserver {
-  const fracture::CrackInterface* cracks = nullptr;
-  std::map<int, double> broken;
-  void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
-    const sdg::FrontEnergy e = run.energy();
-    if (!std::isfinite(e.kinetic) || !std::isfinite(e.strain)) throw std::runtime_error("non-finite energy");
-    for (int edge : cracks->crack_edges()) {
-      if (broken.count(edge)) continue;
-      const auto& points = cracks->crack(edge).points;
-      double d = 0;
-      for (const auto& p : points) d += p.damage;
-      if (d / static_cast<double>(points.size()) >= 0.99) broken[edge] = t;
+int edge_between(const mesh::Mesh& mesh, int a, int b) {
+  for (int k = mesh.vertex_edge_offset[static_cast<std::size_t>(a)];
+       k < mesh.vertex_edge_offset[static_cast<std::size_t>(a) + 1]; ++k) {
+    const int e = mesh.vertex_edges[static_cast<std::size_t>(k)];
+    const auto& v = mesh.edges[static_cast<std::size_t>(e)].vertices;
+    if ((v[0] == a && v[1] == b) || (v[0] == b && v[1] == a)) return e;
+  }
+  return -1;
+}
+
+FinishedRun finished_run(const RealisationSpec& spec) {
+  FinishedRun r{run_realisation(spec), {}, {}};
+  const mesh::Mesh& mesh = r.result.mesh;
+  for (const auto& ev : r.result.growth_events) {
+    EXPECT_EQ(r.made.count(ev.edge), 0u) << "edge " << ev.edge << " made twice";
+    r.made[ev.edge] = ev.time;
+    r.made_tent[ev.edge] = ev.tent;
+  }
+  for (const auto& pair : r.result.cracks.edges) {
+    const int e = edge_between(mesh, pair[0], pair[1]);
+    EXPECT_GE(e, 0);
+    if (mesh.edges[static_cast<std::size_t>(e)].tag == mesh::EdgeTag::perforation) {
+      r.made[e] = 0.0;
+      r.made_tent[e] = -1;
+    } else {
+      EXPECT_EQ(r.made.count(e), 1u) << "crack edge " << e << " without a growth event";
     }
   }
-};
-
-/// The pipeline of run_realisation with the growth events kept.
-TracedRun traced_run(const RealisationSpec& spec) {
-  TracedRun out;
-  mesh::MeshOptions mesh_options = spec.mesh;
-  mesh_options.perturbation_seed = spec.seeds.mesh;
-  out.mesh = mesh::make_wellbore_mesh(spec.geometry, mesh_options);
-  const mesh::Mesh& mesh = out.mesh;
-  std::vector<double> strength = fracture::sample_strength_field(mesh, spec.nucleation, spec.seeds.strength);
-  fracture::CrackInterface cracks(mesh, spec.damage, spec.loading, strength);
-  fracture::CrackEdgeModel model(cracks);
-
-  sdg::RunSetup setup;
-  setup.mesh = &mesh;
-  setup.material = spec.material;
-  setup.order = spec.numerics.order;
-  setup.safety = spec.numerics.causality_safety;
-  setup.threads = 1;
-  const InSituStress in_situ = spec.in_situ;
-  const double a = spec.geometry.wellbore_radius;
-  auto kirsch = [in_situ, a](const mesh::Point& x, double) { return sdg::kirsch_state(in_situ, a, x); };
-  const Loading loading = spec.loading;
-  setup.boundary.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing
-                             ? sdg::BoundaryCondition::absorbing(kirsch)
-                             : sdg::BoundaryCondition::traction_of(kirsch);
-  setup.boundary.wellbore = sdg::BoundaryCondition::pressure([loading](double t) { return loading.pressure(t); });
-  setup.boundary.perforation = sdg::PerforationFaces::pressurised;
-  setup.boundary.perforation_pressure = [loading](double t) { return loading.pressure(t); };
-  setup.initial = [in_situ, a](const mesh::Point& x) { return sdg::kirsch_state(in_situ, a, x); };
-  fracture::GrowthOptions growth_options;
-  growth_options.max_misalignment = spec.nucleation.max_misalignment;
-  fracture::CrackGrowth growth(cracks, growth_options);
-  setup.after_tent = [&growth, &mesh](const sdg::Tent& tent, const sdg::FrontSolution& front) {
-    if (mesh.vertex_tags[static_cast<std::size_t>(tent.vertex)] & mesh::vertex_outer_boundary) return;
-    growth.check_tent(tent, front);
-  };
-  setup.edge_model = &model;
-  setup.edge_model_advance = &model;
-
-  sdg::ElastodynamicsRun run(setup);
-  const sdg::FrontEnergy initial = run.energy();
-  std::vector<double> flat_times;
-  const double interval =
-      spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
-  for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
-  Watch watch;
-  watch.cracks = &cracks;
-  run.run(spec.numerics.end_time, flat_times, &watch);
-
-  const sdg::FrontEnergy final_energy = run.energy();
-  out.kinetic = final_energy.kinetic;
-  out.strain = final_energy.strain - initial.strain;
-  out.input_work = run.boundary_work() + cracks.fluid_work();
-  out.dissipated = cracks.dissipated_energy();
-  out.broken = std::move(watch.broken);
-  out.events = growth.events();
-  for (int e : cracks.crack_edges()) out.created[e] = cracks.crack(e).created;
-  out.edges_made = out.events.size();
-  out.network = cracks.network();
-  fracture::NetworkOptions options;
-  options.activation_length = spec.activation_length;
-  options.wellbore_radius = spec.geometry.wellbore_radius;
-  fracture::assign_perforations(mesh, out.network, options);
-  return out;
+  EXPECT_EQ(r.made.size(), r.result.cracks.edges.size()) << "an event for an edge that is no crack";
+  return r;
 }
 
 bool on_wall(const mesh::Mesh& mesh, int v) {
@@ -148,12 +87,12 @@ bool on_wall(const mesh::Mesh& mesh, int v) {
 
 /// Crack edges (any D) connected to perforation k through crack edges and
 /// vertices off the wellbore wall, perforation edges included.
-std::vector<int> connected_to_perforation(const TracedRun& r, int k) {
-  const mesh::Mesh& mesh = r.mesh;
+std::vector<int> connected_to_perforation(const FinishedRun& r, int k) {
+  const mesh::Mesh& mesh = r.result.mesh;
   std::vector<char> seen_vertex(mesh.vertices.size(), 0), seen_edge(mesh.edges.size(), 0);
   std::queue<int> todo;
   std::vector<int> out;
-  for (const auto& [e, t] : r.created) {
+  for (const auto& [e, t] : r.made) {
     const mesh::Edge& edge = mesh.edges[static_cast<std::size_t>(e)];
     if (edge.tag == mesh::EdgeTag::perforation && edge.perforation == k) {
       seen_edge[static_cast<std::size_t>(e)] = 1;
@@ -171,7 +110,7 @@ std::vector<int> connected_to_perforation(const TracedRun& r, int k) {
     for (int i = mesh.vertex_edge_offset[static_cast<std::size_t>(v)];
          i < mesh.vertex_edge_offset[static_cast<std::size_t>(v) + 1]; ++i) {
       const int e = mesh.vertex_edges[static_cast<std::size_t>(i)];
-      if (seen_edge[static_cast<std::size_t>(e)] || !r.created.count(e)) continue;
+      if (seen_edge[static_cast<std::size_t>(e)] || !r.made.count(e)) continue;
       seen_edge[static_cast<std::size_t>(e)] = 1;
       out.push_back(e);
       for (int w : mesh.edges[static_cast<std::size_t>(e)].vertices)
@@ -184,37 +123,56 @@ std::vector<int> connected_to_perforation(const TracedRun& r, int k) {
   return out;
 }
 
-/// One tip advance: event at V made edge V -> A at time t; the tip had
-/// reached V when V's first other crack edge was made (t_V).
+/// One tip advance: an event made the crack edge A -> B at time t (B the
+/// vertex the crack reaches); the crack had reached A at t_A, the earliest
+/// time one of A's other crack edges was made (0 for a perforation). "Other
+/// crack edges" are those A had when the event happened, i.e. made by an
+/// earlier tent. A is the event's vertex V when V was on a crack (at_tip);
+/// when a fresh V joined a crack at its far end W (from_vertex = W), A = W.
 struct TipStep {
-  int edge = -1, vertex = -1;
+  int edge = -1, from = -1;
+  bool joining = false;
   double length = 0, t_from = 0, t_to = 0;
   double speed() const { return t_to > t_from ? length / (t_to - t_from) : std::numeric_limits<double>::infinity(); }
 };
 
-std::vector<TipStep> tip_steps(const TracedRun& r, const std::vector<int>& edges_in_scope) {
-  const mesh::Mesh& mesh = r.mesh;
+/// When the crack reached vertex a before the event `ev` (made by tent
+/// ev.tent) and other than ev's own edge; infinity when a had no crack edge.
+double reached_before(const FinishedRun& r, int a, const GrowthEvent& ev) {
+  const mesh::Mesh& mesh = r.result.mesh;
+  double t = std::numeric_limits<double>::infinity();
+  for (int i = mesh.vertex_edge_offset[static_cast<std::size_t>(a)];
+       i < mesh.vertex_edge_offset[static_cast<std::size_t>(a) + 1]; ++i) {
+    const int e = mesh.vertex_edges[static_cast<std::size_t>(i)];
+    if (e == ev.edge) continue;
+    auto it = r.made.find(e);
+    if (it != r.made.end() && r.made_tent.at(e) < ev.tent) t = std::min(t, it->second);
+  }
+  return t;
+}
+
+std::vector<TipStep> tip_steps(const FinishedRun& r, const std::vector<int>& edges_in_scope) {
+  const mesh::Mesh& mesh = r.result.mesh;
   std::vector<char> in_scope(mesh.edges.size(), 0);
   for (int e : edges_in_scope) in_scope[static_cast<std::size_t>(e)] = 1;
   std::vector<TipStep> steps;
-  for (const fracture::GrowthEvent& ev : r.events) {
-    if (!ev.at_tip || !in_scope[static_cast<std::size_t>(ev.edge)]) continue;
-    const int v = ev.vertex;
-    double t_v = std::numeric_limits<double>::infinity();
-    for (int i = mesh.vertex_edge_offset[static_cast<std::size_t>(v)];
-         i < mesh.vertex_edge_offset[static_cast<std::size_t>(v) + 1]; ++i) {
-      const int e = mesh.vertex_edges[static_cast<std::size_t>(i)];
-      if (e == ev.edge) continue;
-      auto it = r.created.find(e);
-      if (it != r.created.end() && it->second <= ev.time) t_v = std::min(t_v, it->second);
-    }
-    if (!std::isfinite(t_v)) continue;  // should not happen for a tip event
+  for (const GrowthEvent& ev : r.result.growth_events) {
+    if (!in_scope[static_cast<std::size_t>(ev.edge)]) continue;
     const auto& ends = mesh.edges[static_cast<std::size_t>(ev.edge)].vertices;
+    const int far = ends[0] == ev.vertex ? ends[1] : ends[0];
     TipStep s;
     s.edge = ev.edge;
-    s.vertex = v;
+    if (ev.at_tip) {
+      s.from = ev.vertex;
+    } else if (std::isfinite(reached_before(r, far, ev))) {
+      s.from = far, s.joining = true;  // a nucleus at V joining the crack at W
+    } else {
+      continue;  // a free nucleus: no tip moved
+    }
+    s.t_from = reached_before(r, s.from, ev);
+    EXPECT_TRUE(std::isfinite(s.t_from)) << "a tip event at a vertex on no crack";
+    EXPECT_EQ(ev.from_vertex, s.from) << "the event names another crack vertex";
     s.length = (mesh.vertices[static_cast<std::size_t>(ends[0])] - mesh.vertices[static_cast<std::size_t>(ends[1])]).norm();
-    s.t_from = t_v;
     s.t_to = ev.time;
     steps.push_back(s);
   }
@@ -230,7 +188,6 @@ RealisationSpec fracturing_spec() {
   spec.numerics.end_time = 120e-6;
   spec.loading.ramp_time = 10e-6;
   spec.seeds.strength = 7;
-  spec.output.energy_interval = 1e-6;  // flat fronts for the full-damage times
   return spec;
 }
 
@@ -259,56 +216,52 @@ RealisationSpec single_perforation_spec() {
   return spec;
 }
 
+/// The single-perforation run, shared by the checks that look at it.
+const FinishedRun& single_perforation_run() {
+  static const FinishedRun r = finished_run(single_perforation_spec());
+  return r;
+}
+
 struct SpeedSummary {
-  std::size_t steps = 0, too_fast = 0, above_cd = 0;
+  std::size_t steps = 0, joining = 0, too_fast = 0, above_cd = 0, fully_damaged = 0;
   double fastest = 0, median = 0;
-  std::size_t broken_steps = 0, broken_too_fast = 0;
-  double broken_fastest = 0;
 };
 
-/// Tip steps of the crack networks connected to the perforations, timed by
-/// creation events and (diagnostic) by the flat fronts at which the edges
-/// became fully damaged.
-SpeedSummary tip_speeds(const RealisationSpec& spec, const TracedRun& r, double c_r) {
+/// Rounding allowance of "speed <= c_R": the engine and this file compute
+/// c_R by different bisections, and a step at the limit is |VW| / (t - t_V)
+/// with t = t_V + |VW| / c_R up to round-off.
+constexpr double speed_rounding = 1e-9;
+
+/// Tip steps of the crack networks connected to the perforations.
+SpeedSummary tip_speeds(const RealisationSpec& spec, const FinishedRun& r, double c_r) {
   std::vector<int> scope;  // crack edges connected to any perforation (networks may merge)
   for (int k = 0; k < spec.geometry.perforation_count; ++k)
     for (int e : connected_to_perforation(r, k)) scope.push_back(e);
   std::sort(scope.begin(), scope.end());
   scope.erase(std::unique(scope.begin(), scope.end()), scope.end());
   const std::vector<TipStep> steps = tip_steps(r, scope);
+  std::map<int, double> damage;  // final mean D per crack edge
+  for (std::size_t k = 0; k < r.result.cracks.edges.size(); ++k)
+    damage[edge_between(r.result.mesh, r.result.cracks.edges[k][0], r.result.cracks.edges[k][1])] =
+        r.result.cracks.damage[k];
   SpeedSummary out;
   out.steps = steps.size();
   std::vector<double> speeds;
   for (const TipStep& s : steps) {
     speeds.push_back(s.speed());
     out.fastest = std::max(out.fastest, s.speed());
-    if (s.speed() > c_r) ++out.too_fast;
+    if (s.joining) ++out.joining;
+    if (s.speed() > c_r * (1 + speed_rounding)) ++out.too_fast;
     if (s.speed() > spec.material.dilatational_speed()) ++out.above_cd;
+    if (damage.at(s.edge) >= 0.99) ++out.fully_damaged;
   }
   std::sort(speeds.begin(), speeds.end());
   if (!speeds.empty()) out.median = speeds[speeds.size() / 2];
-  for (const TipStep& s : steps) {
-    auto it = r.broken.find(s.edge);
-    if (it == r.broken.end()) continue;
-    double t_v = std::numeric_limits<double>::infinity();
-    for (int i = r.mesh.vertex_edge_offset[static_cast<std::size_t>(s.vertex)];
-         i < r.mesh.vertex_edge_offset[static_cast<std::size_t>(s.vertex) + 1]; ++i) {
-      const int e = r.mesh.vertex_edges[static_cast<std::size_t>(i)];
-      if (e == s.edge) continue;
-      if (r.mesh.edges[static_cast<std::size_t>(e)].tag == mesh::EdgeTag::perforation) t_v = std::min(t_v, 0.0);
-      auto b = r.broken.find(e);
-      if (b != r.broken.end() && b->second <= it->second) t_v = std::min(t_v, b->second);
-    }
-    if (!std::isfinite(t_v)) continue;
-    ++out.broken_steps;
-    const double v = it->second > t_v ? s.length / (it->second - t_v) : std::numeric_limits<double>::infinity();
-    out.broken_fastest = std::max(out.broken_fastest, v);
-    if (v > c_r) ++out.broken_too_fast;
-  }
-  std::printf("tip steps %zu: faster than c_R = %.1f m/s: %zu, above c_d = %.1f m/s: %zu; median %.1f m/s, "
-              "fastest %.1f m/s; timed by full damage: %zu steps, %zu faster than c_R, fastest %.1f m/s\n",
-              out.steps, c_r, out.too_fast, spec.material.dilatational_speed(), out.above_cd, out.median,
-              out.fastest, out.broken_steps, out.broken_too_fast, out.broken_fastest);
+  std::printf("tip steps %zu (%zu of them a nucleus joining a crack): faster than c_R = %.1f m/s: %zu, above "
+              "c_d = %.1f m/s: %zu; median %.1f m/s, fastest %.1f m/s; %zu of the step edges fully damaged at the "
+              "end; %lld requests deferred by the tip-speed limit\n",
+              out.steps, out.joining, c_r, out.too_fast, spec.material.dilatational_speed(), out.above_cd,
+              out.median, out.fastest, out.fully_damaged, static_cast<long long>(r.result.deferred_growth));
   return out;
 }
 
@@ -322,33 +275,53 @@ struct ConeSummary {
   double widest = 0, reach = 0;
 };
 
-ConeSummary cone(const RealisationSpec& spec, const TracedRun& r, double min_distance) {
-  const mesh::Point tip = r.mesh.vertices[static_cast<std::size_t>(r.mesh.perforation_tips.at(0))];
+ConeSummary cone(const RealisationSpec& spec, const FinishedRun& run, double min_distance) {
+  const mesh::Mesh& mesh = run.result.mesh;
+  const mesh::Point tip = mesh.vertices[static_cast<std::size_t>(mesh.perforation_tips.at(0))];
   const mesh::Point axis = mesh::perforation_direction(spec.geometry, 0);
   ConeSummary out;
-  for (int e : connected_to_perforation(r, 0)) {
-    const mesh::Edge& edge = r.mesh.edges[static_cast<std::size_t>(e)];
+  for (int e : connected_to_perforation(run, 0)) {
+    const mesh::Edge& edge = mesh.edges[static_cast<std::size_t>(e)];
     if (edge.tag == mesh::EdgeTag::perforation) continue;
     ++out.new_edges;
     for (int v : edge.vertices) {
-      const mesh::Point d = r.mesh.vertices[static_cast<std::size_t>(v)] - tip;
+      const mesh::Point d = mesh.vertices[static_cast<std::size_t>(v)] - tip;
       out.reach = std::max(out.reach, d.dot(axis));
       if (d.norm() <= min_distance) continue;
       out.widest = std::max(out.widest, std::acos(std::clamp(d.dot(axis) / d.norm(), -1.0, 1.0)));
     }
   }
   std::size_t all_new = 0, at_wall = 0;
-  for (const auto& [e, t] : r.created) {
-    const mesh::Edge& edge = r.mesh.edges[static_cast<std::size_t>(e)];
+  for (const auto& [e, t] : run.made) {
+    const mesh::Edge& edge = mesh.edges[static_cast<std::size_t>(e)];
     if (edge.tag == mesh::EdgeTag::perforation) continue;
     ++all_new;
-    if (on_wall(r.mesh, edge.vertices[0]) || on_wall(r.mesh, edge.vertices[1])) ++at_wall;
+    if (on_wall(mesh, edge.vertices[0]) || on_wall(mesh, edge.vertices[1])) ++at_wall;
   }
   std::printf("new crack edges: %zu, %zu of them at the wellbore wall\n", all_new, at_wall);
   std::printf("perforation 0: %zu new crack edges connected, reach ahead of the tip %.3f m, widest angle from "
               "the axis beyond %.3f m of the tip %.1f deg\n",
               out.new_edges, out.reach, min_distance, out.widest * 180 / std::numbers::pi);
   return out;
+}
+
+/// The growth events of perforation 0's network, for the record.
+void print_network_events(const FinishedRun& run) {
+  const mesh::Mesh& mesh = run.result.mesh;
+  const mesh::Point tip = mesh.vertices[static_cast<std::size_t>(mesh.perforation_tips.at(0))];
+  std::vector<char> in(mesh.edges.size(), 0);
+  for (int e : connected_to_perforation(run, 0)) in[static_cast<std::size_t>(e)] = 1;
+  for (const GrowthEvent& ev : run.result.growth_events) {
+    if (!in[static_cast<std::size_t>(ev.edge)]) continue;
+    const auto& ends = mesh.edges[static_cast<std::size_t>(ev.edge)].vertices;
+    const int far = ends[0] == ev.vertex ? ends[1] : ends[0];
+    const mesh::Point a = mesh.vertices[static_cast<std::size_t>(ev.vertex)] - tip;
+    const mesh::Point b = mesh.vertices[static_cast<std::size_t>(far)] - tip;
+    std::printf("  t %7.2f us  V (%+.3f, %+.3f) -> (%+.3f, %+.3f)  request %6.1f deg  off %4.1f deg  s %.2f MPa  %s\n",
+                ev.time * 1e6, a.x(), a.y(), b.x(), b.y(), ev.crack_angle * 180 / std::numbers::pi,
+                ev.misalignment * 180 / std::numbers::pi, ev.effective_stress * 1e-6,
+                ev.at_tip ? "tip" : (ev.from_vertex >= 0 ? "joins" : "nucleus"));
+  }
 }
 
 }  // namespace
@@ -364,48 +337,24 @@ TEST(FractureRunChecks, RayleighSpeedOfTheReferenceMaterial) {
 // the next one from V.
 TEST(FractureRunChecks, CrackTipsUnderSlowLoadingStayBelowTheRayleighSpeed) {
   const RealisationSpec spec = single_perforation_spec();
-  const TracedRun r = traced_run(spec);
+  const FinishedRun& r = single_perforation_run();
   const SpeedSummary s = tip_speeds(spec, r, rayleigh_speed(spec.material));
   ASSERT_GE(s.steps, 3u) << "the perforation must grow for the check to mean anything";
   EXPECT_EQ(s.too_fast, 0u);
-  EXPECT_LE(s.fastest, rayleigh_speed(spec.material));
+  EXPECT_LE(s.fastest, rayleigh_speed(spec.material) * (1 + speed_rounding));
 }
 
-// FAILS (engine behaviour, reported on issue 4's check): under the paper's
-// overdriven load (40 MPa in 10 us against strengths of a few MPa) crack edges
-// are made next to existing cracks as fast as the stress wave arrives at
-// each vertex: most tip steps run faster than c_R, many faster than c_d (the
-// wave front sweeps a row of vertices almost at once), and the same holds
-// when the steps are timed by full damage (D >= 0.99). Nothing in the
-// nucleation rule (Fig. 2, edge-restricted) limits the tip speed; cracks
-// here are wave-driven nucleation beside a crack rather than tip propagation.
-// Kept as the check issue 4 asks for; enable when the engine limits it.
-TEST(FractureRunChecks, DISABLED_CrackTipsNeverRunFasterThanTheRayleighSpeed) {
+// The paper's overdriven load (40 MPa in 10 us against strengths of a few
+// MPa): the stress wave exceeds the strength wherever it arrives, but a crack
+// tip still advances at most at c_R (the growth rule's tip-speed limit,
+// docs/fracture.md).
+TEST(FractureRunChecks, CrackTipsNeverRunFasterThanTheRayleighSpeed) {
   const RealisationSpec spec = fracturing_spec();
-  const TracedRun r = traced_run(spec);
-  // The repeated pipeline is run_realisation's.
-  const RealisationResult reference = run_realisation(spec);
-  ASSERT_EQ(r.network.edges, reference.cracks.edges);
-  ASSERT_EQ(r.network.damage, reference.cracks.damage);
+  const FinishedRun r = finished_run(spec);
   const SpeedSummary s = tip_speeds(spec, r, rayleigh_speed(spec.material));
   ASSERT_GT(s.steps, 5u) << "the run must fracture for the check to mean anything";
   EXPECT_EQ(s.too_fast, 0u);
-  EXPECT_LE(s.fastest, rayleigh_speed(spec.material));
-}
-
-// The repeated pipeline ends with run_realisation's crack network (so the
-// traced runs above check the engine, not a copy of it).
-TEST(FractureRunChecks, TracedRunIsRunRealisation) {
-  RealisationSpec spec = fracturing_spec();
-  spec.numerics.end_time = 40e-6;
-  const TracedRun r = traced_run(spec);
-  const RealisationResult reference = run_realisation(spec);
-  ASSERT_GT(r.edges_made, 0u);
-  EXPECT_EQ(r.network.edges, reference.cracks.edges);
-  EXPECT_EQ(r.network.damage, reference.cracks.damage);
-  EXPECT_EQ(r.network.opening, reference.cracks.opening);
-  EXPECT_EQ(r.network.perforation, reference.cracks.perforation);
-  EXPECT_EQ(r.dissipated, reference.metrics.dissipated_energy);
+  EXPECT_LE(s.fastest, rayleigh_speed(spec.material) * (1 + speed_rounding));
 }
 
 // Direction of growth beyond the tip's first cells: every vertex of the
@@ -414,22 +363,17 @@ TEST(FractureRunChecks, TracedRunIsRunRealisation) {
 // advanced at least 3 h_min.
 TEST(FractureRunChecks, SinglePerforationGrowsAlongItsAxis) {
   const RealisationSpec spec = single_perforation_spec();
-  const TracedRun r = traced_run(spec);
+  const FinishedRun& r = single_perforation_run();
+  print_network_events(r);
   const ConeSummary c = cone(spec, r, 2 * spec.mesh.h_min);
   ASSERT_GE(c.new_edges, 3u) << "the perforation must grow for the check to mean anything";
   EXPECT_GE(c.reach, 3 * spec.mesh.h_min);
   EXPECT_LE(c.widest, 20.0 * std::numbers::pi / 180);
 }
 
-// FAILS (engine behaviour): the whole network, the tip's first cells
-// included, in a 30 deg cone. At the first vertex past the tip the growth
-// rule makes a one-edge side branch at 65 deg from the axis (from the vertex
-// 2 cm past the tip to a vertex 2.5 cm below the axis, 26 us after the first
-// edge; why that vertex requested it was not investigated); the main path
-// then runs along the axis (4 deg).
-TEST(FractureRunChecks, DISABLED_SinglePerforationNetworkStaysInA30DegreeCone) {
+TEST(FractureRunChecks, SinglePerforationNetworkStaysInA30DegreeCone) {
   const RealisationSpec spec = single_perforation_spec();
-  const TracedRun r = traced_run(spec);
+  const FinishedRun& r = single_perforation_run();
   const ConeSummary c = cone(spec, r, 0.0);
   ASSERT_GE(c.new_edges, 3u);
   EXPECT_LE(c.widest, 30.0 * std::numbers::pi / 180);

@@ -53,6 +53,48 @@ TEST(RunRealisation, OneAndTwoThreadsGiveIdenticalResults) {
   EXPECT_EQ(a.metrics.dissipated_energy, b.metrics.dissipated_energy);
   EXPECT_EQ(a.cracks.edges, b.cracks.edges);
   EXPECT_EQ(a.cracks.damage, b.cracks.damage);
+  // The growth events, in their (time, edge) order, field by field.
+  ASSERT_GT(a.growth_events.size(), 0u);
+  ASSERT_EQ(a.growth_events.size(), b.growth_events.size());
+  for (std::size_t k = 0; k < a.growth_events.size(); ++k) {
+    const GrowthEvent &x = a.growth_events[k], &y = b.growth_events[k];
+    EXPECT_EQ(x.edge, y.edge);
+    EXPECT_EQ(x.vertex, y.vertex);
+    EXPECT_EQ(x.time, y.time);
+    EXPECT_EQ(x.crack_angle, y.crack_angle);
+    EXPECT_EQ(x.misalignment, y.misalignment);
+    EXPECT_EQ(x.effective_stress, y.effective_stress);
+    EXPECT_EQ(x.at_tip, y.at_tip);
+    EXPECT_EQ(x.from_vertex, y.from_vertex);
+    EXPECT_EQ(x.tent, y.tent);
+  }
+  EXPECT_EQ(a.deferred_growth, b.deferred_growth);
+}
+
+// The result lists one growth event per new crack edge, sorted by (time,
+// edge), each edge within nucleation.max_misalignment of its request.
+TEST(RunRealisation, GrowthEventsListEveryNewCrackEdgeWithItsMisalignment) {
+  const RealisationResult r = run_realisation(tiny_spec());
+  std::size_t new_edges = 0;
+  for (const auto& pair : r.cracks.edges) {
+    const auto a = static_cast<std::size_t>(pair[0]);
+    for (int k = r.mesh.vertex_edge_offset[a]; k < r.mesh.vertex_edge_offset[a + 1]; ++k) {
+      const mesh::Edge& edge = r.mesh.edges[static_cast<std::size_t>(r.mesh.vertex_edges[static_cast<std::size_t>(k)])];
+      if ((edge.vertices[0] == pair[1] || edge.vertices[1] == pair[1]) && edge.tag != mesh::EdgeTag::perforation)
+        ++new_edges;
+    }
+  }
+  EXPECT_EQ(r.growth_events.size(), new_edges);
+  for (std::size_t k = 0; k < r.growth_events.size(); ++k) {
+    const GrowthEvent& e = r.growth_events[k];
+    EXPECT_GE(e.misalignment, 0.0);
+    EXPECT_LE(e.misalignment, tiny_spec().nucleation.max_misalignment);
+    EXPECT_GT(e.effective_stress, r.vertex_strength[static_cast<std::size_t>(e.vertex)]);
+    if (k > 0) {
+      const GrowthEvent& p = r.growth_events[k - 1];
+      EXPECT_TRUE(p.time < e.time || (p.time == e.time && p.edge < e.edge));
+    }
+  }
 }
 
 TEST(RunRealisation, DifferentStrengthSeedsGiveDifferentStrengthFields) {

@@ -151,3 +151,113 @@ TEST(CrackGrowth, VertexStressIsTheFrontStressAndCheckTentUsesNeighbourTimes) {
   const double t_v0 = ev[0] == V ? 5e-6 : far_time, t_v1 = ev[1] == V ? 5e-6 : far_time;
   EXPECT_NEAR(pts[0].time, (1 - xi) * t_v0 + xi * t_v1, 1e-18);
 }
+
+// c_R / c_s from the Rayleigh equation against its closed forms: for
+// nu = 1/4 (k^2 = 1/3) x^2 = 2 - 2/sqrt(3), the classical 0.9194; for nu = 0
+// (k^2 = 1/2) x^2 = 3 - sqrt(5), 0.8740; and 0.9110 for nu = 0.2 (the
+// paper's rock, tabulated). The value solves the unsquared equation.
+TEST(CrackGrowth, RayleighSpeedSolvesTheRayleighEquation) {
+  EXPECT_NEAR(rayleigh_speed_ratio(0.25), std::sqrt(2 - 2 / std::sqrt(3.0)), 1e-12);
+  EXPECT_NEAR(rayleigh_speed_ratio(0.25), 0.9194, 5e-5);
+  EXPECT_NEAR(rayleigh_speed_ratio(0.0), std::sqrt(3 - std::sqrt(5.0)), 1e-12);
+  EXPECT_NEAR(rayleigh_speed_ratio(0.2), 0.9110, 5e-5);
+  for (double nu : {-0.5, 0.0, 0.1, 0.25, 0.3, 0.45, 0.49}) {
+    const double x = rayleigh_speed_ratio(nu), x2 = x * x;
+    const double k2 = (1 - 2 * nu) / (2 * (1 - nu));
+    EXPECT_NEAR((2 - x2) * (2 - x2), 4 * std::sqrt(1 - x2) * std::sqrt(1 - k2 * x2), 1e-12) << nu;
+    EXPECT_GT(x, 0.0);
+    EXPECT_LT(x, 1.0);
+  }
+  Material rock;  // E 20 GPa, nu 0.2, rho 2500: c_s = 1825.7 m/s
+  EXPECT_NEAR(rayleigh_speed(rock), 0.9110 * 1825.7, 0.5);
+  EXPECT_THROW(rayleigh_speed_ratio(0.5), std::invalid_argument);
+  EXPECT_THROW(rayleigh_speed_ratio(-1.0), std::invalid_argument);
+}
+
+TEST(CrackGrowth, TipSpeedLimitMustBePositive) {
+  auto g = grid::make_grid_cracks(4, 0, 0);
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  GrowthOptions options;
+  options.max_tip_speed = 0;
+  EXPECT_THROW(CrackGrowth(cracks, options), std::invalid_argument);
+}
+
+// A crack vertex reached at t_V may make an edge of length L only from
+// t_V + L / c_lim on; before that the request waits (deferred), and the tip it
+// makes is reached at the time of the edge.
+TEST(CrackGrowth, TipAdvancesOneEdgeNoSoonerThanItsLengthOverTheSpeedLimit) {
+  auto g = grid::make_grid_cracks(12, 1, 2);  // perforation along +x, tip (8,6), cells of h = 1/6
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  GrowthOptions options;
+  options.max_tip_speed = 1000;  // h / c_lim = 166.7 us
+  CrackGrowth growth(cracks, options);
+  const double h = 2.0 / 12, step = h / 1000;
+  const int tip = g.mesh.perforation_tips[0];
+  EXPECT_EQ(growth.arrival(tip).time, 0.0);  // a perforation is there from the start
+  auto front = [](int) { return 0.0; };
+  const Eigen::Matrix2d opening = stress(0, 5e6, 0);
+  EXPECT_TRUE(growth.check_vertex(tip, 0.99 * step, opening, front).empty());
+  EXPECT_EQ(growth.deferred(), 1);
+  const auto made = growth.check_vertex(tip, 1.01 * step, opening, front, 17);
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0].edge, g.edge(8, 6, 9, 6));
+  EXPECT_TRUE(made[0].at_tip);
+  EXPECT_EQ(made[0].from_vertex, tip);
+  EXPECT_EQ(made[0].tent, 17);
+  // The new tip (9,6) was reached at 1.01 step: its next edge waits until 2.01 steps.
+  const int next = g.id(9, 6);
+  EXPECT_TRUE(growth.check_vertex(next, 2.0 * step, opening, front).empty());
+  EXPECT_EQ(growth.arrival(next).time, 1.01 * step);
+  EXPECT_EQ(growth.deferred(), 2);
+  const auto more = growth.check_vertex(next, 2.02 * step, opening, front);
+  ASSERT_EQ(more.size(), 1u);
+  EXPECT_EQ(more[0].edge, g.edge(9, 6, 10, 6));
+}
+
+// A fresh vertex V whose crack request takes the edge to a crack vertex W is
+// that crack advancing from W to V: it obeys W's tip-speed limit. A nucleus
+// away from every crack is not limited.
+TEST(CrackGrowth, NucleusJoiningACrackIsThatCrackAdvancing) {
+  auto g = grid::make_grid_cracks(12, 1, 2);
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  GrowthOptions options;
+  options.max_tip_speed = 1000;
+  CrackGrowth growth(cracks, options);
+  const double step = (2.0 / 12) / 1000;
+  const int tip = g.mesh.perforation_tips[0], V = g.id(9, 6);
+  auto front = [](int) { return 0.0; };
+  const Eigen::Matrix2d opening = stress(0, 5e6, 0);  // crack line along x
+  // Set-up: of V's two edges on the line, the tie-break takes the one to the tip.
+  const auto choice = best_aligned_edge(g.mesh, V, 0.0, cracks.cracked_edges());
+  ASSERT_TRUE(choice.has_value());
+  ASSERT_EQ(choice->far_vertex, tip);
+  EXPECT_TRUE(growth.check_vertex(V, 0.5 * step, opening, front).empty());
+  EXPECT_EQ(growth.deferred(), 1);
+  const auto made = growth.check_vertex(V, 1.5 * step, opening, front);
+  ASSERT_EQ(made.size(), 1u);
+  EXPECT_EQ(made[0].edge, g.edge(8, 6, 9, 6));
+  EXPECT_FALSE(made[0].at_tip);
+  EXPECT_EQ(made[0].from_vertex, tip);
+  // Far from any crack a nucleus forms at once.
+  const auto nucleus = growth.check_vertex(g.id(3, 3), 0.01 * step, opening, front);
+  ASSERT_EQ(nucleus.size(), 1u);
+  EXPECT_EQ(nucleus[0].from_vertex, -1);
+  EXPECT_EQ(growth.deferred(), 1);
+}
+
+// A nucleus may not join a crack tip from behind (the tip's forward rule):
+// the edge from a fresh vertex to the tip must lie ahead of the tip.
+TEST(CrackGrowth, NucleusDoesNotJoinATipFromBehind) {
+  auto g = grid::make_grid_cracks(12, 1, 2);  // tip (8,6), forward +x
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  const int tip = g.mesh.perforation_tips[0], V = g.id(7, 7);  // above and behind the tip; (7,7)-(8,6) is a diagonal
+  const double line = 3 * pi / 4;                            // the crack line through (7,7) and (8,6)
+  const auto choice = best_aligned_edge(g.mesh, V, line, cracks.cracked_edges());
+  ASSERT_TRUE(choice.has_value());
+  ASSERT_EQ(choice->far_vertex, tip) << "set-up: the tie-break must take the diagonal to the tip";
+  // Tension along (1,1)/sqrt2: the crack line at 135 deg.
+  const double T = 5e6;
+  const auto made = growth.check_vertex(V, 1e-5, stress(T / 2, T / 2, T / 2), [](int) { return 0.0; });
+  for (const auto& e : made) EXPECT_NE(e.edge, g.edge(7, 7, 8, 6));
+}

@@ -60,6 +60,21 @@ struct CrackNetwork {
   std::vector<int> perforation;           ///< perforation the edge connects to, -1 for microcracks
 };
 
+/// One crack edge made during the run (paper §2.2, Fig. 2; fracture/crack_growth.hpp):
+/// a request of s(theta) > s_bar at the pitched vertex took this mesh edge.
+struct GrowthEvent {
+  int vertex = -1;              ///< the pitched vertex V that requested the crack
+  int edge = -1;                ///< the mesh edge made a crack (V -> far end)
+  double time = 0;              ///< t_top of V's tent [s]
+  double crack_angle = 0;       ///< requested crack line, [0, pi) [rad]
+  double misalignment = 0;      ///< angle between the edge and the requested line [rad]
+  double effective_stress = 0;  ///< s at the maximum of s(theta), eq. (8) [Pa]
+  bool at_tip = false;          ///< V was on a crack (propagation) rather than on none (nucleation)
+  int from_vertex = -1;         ///< the crack vertex this edge extends: V at a tip, the far end when a
+                                ///< fresh V joins a crack there, -1 for a free nucleus
+  std::int64_t tent = -1;       ///< id of V's tent (the deterministic pitch order; -1 outside a run)
+};
+
 struct EnergySample {
   double time = 0, input_work = 0, kinetic = 0, strain = 0, dissipated = 0;
 };
@@ -70,6 +85,10 @@ struct RealisationResult {
   std::vector<double> vertex_strength;     ///< s_bar per vertex [Pa]
   CrackNetwork cracks;
   std::vector<EnergySample> energy_history;
+  /// Every crack edge made, sorted by (time, edge): the same for any thread count.
+  std::vector<GrowthEvent> growth_events;
+  /// Requests at crack vertices held back by the tip-speed limit (checks, not distinct cracks).
+  std::int64_t deferred_growth = 0;
 };
 
 /// Receives progress and may stop a run (wall-time limits, cancellation).

@@ -65,6 +65,7 @@ struct Nucleation {
   double weibull_min = 0.5e6;             ///< s_min [Pa]
   double weibull_reference_area = 1.0;    ///< A_0 [m^2]
   double max_misalignment = 0.5235987755982988;  ///< largest angle between a requested crack and its mesh edge [rad] (30 deg)
+  double max_tip_speed = 0.0;  ///< c_lim: fastest crack-tip advance [m/s]; 0 = the Rayleigh speed c_R of the material
 };
 
 enum class OuterBoundary { absorbing, traction };

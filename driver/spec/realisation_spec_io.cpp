@@ -114,6 +114,8 @@ std::vector<Entry> make_entries() {
              "A_0, eq. (12)"),
       number("nucleation.max_misalignment", D::angle, FIELD(nucleation.max_misalignment),
              "largest angle between a requested crack and the mesh edge that takes it"),
+      number("nucleation.max_tip_speed", D::speed, FIELD(nucleation.max_tip_speed),
+             "c_lim: fastest crack-tip advance (0 = the Rayleigh speed c_R of the material)"),
       integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis"),
       number("numerics.end_time", D::time, FIELD(numerics.end_time), "simulated time"),
       number("numerics.causality_safety", D::dimensionless, FIELD(numerics.causality_safety),
@@ -400,6 +402,7 @@ void validate(const RealisationSpec& s, const std::string& source) {
   positive("nucleation.weibull_reference_area", s.nucleation.weibull_reference_area);
   if (!(s.nucleation.max_misalignment > 0 && s.nucleation.max_misalignment <= std::numbers::pi / 2))
     refuse(source, "nucleation.max_misalignment", s.nucleation.max_misalignment, "must be in (0, 90deg]");
+  non_negative("nucleation.max_tip_speed", s.nucleation.max_tip_speed);
   if (s.numerics.order < 1 || s.numerics.order > 3)
     refuse(source, "numerics.order", s.numerics.order, "must be 1, 2 or 3");
   positive("numerics.end_time", s.numerics.end_time);

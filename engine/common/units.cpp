@@ -35,6 +35,7 @@ constexpr std::array units{
     Unit{"J/m^2", Dimension::energy_per_area, 1.0},
     Unit{"J/m2", Dimension::energy_per_area, 1.0},
     Unit{"deg", Dimension::angle, deg},         Unit{"rad", Dimension::angle, 1.0},
+    Unit{"m/s", Dimension::speed, 1.0},         Unit{"km/s", Dimension::speed, 1e3},
 };
 
 std::string_view trim(std::string_view s) {
@@ -55,6 +56,7 @@ const char* dimension_name(Dimension d) {
     case Dimension::area: return "area";
     case Dimension::energy_per_area: return "energy per area";
     case Dimension::angle: return "angle";
+    case Dimension::speed: return "speed";
   }
   return "?";
 }

@@ -58,6 +58,22 @@ TEST(RealisationSpec, SetKeyConvertsUnitsToSI) {
   EXPECT_DOUBLE_EQ(s.geometry.perforation_angle, M_PI / 2);
 }
 
+// The crack-tip speed limit is a speed; 0 (the default) stands for the
+// Rayleigh speed of the material, a negative one is refused.
+TEST(RealisationSpec, MaxTipSpeedIsASpeedAndZeroMeansRayleigh) {
+  RealisationSpec s;
+  EXPECT_EQ(s.nucleation.max_tip_speed, 0.0);
+  spec::set_key(s, "nucleation.max_tip_speed", "1.2km/s", "test");
+  EXPECT_DOUBLE_EQ(s.nucleation.max_tip_speed, 1200.0);
+  spec::set_key(s, "nucleation.max_tip_speed", "1500 m/s", "test");
+  EXPECT_DOUBLE_EQ(s.nucleation.max_tip_speed, 1500.0);
+  EXPECT_EQ(expect_input_error([&] { spec::set_key(s, "nucleation.max_tip_speed", "1500MPa", "test"); }).key(),
+            "nucleation.max_tip_speed");
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"nucleation.max_tip_speed=-1m/s"}); }).key(),
+            "nucleation.max_tip_speed");
+  EXPECT_NO_THROW(spec::load_realisation_spec({}, {"nucleation.max_tip_speed=0"}));
+}
+
 TEST(RealisationSpec, RefusesWrongUnitsUnknownKeysAndBadChoices) {
   RealisationSpec s;
   auto e1 = expect_input_error([&] { spec::set_key(s, "loading.ramp_time", "10MPa", "test"); });

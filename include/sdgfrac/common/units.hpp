@@ -7,7 +7,7 @@
 
 namespace sdgfrac {
 
-enum class Dimension { dimensionless, length, time, stress, density, area, energy_per_area, angle };
+enum class Dimension { dimensionless, length, time, stress, density, area, energy_per_area, angle, speed };
 
 /// Name of a dimension for messages ("time", "stress" ...).
 const char* dimension_name(Dimension d);

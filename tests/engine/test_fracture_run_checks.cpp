@@ -371,12 +371,21 @@ TEST(FractureRunChecks, SinglePerforationGrowsAlongItsAxis) {
   EXPECT_LE(c.widest, 20.0 * std::numbers::pi / 180);
 }
 
+// The whole network, the tip's first cells included, in a cone of
+// half-angle nucleation.max_misalignment (30 deg) about the axis, seen from
+// the tip. The bound: the problem is symmetric about the axis (isotropic
+// in-situ stress and pressure), so a straight crack along it is what the
+// requests ask for, up to the mesh's asymmetry; edge-restricted paths take
+// edges within max_misalignment of the request, and a path of steps each
+// within 30 deg of the axis stays in the 30 deg cone (the cone is convex).
+// A side branch (the former 65 deg one) or a kink that runs away does not.
 TEST(FractureRunChecks, SinglePerforationNetworkStaysInA30DegreeCone) {
   const RealisationSpec spec = single_perforation_spec();
   const FinishedRun& r = single_perforation_run();
   const ConeSummary c = cone(spec, r, 0.0);
   ASSERT_GE(c.new_edges, 3u);
-  EXPECT_LE(c.widest, 30.0 * std::numbers::pi / 180);
+  EXPECT_LE(c.widest, spec.nucleation.max_misalignment);
+  for (const GrowthEvent& ev : r.result.growth_events) EXPECT_LE(ev.misalignment, spec.nucleation.max_misalignment);
 }
 
 // W = K + U + D at the end of the overdriven run, against the same run with

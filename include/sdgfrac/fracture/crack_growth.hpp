@@ -20,13 +20,14 @@
 // Tip speed (docs/fracture.md, "Crack-tip speed limit"): a crack edge V -> W
 // made at t (the t_top of V's tent) means the crack runs through VW, its tip
 // is at W at t. A crack vertex V was reached at t_V = the earliest time one
-// of its crack edges was made (0 for perforations). Growth from a crack vertex X by an edge of
-// length L may only be made at t >= t_X + L / c_lim (c_lim: the Rayleigh
-// speed in the engine); until then the request is deferred and V, still
-// above strength, asks again at its next pitch. X is V itself (propagation,
-// at_tip) or, when V is on no crack, the far end W of the chosen edge if W is
-// on a crack (a nucleus at V joining a crack at W is that crack advancing
-// from W to V, so it obeys the limit and W's forward direction too).
+// of its crack edges was made (0 for perforations). Growth from a crack
+// vertex X by an edge of length L may only be made at t >= t_X + L / c_lim
+// (c_lim: the Rayleigh speed in the engine); until then the request is
+// deferred and V, still above strength, asks again at its next pitch. X is
+// V itself (propagation, at_tip) or, when V is on no crack, the far end W of
+// the chosen edge if W is on a crack (a nucleus at V joining a crack at W is
+// that crack advancing from W to V, so it obeys the limit and W's forward
+// direction too).
 //
 // What a tent at V reads of other vertices: V's own crack edges, the crack
 // edges of its star's triangles, and for each neighbour W the record
@@ -37,8 +38,9 @@
 // W's next tent: a lag of one tent of W.)
 //
 // Call check_vertex from the tent solve's post-processing of V's tent (after
-// the crack edges of V's star have been advanced). Thread-safe for tents with
-// disjoint stars: it only adds edges of V's star and writes V's record.
+// the crack edges of V's star have been advanced). Thread-safe for tents
+// whose stars share no triangle: it only adds edges of V's star and writes
+// V's record and the making times of V's new edges.
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
@@ -125,8 +127,10 @@ class CrackGrowth {
 /// at V (discontinuous in DG), averaged with the triangles' areas as weights.
 Eigen::Matrix2d vertex_stress(const mesh::Mesh& mesh, const sdg::FrontSolution& front, int vertex);
 
-/// Mean unit direction from V's crack neighbours to V (the way a crack at V
-/// can grow), or nullopt when V is on no crack edge.
+/// Mean unit direction from all of V's crack neighbours to V, or nullopt
+/// when V is on no crack edge or the directions cancel. (CrackGrowth uses
+/// the arrival direction instead, CrackArrival::forward: on a kinked path
+/// this mean points sideways.)
 std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, int vertex);
 
 /// Rayleigh wave speed over shear wave speed, c_R / c_s, for Poisson ratio

@@ -16,6 +16,13 @@ std::string bulk_file_name(std::int64_t realisation_id) {
 
 namespace {
 
+bool growth_sizes_agree(const BulkData& b) {
+  const std::size_t g = b.growth_edge.size();
+  return b.growth_vertex.size() == g && b.growth_from_vertex.size() == g && b.growth_at_tip.size() == g &&
+         b.growth_time.size() == g && b.growth_crack_angle.size() == g && b.growth_misalignment.size() == g &&
+         b.growth_effective_stress.size() == g;
+}
+
 void check_sizes(const BulkData& b) {
   const std::size_t n = b.vertices.size() / 2, k = b.crack_edges.size() / 2;
   const bool ok = b.vertices.size() % 2 == 0 && b.triangles.size() % 3 == 0 && b.edge_vertices.size() % 2 == 0 &&
@@ -23,7 +30,7 @@ void check_sizes(const BulkData& b) {
                   b.crack_edges.size() % 2 == 0 && b.crack_damage.size() == k && b.crack_opening.size() == k &&
                   b.crack_perforation.size() == k && b.energy_input_work.size() == b.energy_time.size() &&
                   b.energy_kinetic.size() == b.energy_time.size() && b.energy_strain.size() == b.energy_time.size() &&
-                  b.energy_dissipated.size() == b.energy_time.size();
+                  b.energy_dissipated.size() == b.energy_time.size() && growth_sizes_agree(b);
   if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
 }
 
@@ -72,6 +79,15 @@ std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, i
     f.write("/energy/kinetic", std::span<const double>(b.energy_kinetic), {t});
     f.write("/energy/strain", std::span<const double>(b.energy_strain), {t});
     f.write("/energy/dissipated", std::span<const double>(b.energy_dissipated), {t});
+    const std::size_t g = b.growth_edge.size();
+    f.write("/growth/edge", std::span<const std::int32_t>(b.growth_edge), {g});
+    f.write("/growth/vertex", std::span<const std::int32_t>(b.growth_vertex), {g});
+    f.write("/growth/from_vertex", std::span<const std::int32_t>(b.growth_from_vertex), {g});
+    f.write("/growth/at_tip", std::span<const std::int32_t>(b.growth_at_tip), {g});
+    f.write("/growth/time", std::span<const double>(b.growth_time), {g});
+    f.write("/growth/crack_angle", std::span<const double>(b.growth_crack_angle), {g});
+    f.write("/growth/misalignment", std::span<const double>(b.growth_misalignment), {g});
+    f.write("/growth/effective_stress", std::span<const double>(b.growth_effective_stress), {g});
     f.write_attribute("/", "realisation_id", static_cast<double>(realisation_id));
     f.write_attribute("/", "design_point_id", static_cast<double>(design_point_id));
   }

@@ -38,6 +38,16 @@ BulkData bulk_from_result(const RealisationResult& result) {
     b.energy_strain.push_back(s.strain);
     b.energy_dissipated.push_back(s.dissipated);
   }
+  for (const auto& g : result.growth_events) {
+    b.growth_edge.push_back(g.edge);
+    b.growth_vertex.push_back(g.vertex);
+    b.growth_from_vertex.push_back(g.from_vertex);
+    b.growth_at_tip.push_back(g.at_tip ? 1 : 0);
+    b.growth_time.push_back(g.time);
+    b.growth_crack_angle.push_back(g.crack_angle);
+    b.growth_misalignment.push_back(g.misalignment);
+    b.growth_effective_stress.push_back(g.effective_stress);
+  }
   return b;
 }
 
@@ -148,6 +158,9 @@ std::vector<char> encode(const Outcome& o) {
     w.put(b.energy_kinetic);
     w.put(b.energy_strain);
     w.put(b.energy_dissipated);
+    for (const auto* v : {&b.growth_edge, &b.growth_vertex, &b.growth_from_vertex, &b.growth_at_tip}) w.put(*v);
+    for (const auto* v : {&b.growth_time, &b.growth_crack_angle, &b.growth_misalignment, &b.growth_effective_stress})
+      w.put(*v);
   }
   return std::move(w.bytes);
 }
@@ -197,6 +210,10 @@ Outcome decode(std::span<const char> bytes) {
     b.energy_kinetic = r.get_vector<double>();
     b.energy_strain = r.get_vector<double>();
     b.energy_dissipated = r.get_vector<double>();
+    for (auto* v : {&b.growth_edge, &b.growth_vertex, &b.growth_from_vertex, &b.growth_at_tip})
+      *v = r.get_vector<std::int32_t>();
+    for (auto* v : {&b.growth_time, &b.growth_crack_angle, &b.growth_misalignment, &b.growth_effective_stress})
+      *v = r.get_vector<double>();
     o.bulk = std::move(b);
   }
   if (!r.at_end()) throw std::runtime_error("outcome message: trailing bytes");

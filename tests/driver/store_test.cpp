@@ -177,6 +177,14 @@ TEST(Store, OutcomeSurvivesTheMpiEncodingUnchanged) {
   b.crack_perforation = {-1};
   b.energy_time = {0, 1e-5};
   b.energy_input_work = b.energy_kinetic = b.energy_strain = b.energy_dissipated = {0, 1};
+  b.growth_edge = {1};
+  b.growth_vertex = {2};
+  b.growth_from_vertex = {-1};
+  b.growth_at_tip = {0};
+  b.growth_time = {3e-6};
+  b.growth_crack_angle = {0.5};
+  b.growth_misalignment = {0.1};
+  b.growth_effective_stress = {3.1e6};
   o.bulk = b;
   const auto bytes = encode(o);
   const auto back = decode(bytes);
@@ -188,6 +196,9 @@ TEST(Store, OutcomeSurvivesTheMpiEncodingUnchanged) {
   ASSERT_TRUE(back.bulk);
   EXPECT_EQ(back.bulk->strength, b.strength);
   EXPECT_EQ(back.bulk->crack_perforation, b.crack_perforation);
+  EXPECT_EQ(back.bulk->growth_from_vertex, b.growth_from_vertex);
+  EXPECT_EQ(back.bulk->growth_misalignment, b.growth_misalignment);
+  EXPECT_EQ(back.bulk->growth_effective_stress, b.growth_effective_stress);
   std::vector<char> truncated(bytes.begin(), bytes.end() - 3);
   EXPECT_THROW(decode(truncated), std::runtime_error);
 }
@@ -205,6 +216,14 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   b.crack_damage = {1.0};
   b.crack_opening = {2e-5};
   b.crack_perforation = {0};
+  b.growth_edge = {1};
+  b.growth_vertex = {1};
+  b.growth_from_vertex = {-1};
+  b.growth_at_tip = {0};
+  b.growth_time = {4e-6};
+  b.growth_crack_angle = {2.0};
+  b.growth_misalignment = {0.2};
+  b.growth_effective_stress = {2.5e6};
   const auto rel = write_bulk(dir, 7, 3, b);
   EXPECT_EQ(rel, "bulk/realisation_7.h5");
   sdgfrac::io::Hdf5File f(dir / rel, sdgfrac::io::Hdf5File::Mode::read_only);
@@ -218,6 +237,10 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   EXPECT_EQ(f.read_int32("/cracks/edges"), b.crack_edges);
   EXPECT_EQ(f.read_doubles("/cracks/opening"), b.crack_opening);
   EXPECT_TRUE(f.exists("/energy/dissipated"));
+  EXPECT_EQ(f.read_int32("/growth/edge"), b.growth_edge);
+  EXPECT_EQ(f.read_int32("/growth/from_vertex"), b.growth_from_vertex);
+  EXPECT_EQ(f.read_doubles("/growth/misalignment"), b.growth_misalignment);
+  EXPECT_EQ(f.read_doubles("/growth/time"), b.growth_time);
   EXPECT_EQ(f.read_double_attribute("/", "realisation_id"), 7);
   EXPECT_EQ(f.read_double_attribute("/", "design_point_id"), 3);
   std::ifstream x(dir / "bulk/realisation_7.xdmf");

@@ -26,6 +26,9 @@ struct BulkData {
   std::vector<double> crack_opening;        ///< K [m]
   std::vector<std::int32_t> crack_perforation;  ///< K, -1 microcrack
   std::vector<double> energy_time, energy_input_work, energy_kinetic, energy_strain, energy_dissipated;
+  // Crack-edge creation events (RealisationResult::growth_events), G each.
+  std::vector<std::int32_t> growth_edge, growth_vertex, growth_from_vertex, growth_at_tip;
+  std::vector<double> growth_time, growth_crack_angle, growth_misalignment, growth_effective_stress;
 };
 
 /// The bulk arrays of an engine result.

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "sdgfrac/sdg/predictor_corrector_solver.hpp"
 #include "sdgfrac/sdg/simplex_quadrature.hpp"
 
 namespace sdgfrac::sdg {
@@ -23,7 +24,16 @@ ElastodynamicsRun::ElastodynamicsRun(RunSetup setup)
   ts.boundary = &setup_.boundary;
   ts.edge_model = setup_.edge_model;
   ts.edge_model_advance = setup_.edge_model_advance;
-  solver_ = make_tent_solver(setup_.order, ts);
+  if (setup_.predictor_corrector && setup_.edge_model) {
+    auto* model = dynamic_cast<PredictorCorrectorModel*>(setup_.edge_model_advance);
+    if (!model || static_cast<const EdgeTargetModel*>(model) != setup_.edge_model)
+      throw std::invalid_argument(
+          "ElastodynamicsRun: predictor_corrector needs edge_model and edge_model_advance to be one "
+          "PredictorCorrectorModel");
+    solver_ = make_predictor_corrector_solver(setup_.order, ts, *model);
+  } else {
+    solver_ = make_tent_solver(setup_.order, ts);
+  }
   if (setup_.initial) front_.project(mesh_, setup_.initial);
 }
 

@@ -31,6 +31,11 @@ struct RunSetup {
   std::function<State(const mesh::Point&)> initial;  ///< q at t = 0 (empty: at rest, stress-free)
   const EdgeTargetModel* edge_model = nullptr;
   EdgeTargetModel* edge_model_advance = nullptr;
+  /// Solve each tent with an overridden edge twice, predictor then corrector
+  /// (predictor_corrector_solver.hpp). Needs edge_model and edge_model_advance
+  /// to be the same sdg::PredictorCorrectorModel (else std::invalid_argument);
+  /// without an edge model there is nothing to correct and it has no effect.
+  bool predictor_corrector = false;
   bool progress_line = false;  ///< a progress line on stderr (simulated time, tents/s)
   std::function<bool()> keep_going;  ///< optional: false stops the run
   /// Optional: called after each tent is solved, with the front holding the

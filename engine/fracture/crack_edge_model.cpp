@@ -3,6 +3,22 @@
 
 namespace sdgfrac::fracture {
 
+namespace {
+
+CrackInterface::IntervalFunction interval_of(const sdg::EdgeSweep& sweep) {
+  return [&sweep](double xi) { return SweptInterval{sweep.t_old(xi), sweep.t_new(xi)}; };
+}
+
+CrackInterface::TraceFunction traces_of(const sdg::EdgeSweep& sweep) {
+  return [&sweep](double xi, double t) {
+    std::pair<RiemannSide, RiemannSide> sides;
+    sweep.traces(xi, t, sides.first, sides.second);
+    return sides;
+  };
+}
+
+}  // namespace
+
 sdg::RiemannTarget CrackEdgeModel::target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
                                           const sdg::RiemannSide& minus) const {
   // Both layers use the same frame: n from triangles[0] to triangles[1],
@@ -11,13 +27,20 @@ sdg::RiemannTarget CrackEdgeModel::target(const sdg::EdgePoint& at, const sdg::R
 }
 
 void CrackEdgeModel::advance(const sdg::EdgeSweep& sweep) {
-  auto interval = [&sweep](double xi) { return SweptInterval{sweep.t_old(xi), sweep.t_new(xi)}; };
-  auto traces = [&sweep](double xi, double t) {
-    std::pair<RiemannSide, RiemannSide> sides;
-    sweep.traces(xi, t, sides.first, sides.second);
-    return sides;
-  };
-  cracks_->advance(sweep.edge, interval, traces);
+  cracks_->advance(sweep.edge, interval_of(sweep), traces_of(sweep));
+}
+
+void CrackEdgeModel::predict(const sdg::EdgeSweep& sweep) {
+  cracks_->predict(sweep.edge, interval_of(sweep), traces_of(sweep));
+}
+
+sdg::RiemannTarget CrackEdgeModel::corrected_target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
+                                                    const sdg::RiemannSide& minus) const {
+  return cracks_->corrected_targets(at.edge, at.s, at.t, plus, minus).macroscopic;
+}
+
+void CrackEdgeModel::correct(const sdg::EdgeSweep& sweep) {
+  cracks_->correct(sweep.edge, interval_of(sweep), traces_of(sweep));
 }
 
 }  // namespace sdgfrac::fracture

@@ -20,6 +20,7 @@ CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model,
   if (strength_.size() != mesh.vertex_count())
     throw std::invalid_argument("CrackInterface: one strength per vertex expected");
   slots_.resize(mesh.edge_count());
+  predictions_.resize(mesh.edge_count());
   connected_.assign(mesh.edge_count(), 0);
   for (int e : perforation_edges(mesh)) {
     CrackEdge& c = slots_[e];
@@ -132,9 +133,11 @@ InterfaceTargets CrackInterface::targets_with_damage(int edge, double xi, double
 }
 
 std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const IntervalFunction& interval,
-                                                            const TraceFunction& traces,
-                                                            DamageTargetRule rule) const {
+                                                            const TraceFunction& traces, DamageTargetRule rule,
+                                                            const std::vector<double>* solve_damage) const {
   const CrackEdge& c = crack(edge);
+  if (solve_damage && solve_damage->size() != c.points.size())
+    throw std::invalid_argument("advanced_points: one solve damage per point expected");
   std::vector<InterfacePoint> out = c.points;
   for (std::size_t q = 0; q < out.size(); ++q) {
     const double xi = rule_.points[q];
@@ -147,9 +150,10 @@ std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const Inte
     const auto [p0, m0] = traces(xi, iv.start);
     const auto [p1, m1] = traces(xi, iv.end);
     const Eigen::Vector2d S0 = open_traction(edge, iv.start), S1 = open_traction(edge, iv.end);
-    // The targets the solve used: lagged damage and mode.
-    const InterfaceTargets a = interface_targets_in_mode(p0, m0, p.damage, S0, model_.friction, p.mode);
-    const InterfaceTargets b = interface_targets_in_mode(p1, m1, p.damage, S1, model_.friction, p.mode);
+    // The targets the solve used: lagged (or corrected) damage, lagged mode.
+    const double D = solve_damage ? (*solve_damage)[q] : p.damage;
+    const InterfaceTargets a = interface_targets_in_mode(p0, m0, D, S0, model_.friction, p.mode);
+    const InterfaceTargets b = interface_targets_in_mode(p1, m1, D, S1, model_.friction, p.mode);
     InterfacePoint next = advance_point(p, a, b, iv.end, model_, strength_at(edge, xi), rule);
     next.time = iv.end;
     if (c.perforation) next.damage = 1.0;
@@ -191,6 +195,37 @@ void CrackInterface::advance(int edge, const IntervalFunction& interval, const T
 void CrackInterface::advance_facet(int edge, int pitched_vertex, double t_bottom, double t_top, double far_time,
                                    const TraceFunction& traces) {
   commit(edge, advanced_points(edge, pitched_vertex, t_bottom, t_top, far_time, traces, default_rule()));
+}
+
+void CrackInterface::predict(int edge, const IntervalFunction& interval, const TraceFunction& traces) {
+  const std::vector<InterfacePoint> next = advanced_points(edge, interval, traces, DamageTargetRule::trapezoidal);
+  const std::vector<InterfacePoint>& old = crack(edge).points;
+  Prediction& p = predictions_[static_cast<std::size_t>(edge)];
+  p.predicted.resize(next.size());
+  p.corrected.resize(next.size());
+  for (std::size_t q = 0; q < next.size(); ++q) {
+    p.predicted[q] = next[q].damage;
+    p.corrected[q] = corrector_damage(old[q].damage, next[q].damage);
+  }
+}
+
+double CrackInterface::corrected_damage_at(int edge, double xi) const {
+  const Prediction& p = predictions_.at(static_cast<std::size_t>(edge));
+  return p.predicted.empty() ? damage_at(edge, xi) : interpolate_damage(rule_, p.corrected, xi);
+}
+
+InterfaceTargets CrackInterface::corrected_targets(int edge, double xi, double t, const RiemannSide& plus,
+                                                   const RiemannSide& minus) const {
+  return targets_with_damage(edge, xi, t, plus, minus, corrected_damage_at(edge, xi));
+}
+
+void CrackInterface::correct(int edge, const IntervalFunction& interval, const TraceFunction& traces) {
+  Prediction& p = predictions_.at(static_cast<std::size_t>(edge));
+  if (p.predicted.empty())
+    throw std::logic_error("correct: crack edge " + std::to_string(edge) + " has no prediction");
+  commit(edge, advanced_points(edge, interval, traces, DamageTargetRule::trapezoidal, &p.corrected));
+  p.predicted.clear();
+  p.corrected.clear();
 }
 
 double CrackInterface::dissipated_energy() const {

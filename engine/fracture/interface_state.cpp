@@ -69,19 +69,32 @@ SweptInterval swept_interval(double s, double t_bottom, double t_top, double far
   return {(1 - s) * t_bottom + s * far_time, (1 - s) * t_top + s * far_time};
 }
 
-double interpolate_damage(const EdgeQuadrature& rule, const std::vector<InterfacePoint>& points, double xi) {
+namespace {
+
+template <class DamageOf>
+double interpolate(const EdgeQuadrature& rule, DamageOf damage, double xi) {
   const std::size_t n = rule.points.size();
   // Written relative to the first value so that a constant profile (D = 1 on
   // a perforation) comes out exactly, not within rounding of the basis sum.
-  const double base = points[0].damage;
+  const double base = damage(0);
   double value = base;
   for (std::size_t i = 1; i < n; ++i) {
     double basis = 1;
     for (std::size_t j = 0; j < n; ++j)
       if (j != i) basis *= (xi - rule.points[j]) / (rule.points[i] - rule.points[j]);
-    value += basis * (points[i].damage - base);
+    value += basis * (damage(i) - base);
   }
   return std::clamp(value, 0.0, 1.0);
+}
+
+}  // namespace
+
+double interpolate_damage(const EdgeQuadrature& rule, const std::vector<InterfacePoint>& points, double xi) {
+  return interpolate(rule, [&points](std::size_t i) { return points[i].damage; }, xi);
+}
+
+double interpolate_damage(const EdgeQuadrature& rule, const std::vector<double>& damage, double xi) {
+  return interpolate(rule, [&damage](std::size_t i) { return damage[i]; }, xi);
 }
 
 }  // namespace sdgfrac::fracture

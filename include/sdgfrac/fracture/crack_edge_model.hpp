@@ -8,18 +8,22 @@
 //   CrackInterface cracks(mesh, spec.damage, spec.loading, strength);
 //   CrackEdgeModel model(cracks);
 //   setup.edge_model = &model; setup.edge_model_advance = &model;
+//   setup.predictor_corrector = spec.damage.predictor_corrector;  // optional re-solve
 //
-// Predictor-corrector: the kernel solves each tent once, so through this hook
-// DamageModel::predictor_corrector only switches the target damage over an
-// interval to the mean of its start and end values (DamageTargetRule::trapezoidal);
-// a full re-solve needs the kernel to solve twice (CrackInterface's
-// advanced_points / targets_with_damage / commit provide the pieces).
+// Predictor-corrector: the model is also an sdg::PredictorCorrectorModel.
+// With RunSetup::predictor_corrector the run solves every tent with a crack
+// edge twice (sdg/predictor_corrector_solver.hpp): predictor with the lagged
+// damage (target, predict), corrector with the mid-tent damage
+// (D_old + D_pred)/2 (corrected_target, correct; docs/predictor-corrector.md).
+// Without it (a tent solved once, advance), DamageModel::predictor_corrector
+// only switches the target damage over an interval to the mean of its start
+// and end values (DamageTargetRule::trapezoidal).
 #include "sdgfrac/fracture/crack_interface.hpp"
-#include "sdgfrac/sdg/edge_target_model.hpp"
+#include "sdgfrac/sdg/predictor_corrector_solver.hpp"
 
 namespace sdgfrac::fracture {
 
-class CrackEdgeModel : public sdg::EdgeTargetModel {
+class CrackEdgeModel : public sdg::PredictorCorrectorModel {
  public:
   explicit CrackEdgeModel(CrackInterface& cracks) : cracks_(&cracks) {}
 
@@ -27,6 +31,11 @@ class CrackEdgeModel : public sdg::EdgeTargetModel {
   sdg::RiemannTarget target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
                             const sdg::RiemannSide& minus) const override;
   void advance(const sdg::EdgeSweep& sweep) override;
+
+  void predict(const sdg::EdgeSweep& sweep) override;
+  sdg::RiemannTarget corrected_target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
+                                      const sdg::RiemannSide& minus) const override;
+  void correct(const sdg::EdgeSweep& sweep) override;
 
   const CrackInterface& cracks() const { return *cracks_; }
 

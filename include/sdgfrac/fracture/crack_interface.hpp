@@ -11,11 +11,16 @@
 //     over exactly its swept interval with the solved traces at its start and
 //     end, and selects each point's debonded mode for the next tent.
 // crack_edge_model.hpp wraps this as the sdg::EdgeTargetModel of the kernel.
-// Predictor-corrector: advanced_points (no commit), re-solve the tent with
-// targets_with_damage(..., corrector_damage(D_old, D_pred)), advance again from
-// the old state with the re-solved traces (rule trapezoidal), then commit.
+// Predictor-corrector (sdg/predictor_corrector_solver.hpp, which solves such
+// tents twice; docs/predictor-corrector.md):
+//  1'. predictor solve with targets() (lagged), then predict(edge, ...) stores
+//     D_pred per point (advanced_points, nothing committed);
+//  2'. corrector solve with corrected_targets(): D = corrector_damage(D_old,
+//     D_pred) = (D_old + D_pred)/2 at each point; then correct(edge, ...)
+//     advances from the committed state with the corrector's traces (D_t by
+//     the trapezoidal rule), commits and drops the prediction.
 //
-// Threads: per-edge state lives in fixed slots, so target()/advance() on one
+// Threads: per-edge state (and prediction) lives in fixed slots, so target()/advance() on one
 // edge never race with add_crack() or advance() on another (concurrent tents
 // have disjoint stars); the wellbore-connection flags that add_crack may
 // change on other edges are atomics; the list of crack edges is guarded by a
@@ -100,7 +105,11 @@ class CrackInterface {
   /// along the crack). The targets over the interval use the point's lagged
   /// mode; the next mode is selected from the end traces. Nothing is changed.
   std::vector<InterfacePoint> advanced_points(int edge, const IntervalFunction& interval,
-                                              const TraceFunction& traces, DamageTargetRule rule) const;
+                                              const TraceFunction& traces, DamageTargetRule rule,
+                                              const std::vector<double>* solve_damage = nullptr) const;
+  /// `solve_damage`: the damage per point that the solve's targets used
+  /// (default: the committed D), for the jump rates and energies of the
+  /// interval; the closed-form update of D still starts from the committed D.
   /// The facet (V_old, V_new, A) of a tent pitched at V = `pitched_vertex`
   /// from t_bottom to t_top, with tau(A) = far_time (swept_interval()).
   std::vector<InterfacePoint> advanced_points(int edge, int pitched_vertex, double t_bottom, double t_top,
@@ -108,10 +117,33 @@ class CrackInterface {
                                               DamageTargetRule rule) const;
   /// Replaces the points of a crack edge (after advanced_points).
   void commit(int edge, std::vector<InterfacePoint> points);
-  /// advanced_points + commit; rule lagged, or trapezoidal if the model asks for predictor-corrector.
+  /// advanced_points + commit, for a tent solved once: rule lagged, or
+  /// trapezoidal if the model asks for predictor-corrector (the target rule
+  /// alone, without the re-solve of predict / correct).
   void advance(int edge, const IntervalFunction& interval, const TraceFunction& traces);
   void advance_facet(int edge, int pitched_vertex, double t_bottom, double t_top, double far_time,
                      const TraceFunction& traces);
+
+  // --- Predictor-corrector (see the file comment) ---
+  /// After the predictor solve: stores D_pred of every point (advanced over
+  /// its interval with the predictor's traces, D_t by the trapezoidal rule);
+  /// the committed state is unchanged.
+  void predict(int edge, const IntervalFunction& interval, const TraceFunction& traces);
+  bool has_prediction(int edge) const { return !predictions_.at(static_cast<std::size_t>(edge)).predicted.empty(); }
+  /// D_pred per point (empty without a prediction).
+  const std::vector<double>& predicted_damage(int edge) const {
+    return predictions_.at(static_cast<std::size_t>(edge)).predicted;
+  }
+  /// Damage of the corrector solve at xi: interpolated from
+  /// corrector_damage(D_old, D_pred) at the points; damage_at() without a prediction.
+  double corrected_damage_at(int edge, double xi) const;
+  /// Targets (5) of the corrector solve: corrected_damage_at(), lagged mode; affine in the traces.
+  InterfaceTargets corrected_targets(int edge, double xi, double t, const RiemannSide& plus,
+                                     const RiemannSide& minus) const;
+  /// After the corrector solve: advances the committed points with the
+  /// corrector's traces (targets at the corrected damage, D_t trapezoidal),
+  /// commits and drops the prediction. std::logic_error without a prediction.
+  void correct(int edge, const IntervalFunction& interval, const TraceFunction& traces);
 
   /// Totals over all crack edges: sum over points of weight * length * value [J/m].
   double dissipated_energy() const;
@@ -133,6 +165,11 @@ class CrackInterface {
   std::vector<double> strength_;
   EdgeQuadrature rule_;
   std::vector<CrackEdge> slots_;         ///< one per mesh edge; edge = -1 when not a crack
+  struct Prediction {
+    std::vector<double> predicted;  ///< D_pred per point; empty = none
+    std::vector<double> corrected;  ///< corrector_damage(D_old, D_pred) per point
+  };
+  std::vector<Prediction> predictions_;  ///< one per mesh edge (written only by the edge's tents)
   std::vector<int> order_;               ///< crack edges in creation order (guarded by mutex_)
   mutable std::mutex mutex_;             ///< serialises add_crack and the readers of order_
   std::vector<std::uint8_t> connected_;  ///< per mesh edge, accessed through std::atomic_ref

@@ -84,5 +84,7 @@ SweptInterval swept_interval(double s, double t_bottom, double t_top, double far
 /// (Lagrange polynomial through them, exact for profiles of degree < n,
 /// limited to [0, 1] where a steep profile makes the polynomial overshoot).
 double interpolate_damage(const EdgeQuadrature& rule, const std::vector<InterfacePoint>& points, double xi);
+/// The same from damage values at the quadrature points.
+double interpolate_damage(const EdgeQuadrature& rule, const std::vector<double>& damage, double xi);
 
 }  // namespace sdgfrac::fracture

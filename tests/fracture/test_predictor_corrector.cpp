@@ -1,0 +1,288 @@
+// The predictor-corrector tent solve (sdg/predictor_corrector_solver.hpp,
+// docs/predictor-corrector.md) with the crack interfaces of the fracture
+// layer, on a line of crack edges across the unit square hit by a plane
+// tensile P pulse:
+//  - with nothing to correct it is the plain solve, bit for bit;
+//  - the damage it computes converges in time at second order where the
+//    lagged single solve converges at first order (DESIGN §8: the lag errs
+//    by (tent duration)/tau_r per tent);
+//  - the energy balance of a fracturing run is no worse;
+//  - 1 and 2 threads give the same bits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/fracture/damage.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+#include "sdgfrac/sdg/plane_wave.hpp"
+
+using namespace sdgfrac;
+using namespace sdgfrac::fracture;
+using sdg::State;
+
+namespace {
+
+const double amplitude = 1e-5, width = 0.3, x_crack = 0.5;
+
+// sin^2 tensile pulse on [0.1, 0.4] at t = 0, moving +x; peak sigma_xx =
+// (lambda + 2 mu) amplitude = 0.22 MPa.
+double pulse(double xi) {
+  const double a = 0.1;
+  if (xi <= a || xi >= a + width) return 0.0;
+  const double s = std::sin(M_PI * (xi - a) / width);
+  return amplitude * s * s;
+}
+
+struct CrackLine {
+  Material material;
+  sdg::ElasticMedium medium = sdg::ElasticMedium::from(material);
+  sdg::PlaneWave incident{medium, sdg::WaveType::pressure, 0.0, pulse};
+  mesh::Mesh mesh;
+  std::vector<int> line;  // interior edges on x = 0.5
+
+  CrackLine(int n, bool tag_as_perforation) {
+    mesh = mesh::structured_rectangle(0, 0, 1, 1, n, n);
+    std::vector<mesh::TaggedEdge> tagged;
+    for (std::size_t e = 0; e < mesh.edge_count(); ++e) {
+      const auto& v = mesh.edges[e].vertices;
+      if (std::abs(mesh.vertices[v[0]].x() - x_crack) < 1e-12 && std::abs(mesh.vertices[v[1]].x() - x_crack) < 1e-12) {
+        line.push_back(static_cast<int>(e));
+        if (tag_as_perforation) tagged.push_back({v[0], v[1], mesh::EdgeTag::perforation, 0});
+      }
+    }
+    if (tag_as_perforation) mesh::build_topology(mesh, tagged);
+  }
+  /// The pulse has crossed the line completely.
+  double end_time() const { return 0.45 / medium.dilatational_speed(); }
+};
+
+struct LineRun {
+  std::vector<double> front;   ///< the final front solution
+  std::vector<double> damage;  ///< D at every point of the line at the end time, edge by edge
+  std::vector<double> state;   ///< every field of every point, then the crack energies
+  double balance = 0;          ///< (E0 + W - K - U - D_diss) / E0
+  double max_damage = 0;
+  double seconds = 0;
+  double tents_per_vertex = 0;
+};
+
+struct LineOptions {
+  bool predictor_corrector = false;
+  double safety = 0.9;
+  int threads = 1;
+  double strength = 0.3e6;               ///< s_bar on every vertex [Pa]
+  double relaxation_time = 30e-6;        ///< tau_r [s]
+  bool add_cracks = true;                ///< the line's edges are bonded (D = 0) crack edges
+  bool tag_as_perforation = false;       ///< the line is a fully debonded perforation instead
+  int n = 16;
+  int order = 1;                         ///< p of the spacetime basis
+};
+
+LineRun run_line(const LineOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CrackLine s(o.n, o.tag_as_perforation);
+  Loading loading;
+  loading.peak_pressure = 0.0;  // dry faces
+  DamageModel damage;
+  damage.relaxation_time = o.relaxation_time;
+  damage.predictor_corrector = o.predictor_corrector;
+  CrackInterface cracks(s.mesh, damage, loading, std::vector<double>(s.mesh.vertex_count(), o.strength));
+  if (o.add_cracks && !o.tag_as_perforation)
+    for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
+  CrackEdgeModel model(cracks);
+  sdg::RunSetup setup;
+  setup.mesh = &s.mesh;
+  setup.material = s.material;
+  setup.safety = o.safety;
+  setup.order = o.order;
+  setup.threads = o.threads;
+  setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
+  setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
+  setup.edge_model = &model;
+  setup.edge_model_advance = &model;
+  setup.predictor_corrector = o.predictor_corrector;
+  sdg::ElastodynamicsRun run(setup);
+  const double e0 = run.energy().total();
+  const sdg::PitchStatistics stats = run.run(s.end_time());
+  LineRun r;
+  r.tents_per_vertex = static_cast<double>(stats.tents) / static_cast<double>(s.mesh.vertex_count());
+  r.front = run.front().data();
+  for (int e : s.line) {
+    if (!cracks.is_crack(e)) continue;
+    for (const auto& p : cracks.crack(e).points) {
+      EXPECT_NEAR(p.time, s.end_time(), 1e-12 * s.end_time());
+      r.damage.push_back(p.damage);
+      r.max_damage = std::max(r.max_damage, p.damage);
+      r.state.insert(r.state.end(), {p.damage, p.jump[0], p.jump[1], p.time, p.dissipated, p.fluid_work});
+    }
+    EXPECT_FALSE(cracks.has_prediction(e));  // every prediction was used and dropped
+  }
+  r.state.push_back(cracks.dissipated_energy());
+  r.state.push_back(run.boundary_work());
+  const sdg::FrontEnergy e = run.energy();
+  r.balance = (e0 + run.boundary_work() + cracks.fluid_work() - e.total() - cracks.dissipated_energy()) / e0;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+/// Root mean square of a - b.
+double rms_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+}  // namespace
+
+TEST(PredictorCorrectorInterface, PredictionChangesNothingCommittedAndCorrectorUsesTheMidpointDamage) {
+  CrackLine s(4, false);
+  DamageModel damage;
+  CrackInterface cracks(s.mesh, damage, Loading{}, std::vector<double>(s.mesh.vertex_count(), 0.1e6));
+  const int e = s.line[0];
+  cracks.add_crack(e, 0.0, 0.0);
+  // Uniform tension 0.2 MPa on both sides, at rest: the bonded traction drives D_t = 1 (strength 0.1 MPa).
+  const Eigen::Vector2d z = s.medium.impedance();
+  const RiemannSide side{Eigen::Vector2d(0.2e6, 0.0), Eigen::Vector2d::Zero(), z};
+  auto traces = [&](double, double) { return std::make_pair(side, side); };
+  const double dt = 10e-6;
+  auto interval = [&](double) { return SweptInterval{0.0, dt}; };
+  const auto before = cracks.crack(e).points;
+  cracks.predict(e, interval, traces);
+  ASSERT_TRUE(cracks.has_prediction(e));
+  const auto& predicted = cracks.predicted_damage(e);
+  for (std::size_t q = 0; q < before.size(); ++q) {
+    EXPECT_EQ(cracks.crack(e).points[q].damage, before[q].damage);  // nothing committed
+    EXPECT_EQ(cracks.crack(e).points[q].time, before[q].time);
+    // D_t = 1 over the interval: the closed form of (6) from D = 0.
+    EXPECT_DOUBLE_EQ(predicted[q], advance_damage(0.0, 1.0, dt, damage.relaxation_time, damage.h_decay));
+  }
+  EXPECT_GT(predicted[0], 0.1);
+  EXPECT_DOUBLE_EQ(cracks.corrected_damage_at(e, 0.3), 0.5 * predicted[0]);  // (D_old + D_pred)/2, D_old = 0
+  EXPECT_EQ(cracks.damage_at(e, 0.3), 0.0);                                 // the lagged damage is untouched
+  cracks.correct(e, interval, traces);
+  EXPECT_FALSE(cracks.has_prediction(e));
+  for (const auto& p : cracks.crack(e).points) {
+    EXPECT_DOUBLE_EQ(p.damage, predicted[0]);  // same traces: the corrector's D_t is the predictor's
+    EXPECT_EQ(p.time, dt);
+  }
+  EXPECT_THROW(cracks.correct(e, interval, traces), std::logic_error);  // no prediction left
+}
+
+TEST(PredictorCorrectorSolve, WithoutCrackEdgesItIsThePlainSolveBitForBit) {
+  LineOptions o;
+  o.add_cracks = false;
+  const LineRun plain = run_line(o);
+  o.predictor_corrector = true;
+  const LineRun pc = run_line(o);
+  ASSERT_EQ(plain.front.size(), pc.front.size());
+  for (std::size_t i = 0; i < plain.front.size(); ++i) ASSERT_EQ(plain.front[i], pc.front[i]) << i;
+}
+
+TEST(PredictorCorrectorSolve, WithDamageThatCannotChangeItIsThePlainSolveBitForBit) {
+  // A fully debonded line (D = 1 stays 1): D_pred = D_old, the corrector
+  // re-solves the predictor's system from the restored front, so any error
+  // in saving / restoring the front under the star would show here.
+  LineOptions o;
+  o.tag_as_perforation = true;
+  const LineRun plain = run_line(o);
+  o.predictor_corrector = true;
+  const LineRun pc = run_line(o);
+  ASSERT_EQ(plain.front.size(), pc.front.size());
+  for (std::size_t i = 0; i < plain.front.size(); ++i) ASSERT_EQ(plain.front[i], pc.front[i]) << i;
+  ASSERT_EQ(plain.state.size(), pc.state.size());
+  for (std::size_t i = 0; i < plain.state.size(); ++i) ASSERT_EQ(plain.state[i], pc.state[i]) << i;
+}
+
+TEST(PredictorCorrectorSolve, DamageConvergesAtSecondOrderInTimeWhereTheLaggedSolveIsFirstOrder) {
+  // Fixed mesh, causality safety s, s/2, s/4: every tent's duration about
+  // halves at each step. Theory (DESIGN §8, docs/predictor-corrector.md):
+  // the lagged damage in the targets (5) is late by half a tent, an O(dt)
+  // error per unit time: first order. The corrector's damage
+  // (D_old + D_pred)/2 is the mid-tent damage to O(dt^2) (midpoint rule in
+  // the fluxes, trapezoidal D_t in the closed form of (6)): second order.
+  // The bulk has its own time error at fixed h, common to both schemes; on
+  // these meshes it converges in s at only 1.3-1.8 for p = 1 (the pitched
+  // tents are not self-similar in s), which would cap the corrector's
+  // observed order, so the bulk is p = 2 here (its error is then well below
+  // the damage-coupling error, docs/predictor-corrector.md).
+  // Reference: the predictor-corrector at s/32, whose error is (1/8)^2 of
+  // that at s/4 for a second-order scheme: negligible for both schemes.
+  const double s = 0.8;
+  LineOptions o;
+  o.order = 2;
+  o.predictor_corrector = true;
+  o.safety = s / 32;
+  const LineRun reference = run_line(o);
+  std::printf("reference (PC, p = 2, safety %.4f): max D %.4f, %.1f s\n", o.safety, reference.max_damage,
+              reference.seconds);
+  ASSERT_GT(reference.max_damage, 0.2);   // the interface damages over the passage of the pulse
+  ASSERT_LT(reference.max_damage, 0.95);  // and stays away from D = 1 (no saturation kink)
+  double lagged[3], pc[3];
+  for (int level = 0; level < 3; ++level) {
+    o.safety = s / (1 << level);
+    o.predictor_corrector = false;
+    const LineRun a = run_line(o);
+    o.predictor_corrector = true;
+    const LineRun b = run_line(o);
+    lagged[level] = rms_difference(a.damage, reference.damage);
+    pc[level] = rms_difference(b.damage, reference.damage);
+    std::printf("safety %.3f (%.0f tents per vertex): rms D error lagged %.4e (%.1f s), predictor-corrector %.4e (%.1f s)",
+                o.safety, a.tents_per_vertex, lagged[level], a.seconds, pc[level], b.seconds);
+    if (level > 0)
+      std::printf("; orders %.2f, %.2f", std::log2(lagged[level - 1] / lagged[level]),
+                  std::log2(pc[level - 1] / pc[level]));
+    std::printf("\n");
+  }
+  // Observed orders over s -> s/4 (two halvings).
+  const double order_lagged = 0.5 * std::log2(lagged[0] / lagged[2]), order_pc = 0.5 * std::log2(pc[0] / pc[2]);
+  std::printf("observed order over s -> s/4: lagged %.2f, predictor-corrector %.2f\n", order_lagged, order_pc);
+  // Theory: 1 and 2; margins of 0.4 for the kinks of the damage law
+  // (<D_t - D>_+ in (6), <s^1>_+ in (8)) and the tent sequences.
+  EXPECT_GT(order_lagged, 0.6);
+  EXPECT_LT(order_lagged, 1.4);
+  EXPECT_GT(order_pc, 1.6);
+  EXPECT_GT(order_pc, order_lagged + 0.5);
+  for (int level = 0; level < 3; ++level) EXPECT_LT(pc[level], lagged[level]) << "level " << level;
+}
+
+TEST(PredictorCorrectorSolve, EnergyBalanceOfAFracturingRunIsNoWorse) {
+  // Strength 0.1 MPa under the 0.22 MPa pulse: the line breaks (D -> 1).
+  LineOptions o;
+  o.add_cracks = false;
+  const LineRun intact = run_line(o);  // the bulk's own numerical dissipation
+  o.add_cracks = true;
+  o.strength = 0.1e6;
+  const LineRun lagged = run_line(o);
+  o.predictor_corrector = true;
+  const LineRun pc = run_line(o);
+  std::printf("energy balance residual (E0 + W - K - U - D)/E0: intact %.4e; fracturing line (max D %.3f / %.3f): "
+              "lagged %.4e, predictor-corrector %.4e\n",
+              intact.balance, lagged.max_damage, pc.max_damage, lagged.balance, pc.balance);
+  EXPECT_GT(pc.max_damage, 0.9);
+  // The residual is the upwind scheme's numerical dissipation plus the
+  // time quadrature of the interface bookkeeping; the corrector must not add to it.
+  EXPECT_LE(std::abs(pc.balance), std::abs(lagged.balance) * 1.02 + 1e-6);
+}
+
+TEST(PredictorCorrectorSolve, OneAndTwoThreadsGiveTheSameBits) {
+  LineOptions o;
+  o.predictor_corrector = true;
+  o.strength = 0.1e6;
+  o.threads = 1;
+  const LineRun one = run_line(o);
+  o.threads = 2;
+  const LineRun two = run_line(o);
+  ASSERT_EQ(one.state.size(), two.state.size());
+  for (std::size_t i = 0; i < one.state.size(); ++i) ASSERT_EQ(one.state[i], two.state[i]) << i;
+  ASSERT_EQ(one.front.size(), two.front.size());
+  for (std::size_t i = 0; i < one.front.size(); ++i) ASSERT_EQ(one.front[i], two.front[i]) << i;
+  EXPECT_GT(one.max_damage, 0.1);
+}
+

@@ -104,6 +104,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   };
   setup.edge_model = &crack_model;
   setup.edge_model_advance = &crack_model;
+  setup.predictor_corrector = spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
   const double limit = spec.numerics.wall_time_limit;
   bool over_time = false;
   setup.keep_going = [observer, limit, start, &over_time] {

@@ -65,6 +65,7 @@ struct CrackLine {
 struct LineRun {
   std::vector<double> front;   ///< the final front solution
   std::vector<double> damage;  ///< D at every point of the line at the end time, edge by edge
+  std::vector<double> opening; ///< delta^1 at the same points [m]
   std::vector<double> state;   ///< every field of every point, then the crack energies
   double balance = 0;          ///< (E0 + W - K - U - D_diss) / E0
   double max_damage = 0;
@@ -74,6 +75,7 @@ struct LineRun {
 
 struct LineOptions {
   bool predictor_corrector = false;
+  bool trapezoidal_target = false;       ///< single solve, D_t by the trapezoidal rule (DamageModel flag alone)
   double safety = 0.9;
   int threads = 1;
   double strength = 0.3e6;               ///< s_bar on every vertex [Pa]
@@ -91,7 +93,7 @@ LineRun run_line(const LineOptions& o) {
   loading.peak_pressure = 0.0;  // dry faces
   DamageModel damage;
   damage.relaxation_time = o.relaxation_time;
-  damage.predictor_corrector = o.predictor_corrector;
+  damage.predictor_corrector = o.predictor_corrector || o.trapezoidal_target;
   CrackInterface cracks(s.mesh, damage, loading, std::vector<double>(s.mesh.vertex_count(), o.strength));
   if (o.add_cracks && !o.tag_as_perforation)
     for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
@@ -118,6 +120,7 @@ LineRun run_line(const LineOptions& o) {
     for (const auto& p : cracks.crack(e).points) {
       EXPECT_NEAR(p.time, s.end_time(), 1e-12 * s.end_time());
       r.damage.push_back(p.damage);
+      r.opening.push_back(p.jump[0]);
       r.max_damage = std::max(r.max_damage, p.damage);
       r.state.insert(r.state.end(), {p.damage, p.jump[0], p.jump[1], p.time, p.dissipated, p.fluid_work});
     }
@@ -137,6 +140,26 @@ double rms_difference(const std::vector<double>& a, const std::vector<double>& b
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
   return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+double reference_impedance() {
+  const sdg::ElasticMedium medium = sdg::ElasticMedium::from(Material{});
+  return medium.impedance()[0];  // rho c_d, eq. (2)
+}
+
+/// Relative l2 difference of two front solutions (Bernstein coefficients,
+/// blocks of 5 (sxx, syy, sxy, vx, vy) on equal triangles: an L2 norm up to
+/// a constant), stresses divided by rho c_d so that both halves of the
+/// state count alike (as in the energy).
+double front_difference(const std::vector<double>& a, const std::vector<double>& ref, double z) {
+  EXPECT_EQ(a.size(), ref.size());
+  double diff = 0, norm = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double w = i % 5 < 3 ? 1.0 / z : 1.0;
+    diff += w * w * (a[i] - ref[i]) * (a[i] - ref[i]);
+    norm += w * w * ref[i] * ref[i];
+  }
+  return std::sqrt(diff / norm);
 }
 
 }  // namespace
@@ -200,56 +223,88 @@ TEST(PredictorCorrectorSolve, WithDamageThatCannotChangeItIsThePlainSolveBitForB
   for (std::size_t i = 0; i < plain.state.size(); ++i) ASSERT_EQ(plain.state[i], pc.state[i]) << i;
 }
 
-TEST(PredictorCorrectorSolve, DamageConvergesAtSecondOrderInTimeWhereTheLaggedSolveIsFirstOrder) {
+TEST(PredictorCorrectorSolve, DamageAndOpeningConvergeAtSecondOrderInTimeWhereTheLaggedSolveIsFirstOrder) {
   // Fixed mesh, causality safety s, s/2, s/4: every tent's duration about
-  // halves at each step. Theory (DESIGN §8, docs/predictor-corrector.md):
-  // the lagged damage in the targets (5) is late by half a tent, an O(dt)
-  // error per unit time: first order. The corrector's damage
-  // (D_old + D_pred)/2 is the mid-tent damage to O(dt^2) (midpoint rule in
-  // the fluxes, trapezoidal D_t in the closed form of (6)): second order.
-  // The bulk has its own time error at fixed h, common to both schemes; on
-  // these meshes it converges in s at only 1.3-1.8 for p = 1 (the pitched
-  // tents are not self-similar in s), which would cap the corrector's
-  // observed order, so the bulk is p = 2 here (its error is then well below
-  // the damage-coupling error, docs/predictor-corrector.md).
-  // Reference: the predictor-corrector at s/32, whose error is (1/8)^2 of
-  // that at s/4 for a second-order scheme: negligible for both schemes.
+  // halves at each step. Three schemes:
+  //  lagged:      D^n in the targets (5), D_t(t_old) in the closed form of (6);
+  //  trapezoidal: D^n in the targets, mean D_t of the interval's ends (the
+  //               DamageModel flag without the re-solve);
+  //  PC:          predictor-corrector, D = (D^n + D_pred)/2 in the targets,
+  //               trapezoidal D_t from the corrector's traces.
+  // Theory (docs/predictor-corrector.md): D^n in the fluxes is late by half
+  // a tent, an O(dt) error per unit time, so lagged and trapezoidal are
+  // first order; the corrector's mid-tent damage and trapezoidal D_t are
+  // O(dt^2): second order. The opening delta^1 = int (v*- - v*+) dt sees the
+  // damage of the fluxes directly (w^1 is proportional to D for a bonded /
+  // separating mix), so it shows the flux lag at leading order; D itself is
+  // dominated by the D_t rule at these tent sizes (the trapezoidal scheme's
+  // D error is pre-asymptotic and not asserted). Both are partly
+  // bookkeeping (the corrector's jump rates are evaluated at the mid-tent
+  // damage); the fields of the final front show what the re-solve itself
+  // does to the waves.
+  // The bulk has its own time error at fixed h, common to all schemes; on
+  // this mesh it converges in s at only 1.3-1.8 for p = 1 (the pitched tents
+  // are not self-similar in s), which would blur the corrector's order, so
+  // the bulk is p = 2 here (docs/predictor-corrector.md).
+  // Reference: PC at s/32, whose error is (1/8)^2 of that at s/4 for a
+  // second-order scheme: negligible for all three.
   const double s = 0.8;
   LineOptions o;
   o.order = 2;
   o.predictor_corrector = true;
   o.safety = s / 32;
   const LineRun reference = run_line(o);
-  std::printf("reference (PC, p = 2, safety %.4f): max D %.4f, %.1f s\n", o.safety, reference.max_damage,
-              reference.seconds);
+  double opening_scale = 0;
+  for (double x : reference.opening) opening_scale = std::max(opening_scale, std::abs(x));
+  std::printf("reference (PC, p = 2, safety %.4f): max D %.4f, max opening %.3e m, %.1f s\n", o.safety,
+              reference.max_damage, opening_scale, reference.seconds);
   ASSERT_GT(reference.max_damage, 0.2);   // the interface damages over the passage of the pulse
   ASSERT_LT(reference.max_damage, 0.95);  // and stays away from D = 1 (no saturation kink)
-  double lagged[3], pc[3];
+  ASSERT_GT(opening_scale, 0.0);
+  const char* names[3] = {"lagged", "trapezoidal", "PC"};
+  const double z = reference_impedance();
+  double d_err[3][3], w_err[3][3], f_err[3][3];  // [scheme][level]: D, opening (/ max opening), front
   for (int level = 0; level < 3; ++level) {
     o.safety = s / (1 << level);
-    o.predictor_corrector = false;
-    const LineRun a = run_line(o);
-    o.predictor_corrector = true;
-    const LineRun b = run_line(o);
-    lagged[level] = rms_difference(a.damage, reference.damage);
-    pc[level] = rms_difference(b.damage, reference.damage);
-    std::printf("safety %.3f (%.0f tents per vertex): rms D error lagged %.4e (%.1f s), predictor-corrector %.4e (%.1f s)",
-                o.safety, a.tents_per_vertex, lagged[level], a.seconds, pc[level], b.seconds);
-    if (level > 0)
-      std::printf("; orders %.2f, %.2f", std::log2(lagged[level - 1] / lagged[level]),
-                  std::log2(pc[level - 1] / pc[level]));
-    std::printf("\n");
+    for (int scheme = 0; scheme < 3; ++scheme) {
+      o.trapezoidal_target = scheme == 1;
+      o.predictor_corrector = scheme == 2;
+      const LineRun r = run_line(o);
+      d_err[scheme][level] = rms_difference(r.damage, reference.damage);
+      w_err[scheme][level] = rms_difference(r.opening, reference.opening) / opening_scale;
+      f_err[scheme][level] = front_difference(r.front, reference.front, z);
+      std::printf("safety %.3f (%2.0f tents per vertex) %-11s: D error %.3e, opening error %.3e, front error %.3e (%.1f s)\n",
+                  o.safety, r.tents_per_vertex, names[scheme], d_err[scheme][level], w_err[scheme][level],
+                  f_err[scheme][level], r.seconds);
+    }
   }
   // Observed orders over s -> s/4 (two halvings).
-  const double order_lagged = 0.5 * std::log2(lagged[0] / lagged[2]), order_pc = 0.5 * std::log2(pc[0] / pc[2]);
-  std::printf("observed order over s -> s/4: lagged %.2f, predictor-corrector %.2f\n", order_lagged, order_pc);
-  // Theory: 1 and 2; margins of 0.4 for the kinks of the damage law
+  auto order = [](const double* e) { return 0.5 * std::log2(e[0] / e[2]); };
+  for (int scheme = 0; scheme < 3; ++scheme)
+    std::printf("observed order over s -> s/4, %-11s: D %.2f, opening %.2f, front %.2f\n", names[scheme],
+                order(d_err[scheme]), order(w_err[scheme]), order(f_err[scheme]));
+  // Theory: 1, 1 and 2; margins of 0.4 for the kinks of the damage law
   // (<D_t - D>_+ in (6), <s^1>_+ in (8)) and the tent sequences.
-  EXPECT_GT(order_lagged, 0.6);
-  EXPECT_LT(order_lagged, 1.4);
-  EXPECT_GT(order_pc, 1.6);
-  EXPECT_GT(order_pc, order_lagged + 0.5);
-  for (int level = 0; level < 3; ++level) EXPECT_LT(pc[level], lagged[level]) << "level " << level;
+  EXPECT_GT(order(d_err[0]), 0.6);
+  EXPECT_LT(order(d_err[0]), 1.4);
+  EXPECT_GT(order(w_err[0]), 0.6);
+  EXPECT_LT(order(w_err[0]), 1.4);
+  EXPECT_GT(order(w_err[1]), 0.6);
+  EXPECT_LT(order(w_err[1]), 1.4);
+  EXPECT_GT(order(f_err[0]), 0.6);
+  EXPECT_LT(order(f_err[0]), 1.4);
+  EXPECT_GT(order(f_err[1]), 0.6);
+  EXPECT_LT(order(f_err[1]), 1.4);
+  EXPECT_GT(order(d_err[2]), 1.6);
+  EXPECT_GT(order(w_err[2]), 1.6);
+  EXPECT_GT(order(f_err[2]), 1.6);
+  for (int level = 0; level < 3; ++level) {
+    EXPECT_LT(d_err[2][level], d_err[0][level]) << "level " << level;
+    EXPECT_LT(w_err[2][level], w_err[0][level]) << "level " << level;
+    EXPECT_LT(w_err[2][level], w_err[1][level]) << "level " << level;
+    EXPECT_LT(f_err[2][level], f_err[1][level]) << "level " << level;
+  }
+  EXPECT_LT(d_err[2][2], d_err[1][2]);  // on the finest level the re-solve beats the D_t rule alone
 }
 
 TEST(PredictorCorrectorSolve, EnergyBalanceOfAFracturingRunIsNoWorse) {
@@ -285,4 +340,5 @@ TEST(PredictorCorrectorSolve, OneAndTwoThreadsGiveTheSameBits) {
   for (std::size_t i = 0; i < one.front.size(); ++i) ASSERT_EQ(one.front[i], two.front[i]) << i;
   EXPECT_GT(one.max_damage, 0.1);
 }
+
 

@@ -342,3 +342,30 @@ TEST(PredictorCorrectorSolve, OneAndTwoThreadsGiveTheSameBits) {
 }
 
 
+
+TEST(PredictorCorrectorSolve, RunRefusesAnEdgeModelThatCannotPredict) {
+  // A model with only the single-solve interface (EdgeTargetModel): the run
+  // cannot re-solve with it and says so instead of silently solving once.
+  struct BondedOnly : sdg::EdgeTargetModel {
+    bool overrides(int) const override { return true; }
+    sdg::RiemannTarget target(const sdg::EdgePoint&, const sdg::RiemannSide& plus,
+                              const sdg::RiemannSide& minus) const override {
+      return sdg::bonded_target(plus, minus);
+    }
+  } bonded;
+  CrackLine s(4, false);
+  sdg::RunSetup setup;
+  setup.mesh = &s.mesh;
+  setup.edge_model = &bonded;
+  setup.edge_model_advance = &bonded;
+  setup.predictor_corrector = true;
+  EXPECT_THROW(sdg::ElastodynamicsRun run(setup), std::invalid_argument);
+  // A predictor-corrector model given only as the target source, not as the advance: refused too.
+  CrackInterface cracks(s.mesh, DamageModel{}, Loading{}, std::vector<double>(s.mesh.vertex_count(), 1e6));
+  CrackEdgeModel model(cracks);
+  setup.edge_model = &model;
+  setup.edge_model_advance = nullptr;
+  EXPECT_THROW(sdg::ElastodynamicsRun run(setup), std::invalid_argument);
+  setup.edge_model_advance = &model;
+  EXPECT_NO_THROW(sdg::ElastodynamicsRun run(setup));
+}

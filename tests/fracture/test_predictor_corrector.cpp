@@ -283,18 +283,20 @@ TEST(PredictorCorrectorSolve, DamageAndOpeningConvergeAtSecondOrderInTimeWhereTh
   for (int scheme = 0; scheme < 3; ++scheme)
     std::printf("observed order over s -> s/4, %-11s: D %.2f, opening %.2f, front %.2f\n", names[scheme],
                 order(d_err[scheme]), order(w_err[scheme]), order(f_err[scheme]));
-  // Theory: 1, 1 and 2; margins of 0.4 for the kinks of the damage law
-  // (<D_t - D>_+ in (6), <s^1>_+ in (8)) and the tent sequences.
+  // Theory: 1, 1 and 2. Margins: 0.4 below for the kinks of the damage law
+  // (<D_t - D>_+ in (6), <s^1>_+ in (8)) and the tent sequences; 0.5 above
+  // the first-order schemes' 1, whose O(dt^2) terms are not yet small at
+  // s = 0.8 (their step orders fall towards 1 with s, docs/predictor-corrector.md).
   EXPECT_GT(order(d_err[0]), 0.6);
-  EXPECT_LT(order(d_err[0]), 1.4);
+  EXPECT_LT(order(d_err[0]), 1.5);
   EXPECT_GT(order(w_err[0]), 0.6);
-  EXPECT_LT(order(w_err[0]), 1.4);
+  EXPECT_LT(order(w_err[0]), 1.5);
   EXPECT_GT(order(w_err[1]), 0.6);
-  EXPECT_LT(order(w_err[1]), 1.4);
+  EXPECT_LT(order(w_err[1]), 1.5);
   EXPECT_GT(order(f_err[0]), 0.6);
-  EXPECT_LT(order(f_err[0]), 1.4);
+  EXPECT_LT(order(f_err[0]), 1.5);
   EXPECT_GT(order(f_err[1]), 0.6);
-  EXPECT_LT(order(f_err[1]), 1.4);
+  EXPECT_LT(order(f_err[1]), 1.5);
   EXPECT_GT(order(d_err[2]), 1.6);
   EXPECT_GT(order(w_err[2]), 1.6);
   EXPECT_GT(order(f_err[2]), 1.6);

@@ -14,10 +14,11 @@ void TentSystem<ND, NF>::reset(int n) {
     diag_.resize(n);
     rhs_.resize(n);
     x_.resize(n);
-    z_.resize(n);
-    lu_.resize(n);
+    columns_.resize(n);
+    solved_at_.resize(n);
     coupling_.resize(2 * n);
-    zu_.resize(2 * n);
+    position_.resize(2 * n);
+    first_column_.resize(2 * n);
     offset_.resize(2 * n);
     across_.resize(2 * n);
   }
@@ -37,152 +38,231 @@ typename TentSystem<ND, NF>::Coupling& TentSystem<ND, NF>::begin_coupling(int k,
   return c;
 }
 
+/// D_k^-1 [r_k, U_k0, U_k1] (C columns), row-major in solved_.
 template <int ND, int NF>
-void TentSystem<ND, NF>::solve() {
-  const int n = n_;
-  int size = 0;
-  for (int s = 0; s < 2 * n; ++s) {
-    offset_[s] = size;
-    if (coupling_[s].other >= 0) size += coupling_[s].rank * NF;
+template <int C>
+void TentSystem<ND, NF>::solve_block(int k) {
+  double* x = solved_.data() + solved_at_[k];
+  for (int j = 0; j < 2; ++j) {
+    const Coupling& c = coupling_[2 * k + j];
+    if (c.other < 0) continue;
+    const int first = first_column_[2 * k + j], cols = c.rank * NF;
+    for (int q = 0; q < cols; ++q)
+      for (int i = 0; i < ND; ++i) x[C * i + first + q] = c.u(i, q);
   }
-  for (int k = 0; k < n; ++k) {
-    lu_[k].compute(diag_[k]);
-    z_[k] = lu_[k].solve(rhs_[k]);
-    for (int j = 0; j < 2; ++j)
-      if (coupling_[2 * k + j].other >= 0) zu_[2 * k + j] = lu_[k].solve(coupling_[2 * k + j].u);
-  }
-  if (size > 0) {
-    cap_.setIdentity(size, size);
-    cap_rhs_.resize(size);
-    for (int s = 0; s < 2 * n; ++s) {
-      const Coupling& c = coupling_[s];
-      if (c.other < 0) continue;
-      const int o = c.other;
-      // y_s = V_s^T c_o: apply F^T to the neighbour's coefficients of each face function.
-      for (int m = 0; m < NF; ++m) {
-        const int row = offset_[s] + c.rank * m;
-        cap_rhs_.segment(row, c.rank) = c.ft.topRows(c.rank) * z_[o].template segment<5>(5 * c.functions[m]);
-        for (int j = 0; j < 2; ++j) {
-          const int t = 2 * o + j;
-          if (coupling_[t].other < 0) continue;
-          cap_.block(row, offset_[t], c.rank, coupling_[t].rank * NF) +=
-              c.ft.topRows(c.rank) * zu_[t].template middleRows<5>(5 * c.functions[m]);
-        }
-      }
-    }
-    solve_capacitance_by_groups(size);
-  }
-  for (int k = 0; k < n; ++k) {
-    x_[k] = z_[k];
-    for (int j = 0; j < 2; ++j) {
-      const int s = 2 * k + j;
-      if (coupling_[s].other >= 0) x_[k] -= zu_[s] * y_.segment(offset_[s], coupling_[s].rank * NF);
-    }
-    if (!x_[k].allFinite()) throw std::runtime_error("tent solve: non-finite solution");
-  }
+  for (int i = 0; i < ND; ++i) x[C * i] = rhs_[k][i];
+  lu_.compute(diag_[k]);
+  lu_.template solve_in_place<C>(x);
 }
 
-namespace {
-
-/// Block elimination of the capacitance system in group order (see header):
-/// partial-pivoting LU of each diagonal block, X_ac = A_aa^-1 A_ac kept in
-/// place of A_ac, fill tracked per block.
-template <class Mat, class Vec>
-void eliminate_groups(const std::vector<std::vector<int>>& groups, const Eigen::MatrixXd& cap,
-                      const Eigen::VectorXd& rhs, Eigen::VectorXd& y) {
-  const int g = static_cast<int>(groups.size());
-  thread_local std::vector<Mat> blocks;
-  thread_local std::vector<char> nonzero;
-  thread_local std::vector<Vec> b, x;
-  thread_local std::vector<Eigen::PartialPivLU<Mat>> lu;
-  blocks.resize(static_cast<std::size_t>(g) * g);
-  nonzero.assign(static_cast<std::size_t>(g) * g, 0);
-  b.resize(g);
-  x.resize(g);
-  lu.resize(g);
-  for (int a = 0; a < g; ++a) {
-    const auto& ra = groups[a];
-    b[a].resize(static_cast<Eigen::Index>(ra.size()));
-    for (std::size_t i = 0; i < ra.size(); ++i) b[a][i] = rhs[ra[i]];
-    for (int c = 0; c < g; ++c) {
-      const auto& rc = groups[c];
-      Mat& blk = blocks[a * g + c];
-      blk.resize(static_cast<Eigen::Index>(ra.size()), static_cast<Eigen::Index>(rc.size()));
-      bool any = false;
-      for (std::size_t i = 0; i < ra.size(); ++i)
-        for (std::size_t j = 0; j < rc.size(); ++j) {
-          blk(i, j) = cap(ra[i], rc[j]);
-          any = any || blk(i, j) != 0.0;
-        }
-      nonzero[a * g + c] = any || a == c;
-    }
-  }
-  for (int a = 0; a < g; ++a) {
-    lu[a].compute(blocks[a * g + a]);
-    b[a] = lu[a].solve(b[a]);
-    for (int c = a + 1; c < g; ++c)
-      if (nonzero[a * g + c]) blocks[a * g + c] = lu[a].solve(blocks[a * g + c]);
-    for (int r = a + 1; r < g; ++r) {
-      if (!nonzero[r * g + a]) continue;
-      const Mat lra = blocks[r * g + a];
-      b[r] -= lra * b[a];
-      for (int c = a + 1; c < g; ++c)
-        if (nonzero[a * g + c]) {
-          blocks[r * g + c] -= lra * blocks[a * g + c];
-          nonzero[r * g + c] = 1;
-        }
-    }
-  }
-  for (int a = g - 1; a >= 0; --a) {
-    x[a] = b[a];
-    for (int c = a + 1; c < g; ++c)
-      if (nonzero[a * g + c]) x[a] -= blocks[a * g + c] * x[c];
-  }
-  for (int a = 0; a < g; ++a)
-    for (std::size_t i = 0; i < groups[a].size(); ++i) y[groups[a][i]] = x[a][i];
-}
-
-}  // namespace
-
 template <int ND, int NF>
-void TentSystem<ND, NF>::solve_capacitance_by_groups(int size) {
+void TentSystem<ND, NF>::order_ring() {
   const int n = n_;
   // Ring order: start where facet 0 has no tetrahedron across (the fan of a
-  // boundary vertex), else at 0; walk across facet 1.
+  // boundary vertex), else at 0; walk across facet 1, taking the two sides
+  // of each facet in turn: (k, 1), then (next, 0).
   int start = 0;
   for (int k = 0; k < n; ++k)
     if (across_[2 * k] < 0) {
       start = k;
       break;
     }
-  group_rows_.clear();
-  std::vector<char> grouped(2 * n, 0);
-  auto add_rows = [&](std::vector<int>& rows, int s) {
-    if (s < 0 || grouped[s] || coupling_[s].other < 0) return;
-    grouped[s] = 1;
-    for (int i = 0; i < coupling_[s].rank * NF; ++i) rows.push_back(offset_[s] + i);
+  ring_.clear();
+  for (int s = 0; s < 2 * n; ++s) position_[s] = -1;
+  auto add = [&](int s) {
+    if (s < 0 || position_[s] >= 0 || coupling_[s].other < 0) return;
+    position_[s] = static_cast<int>(ring_.size());
+    ring_.push_back(s);
   };
   for (int step = 0, k = start; step < n && k >= 0; ++step) {
     const int next = across_[2 * k + 1];
-    std::vector<int> rows;
-    add_rows(rows, 2 * k + 1);
-    if (next >= 0) add_rows(rows, 2 * next);
-    if (!rows.empty()) group_rows_.push_back(std::move(rows));
+    add(2 * k + 1);
+    if (next >= 0) add(2 * next);
     k = next == start ? -1 : next;
   }
-  {  // couplings not reached by the walk (should not happen on a conforming star): one more group
-    std::vector<int> rows;
-    for (int s = 0; s < 2 * n; ++s) add_rows(rows, s);
-    if (!rows.empty()) group_rows_.push_back(std::move(rows));
+  for (int s = 0; s < 2 * n; ++s) add(s);  // not reached by the walk (not on a conforming star)
+  int rows = 0;
+  for (int s : ring_) offset_[s] = rows, rows += coupling_[s].rank * NF;
+  if (static_cast<int>(y_.size()) < rows) y_.resize(rows);
+}
+
+template <int ND, int NF>
+void TentSystem<ND, NF>::solve() {
+  const int n = n_;
+  std::size_t total = 0;
+  bool uniform = true;  // every coupling of rank 2 (bonded facets): fixed-size capacitance blocks
+  for (int k = 0; k < n; ++k) {
+    int cols = 1;
+    for (int j = 0; j < 2; ++j) {
+      const Coupling& c = coupling_[2 * k + j];
+      first_column_[2 * k + j] = cols;
+      if (c.other < 0) continue;
+      cols += c.rank * NF;
+      uniform = uniform && c.rank == 2;
+    }
+    columns_[k] = cols;
+    solved_at_[k] = total;
+    total += static_cast<std::size_t>(ND) * cols;
   }
-  const int g = static_cast<int>(group_rows_.size());
-  bool uniform = true;  // every facet bonded: all groups 2 x (2 nf), fixed-size blocks
-  for (const auto& rows : group_rows_) uniform = uniform && rows.size() == 4 * NF;
-  y_.resize(size);
-  if (uniform)
-    eliminate_groups<Eigen::Matrix<double, 4 * NF, 4 * NF>, Eigen::Matrix<double, 4 * NF, 1>>(group_rows_, cap_, cap_rhs_, y_);
-  else
-    eliminate_groups<Eigen::MatrixXd, Eigen::VectorXd>(group_rows_, cap_, cap_rhs_, y_);
+  if (solved_.size() < total) solved_.resize(total);
+  for (int k = 0; k < n; ++k) {
+    switch (columns_[k]) {
+      case 1: solve_block<1>(k); break;
+      case 1 + 2 * NF: solve_block<1 + 2 * NF>(k); break;
+      case 1 + 4 * NF: solve_block<1 + 4 * NF>(k); break;
+      case 1 + 6 * NF: solve_block<1 + 6 * NF>(k); break;
+      case 1 + 8 * NF: solve_block<1 + 8 * NF>(k); break;
+      default: throw std::logic_error("tent solve: coupling rank must be 0, 2 or 4");
+    }
+  }
+  order_ring();
+  if (!ring_.empty()) {
+    if (uniform)
+      solve_capacitance<Eigen::Matrix<double, 2 * NF, 2 * NF, Eigen::RowMajor>>();
+    else
+      solve_capacitance<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, 4 * NF, 4 * NF>>();
+  }
+  for (int k = 0; k < n; ++k) {
+    const double* x = solved_.data() + solved_at_[k];
+    const int cols = columns_[k];
+    Vector& out = x_[k];
+    for (int i = 0; i < ND; ++i) out[i] = x[cols * i];
+    for (int j = 0; j < 2; ++j) {
+      const int s = 2 * k + j;
+      if (coupling_[s].other < 0) continue;
+      const int first = first_column_[s], m = coupling_[s].rank * NF;
+      const double* y = y_.data() + offset_[s];
+      for (int i = 0; i < ND; ++i) {
+        double v = 0;
+        for (int q = 0; q < m; ++q) v += x[cols * i + first + q] * y[q];
+        out[i] -= v;
+      }
+    }
+    if (!out.allFinite()) throw std::runtime_error("tent solve: non-finite solution");
+  }
+}
+
+namespace {
+
+/// LU of a diagonal block of the capacitance system: the fixed-size
+/// kernel for fixed blocks, Eigen's for blocks of run-time size.
+template <class Mat, bool Fixed = Mat::RowsAtCompileTime != Eigen::Dynamic>
+struct BlockLU;
+
+template <class Mat>
+struct BlockLU<Mat, true> {
+  static constexpr int B = Mat::RowsAtCompileTime;
+  SmallLU<B> lu;
+  void compute(const Mat& a) { lu.compute(a); }  // row-major -> column-major copy
+  void solve(Mat& x) const { lu.template solve_in_place<B>(x.data()); }
+  template <class Vec>
+  void solve_vector(Vec& x) const { lu.template solve_in_place<1>(x.data()); }
+};
+
+template <class Mat>
+struct BlockLU<Mat, false> {
+  using ColMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Mat::MaxRowsAtCompileTime,
+                               Mat::MaxColsAtCompileTime>;
+  Eigen::PartialPivLU<ColMat> lu;
+  void compute(const Mat& a) { lu.compute(ColMat(a)); }
+  void solve(Mat& x) const { x = lu.solve(ColMat(x)); }
+  template <class Vec>
+  void solve_vector(Vec& x) const { x = lu.solve(x); }
+};
+
+}  // namespace
+
+/// Block elimination of the capacitance system in ring order (see header):
+/// LU of each diagonal block, X_ac = A_aa^-1 A_ac kept in place of A_ac,
+/// fill tracked per block.
+template <int ND, int NF>
+template <class Mat>
+void TentSystem<ND, NF>::solve_capacitance() {
+  using Vec = Eigen::Matrix<double, Mat::RowsAtCompileTime, 1, 0, Mat::MaxRowsAtCompileTime, 1>;
+  const int g = static_cast<int>(ring_.size());
+  thread_local std::vector<Mat> blocks;
+  thread_local std::vector<char> nonzero;
+  thread_local std::vector<Vec> b;
+  thread_local std::vector<BlockLU<Mat>> lu;
+  if (static_cast<int>(b.size()) < g) {
+    blocks.resize(static_cast<std::size_t>(g) * g);
+    b.resize(g);
+    lu.resize(g);
+  } else if (blocks.size() < static_cast<std::size_t>(g) * g) {
+    blocks.resize(static_cast<std::size_t>(g) * g);
+  }
+  nonzero.assign(static_cast<std::size_t>(g) * g, 0);
+  // Block row a (coupling s, neighbour o): y_s + V_s^T D_o^-1 sum_t U_t y_t = V_s^T D_o^-1 r_o,
+  // V_s^T applying F^T to o's coefficients of each face function on the facet.
+  for (int a = 0; a < g; ++a) {
+    const int s = ring_[a];
+    const Coupling& c = coupling_[s];
+    const int o = c.other, r = c.rank, rows = r * NF;
+    const int cols = columns_[o];
+    const double* x = solved_.data() + solved_at_[o];
+    b[a].resize(rows);
+    Mat& diag = blocks[static_cast<std::size_t>(a) * g + a];
+    diag.setIdentity(rows, rows);
+    nonzero[static_cast<std::size_t>(a) * g + a] = 1;
+    for (int j = 0; j < 2; ++j) {
+      const int t = 2 * o + j;
+      if (coupling_[t].other < 0) continue;
+      const std::size_t at = static_cast<std::size_t>(a) * g + position_[t];
+      blocks[at].resize(rows, coupling_[t].rank * NF);
+      nonzero[at] = 1;
+    }
+    for (int m = 0; m < NF; ++m) {
+      const double* xm = x + static_cast<std::size_t>(cols) * 5 * c.functions[m];
+      for (int i = 0; i < r; ++i) {
+        const int row = r * m + i;
+        double f[5];
+        for (int d = 0; d < 5; ++d) f[d] = c.ft(i, d);
+        double v = 0;
+        for (int d = 0; d < 5; ++d) v += f[d] * xm[cols * d];
+        b[a][row] = v;
+        for (int j = 0; j < 2; ++j) {
+          const int t = 2 * o + j;
+          if (coupling_[t].other < 0) continue;
+          Mat& blk = blocks[static_cast<std::size_t>(a) * g + position_[t]];
+          const int first = first_column_[t], width = coupling_[t].rank * NF;
+          for (int q = 0; q < width; ++q) {
+            double w = 0;
+            for (int d = 0; d < 5; ++d) w += f[d] * xm[cols * d + first + q];
+            blk(row, q) = w;
+          }
+        }
+      }
+    }
+  }
+  for (int a = 0; a < g; ++a) {
+    const std::size_t ra = static_cast<std::size_t>(a) * g;
+    lu[a].compute(blocks[ra + a]);
+    lu[a].solve_vector(b[a]);
+    for (int c = a + 1; c < g; ++c)
+      if (nonzero[ra + c]) lu[a].solve(blocks[ra + c]);
+    for (int r = a + 1; r < g; ++r) {
+      const std::size_t rr = static_cast<std::size_t>(r) * g;
+      if (!nonzero[rr + a]) continue;
+      const Mat lra = blocks[rr + a];
+      b[r].noalias() -= lra.lazyProduct(b[a]);
+      for (int c = a + 1; c < g; ++c) {
+        if (!nonzero[ra + c]) continue;
+        if (nonzero[rr + c]) {
+          blocks[rr + c].noalias() -= lra.lazyProduct(blocks[ra + c]);
+        } else {
+          blocks[rr + c].noalias() = -lra.lazyProduct(blocks[ra + c]);
+          nonzero[rr + c] = 1;
+        }
+      }
+    }
+  }
+  for (int a = g - 1; a >= 0; --a) {
+    const std::size_t ra = static_cast<std::size_t>(a) * g;
+    for (int c = a + 1; c < g; ++c)
+      if (nonzero[ra + c]) b[a].noalias() -= blocks[ra + c].lazyProduct(b[c]);
+    double* y = y_.data() + offset_[ring_[a]];
+    for (int i = 0; i < b[a].size(); ++i) y[i] = b[a][i];
+  }
 }
 
 template <int ND, int NF>

@@ -16,16 +16,21 @@
 //     c_k = D_k^-1 r_k - sum_j D_k^-1 U_kj y_kj,
 //     y_kj + V_kj^T sum_j' D_o^-1 U_oj' y_oj' = V_kj^T D_o^-1 r_o,
 // a system of size sum r * nf (72 for p = 1 around a vertex of degree 6)
-// instead of 5 nb n (120). Grouping the y of both sides of each facet, it
-// is block tridiagonal around the star (cyclic around an interior vertex):
-// it is eliminated group by group in ring order (partial-pivoting LU of each
-// diagonal group block), which fills only the last group's row and column.
+// instead of 5 nb n (120). D_k is factored once (partial-pivoting LU) and
+// applied to [r_k, U_k0, U_k1] together. Ordering the y_kj by the ring of
+// the star (the two sides of each facet next to each other), every y_kj
+// couples only to its neighbours in that order (cyclic around an interior
+// vertex): the system is eliminated block by block (one r nf block per
+// coupling, partial-pivoting LU of each diagonal block, which starts as
+// the identity), which fills only a band and the last block row and column.
 // solve_dense() assembles and factors the full matrix, for tests.
 #include <array>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+
+#include "sdgfrac/sdg/small_lu.hpp"
 
 namespace sdgfrac::sdg {
 
@@ -64,17 +69,22 @@ class TentSystem {
  private:
   int n_ = 0;
   std::vector<Block> diag_;
-  std::vector<Vector> rhs_, x_, z_;
+  std::vector<Vector> rhs_, x_;
   std::vector<Coupling> coupling_;
   std::vector<int> across_;                       ///< 2 per tetrahedron
-  // Group elimination of the capacitance system.
-  std::vector<std::vector<int>> group_rows_;
-  void solve_capacitance_by_groups(int size);
-  std::vector<Factor> zu_;                        ///< D_k^-1 U_kj
-  std::vector<Eigen::PartialPivLU<Block>> lu_;
-  std::vector<int> offset_;                       ///< row of y_kj in the capacitance system
-  Eigen::MatrixXd cap_;
-  Eigen::VectorXd cap_rhs_, y_;
+  // Capacitance system, one block per coupling in ring order.
+  std::vector<int> ring_;                         ///< couplings s in elimination order
+  std::vector<int> position_;                     ///< s -> index in ring_, -1 = none
+  std::vector<int> columns_;                      ///< per k: columns of [r_k, U_k0, U_k1]
+  std::vector<int> first_column_;                 ///< per s: its first column in that block
+  std::vector<double> solved_;                    ///< per k: D_k^-1 [r_k, U_k0, U_k1], ND x columns, row-major
+  std::vector<std::size_t> solved_at_;            ///< per k: offset in solved_
+  std::vector<int> offset_;                       ///< per s: row of y_s in y_
+  std::vector<double> y_;
+  SmallLU<ND> lu_;
+  void order_ring();
+  template <int C> void solve_block(int k);
+  template <class Mat> void solve_capacitance();
 };
 
 }  // namespace sdgfrac::sdg

@@ -17,6 +17,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SdgfracDependencies)
 include(SdgfracVersion)
 include(SdgfracLibrary)
+include(SdgfracArch)
 
 # Every library of the project sees include/ and the generated version header.
 add_library(sdgfrac_options INTERFACE)
@@ -24,6 +25,7 @@ target_include_directories(sdgfrac_options INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(sdgfrac_options INTERFACE -Wall -Wextra -Wno-unused-parameter)
 target_compile_features(sdgfrac_options INTERFACE cxx_std_20)
+sdgfrac_arch_flags(sdgfrac_options)  # -march=${SDGFRAC_ARCH} (cmake/SdgfracArch.cmake)
 
 add_subdirectory(engine)
 add_subdirectory(driver)

@@ -57,8 +57,6 @@ class TentKernel final : public TentSolver {
   explicit TentKernel(const TentSolverSetup& setup)
       : ref_(Ref::get()), mesh_(*setup.mesh), medium_(setup.medium), bc_(*setup.boundary),
         model_(setup.edge_model), model_advance_(setup.edge_model_advance), dense_(setup.dense_reference) {
-    fx_ = medium_.flux_matrix({1, 0, 0});
-    fy_ = medium_.flux_matrix({0, 1, 0});
     a_ = medium_.time_matrix();
     z_ = medium_.impedance();
     // Edge frames and the (constant) affine maps of the default targets.
@@ -221,6 +219,27 @@ class TentKernel final : public TentSolver {
 
   bool has_data(FacetKind k) const { return k != FacetKind::bonded; }
 
+  /// Phi(N) = N_t A + (the N_x, N_y parts of F_x, F_y) (ElasticMedium::flux_matrix, with A kept).
+  FluxMatrix flux(const Eigen::Vector3d& N) const {
+    FluxMatrix phi;
+    set_flux(phi, 0, 0, N[0], N[1], N[2]);
+    return phi;
+  }
+  /// Writes Phi((nx, ny, nt)) into the 5 x 5 block of m at (row, col).
+  template <class M>
+  void set_flux(M& m, int row, int col, double nx, double ny, double nt) const {
+    for (int c = 0; c < 5; ++c)
+      for (int r = 0; r < 5; ++r) m(row + r, col + c) = nt * a_(r, c);
+    m(row + 0, col + 3) -= nx;  // - sym(v ⊗ n)
+    m(row + 1, col + 4) -= ny;
+    m(row + 2, col + 3) -= 0.5 * ny;
+    m(row + 2, col + 4) -= 0.5 * nx;
+    m(row + 3, col + 0) -= nx;  // - sigma n
+    m(row + 3, col + 2) -= ny;
+    m(row + 4, col + 2) -= nx;
+    m(row + 4, col + 1) -= ny;
+  }
+
   /// The trace map q -> (sigma n, v) of an edge.
   static Characteristic trace_map(const Eigen::Vector2d& n) {
     Characteristic tr = Characteristic::Zero();
@@ -260,7 +279,7 @@ class TentKernel final : public TentSolver {
   const EdgeTargetModel* model_;
   EdgeTargetModel* model_advance_;
   bool dense_;
-  FluxMatrix fx_, fy_, a_;
+  FluxMatrix a_;  ///< A, the time matrix
   Eigen::Vector2d z_;
   std::vector<EdgeFrame> frames_;
   std::vector<Affine> default_jacobian_;
@@ -339,26 +358,29 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       cy += g.grad[m + 1].y() * ref_.derivative[m];
       ct += g.grad[m + 1].z() * ref_.derivative[m];
     }
-    for (int i = 0; i < nb; ++i)
-      for (int j = 0; j < nb; ++j)
-        diag.template block<5, 5>(5 * i, 5 * j) = volume * (cx(i, j) * fx_ + cy(i, j) * fy_ + ct(i, j) * a_);
+    // c_x F_x + c_y F_y + c_t A = Phi((c_x, c_y, c_t)): Phi is linear in N.
+    for (int j = 0; j < nb; ++j)
+      for (int i = 0; i < nb; ++i)
+        set_flux(diag, 5 * i, 5 * j, volume * cx(i, j), volume * cy(i, j), volume * ct(i, j));
     // Inflow facet (face 3, the old front): int phi (F_N(q_below) - F_N(q)).
-    const FluxMatrix phi3 = medium_.flux_matrix(-0.5 * g.det * g.grad[3]);
+    const FluxMatrix phi3 = flux(-0.5 * g.det * g.grad[3]);
     const double* below = front.coefficients(g.triangle);
     const auto& ff3 = ref_.face_functions[3];
-    for (int l = 0; l < nf; ++l)
+    for (int l = 0; l < nf; ++l) {
+      State inflow = State::Zero();  // sum_m (psi_l, psi_m) q_below,m
       for (int m = 0; m < nf; ++m) {
         const double w = ref_.face_mass(l, m);
         diag.template block<5, 5>(5 * ff3[l], 5 * ff3[m]) -= w * phi3;
-        rhs.template segment<5>(5 * ff3[l]) -=
-            w * phi3 * Eigen::Map<const State>(below + 5 * ref_.bottom_to_mesh[g.r][m]);
+        inflow += w * Eigen::Map<const State>(below + 5 * ref_.bottom_to_mesh[g.r][m]);
       }
+      rhs.template segment<5>(5 * ff3[l]) -= phi3 * inflow;
+    }
     // Vertical facets: int phi (F_hat - F_N(q)), F_hat = (-sym(v* ⊗ n), -s*).
     for (int j = 0; j < 2; ++j) {
       const Facet& f = g.facets[j];
       const auto& ffk = ref_.face_functions[f.face];
       const auto& rule = ref_.face_rules[f.face];
-      const FluxMatrix phin = (f.plus ? 1.0 : -1.0) * medium_.flux_matrix({f.frame.n.x(), f.frame.n.y(), 0.0});
+      const FluxMatrix phin = flux({f.plus ? f.frame.n.x() : -f.frame.n.x(), f.plus ? f.frame.n.y() : -f.frame.n.y(), 0.0});
       const auto& ffn = ref_.face_functions[f.face == 2 ? 1 : 2];
       const int nq = static_cast<int>(rule.points.size());
       Affine jac;
@@ -373,16 +395,23 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         jac = default_jacobian_[f.edge];
         offset.setZero();
         facet_operators(f, jac, offset, own, nbr, data);
+        const FluxMatrix jump = f.area * (own - phin);
         for (int l = 0; l < nf; ++l)
           for (int m = 0; m < nf; ++m)
-            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += f.area * ref_.face_mass(l, m) * (own - phin);
+            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += ref_.face_mass(l, m) * jump;
         if (f.neighbour >= 0) {
           const int rank = factor_across(f, nbr, e, ft);
           if (rank > 0) {
             auto& c = system.begin_coupling(k, j, f.neighbour, rank, ft, ffn);
+            const Eigen::Matrix<double, 5, 4> ea = f.area * e;
             for (int l = 0; l < nf; ++l)
-              for (int m = 0; m < nf; ++m)
-                c.u.block(5 * ffk[l], rank * m, 5, rank) += f.area * ref_.face_mass(l, m) * e.leftCols(rank);
+              for (int m = 0; m < nf; ++m) {
+                const double w = ref_.face_mass(l, m);
+                if (rank == 2)
+                  c.u.template block<5, 2>(5 * ffk[l], 2 * m) = w * ea.template leftCols<2>();
+                else
+                  c.u.template block<5, 4>(5 * ffk[l], 4 * m) = w * ea;
+              }
           }
         }
         if (has_data(f.kind))

@@ -194,10 +194,11 @@ void TentSystem<ND, NF>::solve_capacitance() {
   nonzero.assign(static_cast<std::size_t>(g) * g, 0);
   // Block row a (coupling s, neighbour o): y_s + V_s^T D_o^-1 sum_t U_t y_t = V_s^T D_o^-1 r_o,
   // V_s^T applying F^T to o's coefficients of each face function on the facet.
+  constexpr bool fixed = Mat::RowsAtCompileTime != Eigen::Dynamic;  // all couplings of rank 2
   for (int a = 0; a < g; ++a) {
     const int s = ring_[a];
     const Coupling& c = coupling_[s];
-    const int o = c.other, r = c.rank, rows = r * NF;
+    const int o = c.other, r = fixed ? 2 : c.rank, rows = r * NF;
     const int cols = columns_[o];
     const double* x = solved_.data() + solved_at_[o];
     b[a].resize(rows);
@@ -224,7 +225,7 @@ void TentSystem<ND, NF>::solve_capacitance() {
           const int t = 2 * o + j;
           if (coupling_[t].other < 0) continue;
           Mat& blk = blocks[static_cast<std::size_t>(a) * g + position_[t]];
-          const int first = first_column_[t], width = coupling_[t].rank * NF;
+          const int first = first_column_[t], width = fixed ? 2 * NF : coupling_[t].rank * NF;
           for (int q = 0; q < width; ++q) {
             double w = 0;
             for (int d = 0; d < 5; ++d) w += f[d] * xm[cols * d + first + q];

@@ -123,22 +123,35 @@ void TentSystem<ND, NF>::solve() {
       solve_capacitance<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, 4 * NF, 4 * NF>>();
   }
   for (int k = 0; k < n; ++k) {
-    const double* x = solved_.data() + solved_at_[k];
-    const int cols = columns_[k];
-    Vector& out = x_[k];
-    for (int i = 0; i < ND; ++i) out[i] = x[cols * i];
-    for (int j = 0; j < 2; ++j) {
-      const int s = 2 * k + j;
-      if (coupling_[s].other < 0) continue;
-      const int first = first_column_[s], m = coupling_[s].rank * NF;
-      const double* y = y_.data() + offset_[s];
-      for (int i = 0; i < ND; ++i) {
-        double v = 0;
-        for (int q = 0; q < m; ++q) v += x[cols * i + first + q] * y[q];
-        out[i] -= v;
-      }
+    switch (columns_[k]) {
+      case 1: finish_block<1>(k); break;
+      case 1 + 2 * NF: finish_block<1 + 2 * NF>(k); break;
+      case 1 + 4 * NF: finish_block<1 + 4 * NF>(k); break;
+      case 1 + 6 * NF: finish_block<1 + 6 * NF>(k); break;
+      case 1 + 8 * NF: finish_block<1 + 8 * NF>(k); break;
     }
-    if (!out.allFinite()) throw std::runtime_error("tent solve: non-finite solution");
+    if (!x_[k].allFinite()) throw std::runtime_error("tent solve: non-finite solution");
+  }
+}
+
+/// c_k = D_k^-1 r_k - sum_j D_k^-1 U_kj y_kj = [D_k^-1 r_k, D_k^-1 U_k0, D_k^-1 U_k1] (1, -y_k0, -y_k1).
+template <int ND, int NF>
+template <int C>
+void TentSystem<ND, NF>::finish_block(int k) {
+  double w[C];
+  w[0] = 1;
+  for (int j = 0; j < 2; ++j) {
+    const int s = 2 * k + j;
+    if (coupling_[s].other < 0) continue;
+    const int first = first_column_[s], m = coupling_[s].rank * NF;
+    for (int q = 0; q < m; ++q) w[first + q] = -y_[offset_[s] + q];
+  }
+  const double* x = solved_.data() + solved_at_[k];
+  Vector& out = x_[k];
+  for (int i = 0; i < ND; ++i) {
+    double v = 0;
+    for (int c = 0; c < C; ++c) v += x[C * i + c] * w[c];
+    out[i] = v;
   }
 }
 
@@ -170,6 +183,30 @@ struct BlockLU<Mat, false> {
   void solve_vector(Vec& x) const { x = lu.solve(x); }
 };
 
+/// out -= l x (fill: out = -l x) for blocks of the capacitance system: by
+/// rows with the row in registers at fixed size, Eigen's lazy product otherwise.
+template <class Out, class L, class X>
+void subtract_product(Out& out, const L& l, const X& x, bool fill) {
+  if constexpr (L::RowsAtCompileTime != Eigen::Dynamic && X::RowsAtCompileTime != Eigen::Dynamic) {
+    constexpr int B = L::RowsAtCompileTime, C = X::ColsAtCompileTime;
+    static_assert(X::IsRowMajor || C == 1);
+    for (int i = 0; i < B; ++i) {
+      double acc[C];
+      for (int c = 0; c < C; ++c) acc[c] = fill ? 0.0 : out.data()[C * i + c];
+      for (int k = 0; k < B; ++k) {
+        const double lik = l(i, k);
+        const double* xk = x.data() + C * k;
+        for (int c = 0; c < C; ++c) acc[c] -= lik * xk[c];
+      }
+      for (int c = 0; c < C; ++c) out.data()[C * i + c] = acc[c];
+    }
+  } else if (fill) {
+    out.noalias() = -l.lazyProduct(x);
+  } else {
+    out.noalias() -= l.lazyProduct(x);
+  }
+}
+
 }  // namespace
 
 /// Block elimination of the capacitance system in ring order (see header):
@@ -181,7 +218,7 @@ void TentSystem<ND, NF>::solve_capacitance() {
   using Vec = Eigen::Matrix<double, Mat::RowsAtCompileTime, 1, 0, Mat::MaxRowsAtCompileTime, 1>;
   const int g = static_cast<int>(ring_.size());
   thread_local std::vector<Mat> blocks;
-  thread_local std::vector<char> nonzero;
+  thread_local std::vector<char> nonzero, identity;
   thread_local std::vector<Vec> b;
   thread_local std::vector<BlockLU<Mat>> lu;
   if (static_cast<int>(b.size()) < g) {
@@ -192,6 +229,7 @@ void TentSystem<ND, NF>::solve_capacitance() {
     blocks.resize(static_cast<std::size_t>(g) * g);
   }
   nonzero.assign(static_cast<std::size_t>(g) * g, 0);
+  identity.assign(g, 1);  // diagonal block still I: its LU and solves are skipped (exact)
   // Block row a (coupling s, neighbour o): y_s + V_s^T D_o^-1 sum_t U_t y_t = V_s^T D_o^-1 r_o,
   // V_s^T applying F^T to o's coefficients of each face function on the facet.
   constexpr bool fixed = Mat::RowsAtCompileTime != Eigen::Dynamic;  // all couplings of rank 2
@@ -237,30 +275,29 @@ void TentSystem<ND, NF>::solve_capacitance() {
   }
   for (int a = 0; a < g; ++a) {
     const std::size_t ra = static_cast<std::size_t>(a) * g;
-    lu[a].compute(blocks[ra + a]);
-    lu[a].solve_vector(b[a]);
-    for (int c = a + 1; c < g; ++c)
-      if (nonzero[ra + c]) lu[a].solve(blocks[ra + c]);
+    if (!identity[a]) {
+      lu[a].compute(blocks[ra + a]);
+      lu[a].solve_vector(b[a]);
+      for (int c = a + 1; c < g; ++c)
+        if (nonzero[ra + c]) lu[a].solve(blocks[ra + c]);
+    }
     for (int r = a + 1; r < g; ++r) {
       const std::size_t rr = static_cast<std::size_t>(r) * g;
       if (!nonzero[rr + a]) continue;
       const Mat lra = blocks[rr + a];
-      b[r].noalias() -= lra.lazyProduct(b[a]);
+      subtract_product(b[r], lra, b[a], false);
       for (int c = a + 1; c < g; ++c) {
         if (!nonzero[ra + c]) continue;
-        if (nonzero[rr + c]) {
-          blocks[rr + c].noalias() -= lra.lazyProduct(blocks[ra + c]);
-        } else {
-          blocks[rr + c].noalias() = -lra.lazyProduct(blocks[ra + c]);
-          nonzero[rr + c] = 1;
-        }
+        subtract_product(blocks[rr + c], lra, blocks[ra + c], !nonzero[rr + c]);
+        nonzero[rr + c] = 1;
+        if (c == r) identity[r] = 0;
       }
     }
   }
   for (int a = g - 1; a >= 0; --a) {
     const std::size_t ra = static_cast<std::size_t>(a) * g;
     for (int c = a + 1; c < g; ++c)
-      if (nonzero[ra + c]) b[a].noalias() -= blocks[ra + c].lazyProduct(b[c]);
+      if (nonzero[ra + c]) subtract_product(b[a], blocks[ra + c], b[c], false);
     double* y = y_.data() + offset_[ring_[a]];
     for (int i = 0; i < b[a].size(); ++i) y[i] = b[a][i];
   }

@@ -42,10 +42,23 @@ class SmallLU {
       if (d == 0) continue;
       double* lk = m + N * k;
       for (int i = k + 1; i < N; ++i) lk[i] /= d;
-      for (int j = k + 1; j < N; ++j) {
-        double* aj = m + N * j;
-        const double ukj = aj[k];
-        for (int i = k + 1; i < N; ++i) aj[i] -= lk[i] * ukj;
+      if constexpr (N <= 32) {
+        // Trailing update over whole columns with the multipliers zero at
+        // rows <= k: a loop of compile-time length (no remainder code),
+        // rows <= k unchanged (a - 0 u = a).
+        alignas(64) double l[N];
+        for (int i = 0; i < N; ++i) l[i] = i > k ? lk[i] : 0.0;
+        for (int j = k + 1; j < N; ++j) {
+          double* aj = m + N * j;
+          const double ukj = aj[k];
+          for (int i = 0; i < N; ++i) aj[i] -= l[i] * ukj;
+        }
+      } else {
+        for (int j = k + 1; j < N; ++j) {
+          double* aj = m + N * j;
+          const double ukj = aj[k];
+          for (int i = k + 1; i < N; ++i) aj[i] -= lk[i] * ukj;
+        }
       }
     }
   }

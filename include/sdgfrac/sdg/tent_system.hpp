@@ -84,6 +84,7 @@ class TentSystem {
   SmallLU<ND> lu_;
   void order_ring();
   template <int C> void solve_block(int k);
+  template <int C> void finish_block(int k);
   template <class Mat> void solve_capacitance();
 };
 

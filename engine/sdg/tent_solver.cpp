@@ -190,18 +190,35 @@ class TentKernel final : public TentSolver {
   /// F_hat = own q_K + across tr(q_nb) + data.
   void facet_operators(const Facet& f, const Affine& jac, const Vector6& offset, FluxMatrix& own,
                        Eigen::Matrix<double, 5, 4>& across, State& data) const {
-    const Eigen::Vector2d& n = f.frame.n;
-    Eigen::Matrix<double, 4, 5> tr = Eigen::Matrix<double, 4, 5>::Zero();  // q -> (sigma n, v)
-    tr(0, 0) = n.x(), tr(0, 2) = n.y(), tr(1, 2) = n.x(), tr(1, 1) = n.y();
-    tr(2, 3) = 1, tr(3, 4) = 1;
-    Eigen::Matrix<double, 5, 2> gs = Eigen::Matrix<double, 5, 2>::Zero(), gv = Eigen::Matrix<double, 5, 2>::Zero();
-    gs(3, 0) = -1, gs(4, 1) = -1;  // -s*
-    gv(0, 0) = -n.x(), gv(1, 1) = -n.y(), gv(2, 0) = -0.5 * n.y(), gv(2, 1) = -0.5 * n.x();  // -sym(v* ⊗ n)
+    // F_hat = G (s*, v*) with G = [gs gv]: gs = -s* into rows (3, 4), gv =
+    // -sym(v* ⊗ n) into rows (0, 1, 2); written out (most entries of G are zero).
+    const double nx = f.frame.n.x(), ny = f.frame.n.y();
     const int own_col = f.plus ? 0 : 4, nb_col = f.plus ? 4 : 0, vrow = f.plus ? 2 : 4;
     const double sgn = f.plus ? 1.0 : -1.0;  // outward normal = sgn n
-    own = sgn * (gs * jac.template block<2, 4>(0, own_col) + gv * jac.template block<2, 4>(vrow, own_col)) * tr;
-    across = sgn * (gs * jac.template block<2, 4>(0, nb_col) + gv * jac.template block<2, 4>(vrow, nb_col));
-    data = sgn * (gs * offset.template segment<2>(0) + gv * offset.template segment<2>(vrow));
+    auto g_times = [&](auto&& s0, auto&& s1, auto&& v0, auto&& v1, auto&& out) {
+      out(0) = -sgn * nx * v0;
+      out(1) = -sgn * ny * v1;
+      out(2) = -sgn * 0.5 * (ny * v0 + nx * v1);
+      out(3) = -sgn * s0;
+      out(4) = -sgn * s1;
+    };
+    // M = G J restricted to a side's 4 trace columns (sigma n, v).
+    Eigen::Matrix<double, 5, 4> m_own;
+    for (int c = 0; c < 4; ++c) {
+      g_times(jac(0, own_col + c), jac(1, own_col + c), jac(vrow, own_col + c), jac(vrow + 1, own_col + c),
+              [&](int r) -> double& { return m_own(r, c); });
+      g_times(jac(0, nb_col + c), jac(1, nb_col + c), jac(vrow, nb_col + c), jac(vrow + 1, nb_col + c),
+              [&](int r) -> double& { return across(r, c); });
+    }
+    g_times(offset[0], offset[1], offset[vrow], offset[vrow + 1], [&](int r) -> double& { return data[r]; });
+    // own = M tr, tr: q -> (sigma n, v) = (nx sxx + ny sxy, nx sxy + ny syy, vx, vy).
+    for (int r = 0; r < 5; ++r) {
+      own(r, 0) = m_own(r, 0) * nx;
+      own(r, 1) = m_own(r, 1) * ny;
+      own(r, 2) = m_own(r, 0) * ny + m_own(r, 1) * nx;
+      own(r, 3) = m_own(r, 2);
+      own(r, 4) = m_own(r, 3);
+    }
   }
 
   EdgePoint point_on(const Geometry& g, const Facet& f, const Eigen::Vector4d& l) const {
@@ -228,8 +245,8 @@ class TentKernel final : public TentSolver {
   /// Writes Phi((nx, ny, nt)) into the 5 x 5 block of m at (row, col).
   template <class M>
   void set_flux(M& m, int row, int col, double nx, double ny, double nt) const {
-    for (int c = 0; c < 5; ++c)
-      for (int r = 0; r < 5; ++r) m(row + r, col + c) = nt * a_(r, c);
+    for (int r = 0; r < 5; ++r)
+      for (int c = 0; c < 5; ++c) m(row + r, col + c) = nt * a_(r, c);
     m(row + 0, col + 3) -= nx;  // - sym(v ⊗ n)
     m(row + 1, col + 4) -= ny;
     m(row + 2, col + 3) -= 0.5 * ny;
@@ -348,8 +365,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
     const Geometry& g = geo[k];
     auto& diag = system.diagonal(k);
     auto& rhs = system.rhs(k);
-    diag.setZero();
-    rhs.setZero();
+    rhs.setZero();  // (the volume term below writes every block of diag)
     const double volume = g.det / 6.0;
     // Volume term: int phi_i (A dq/dt + F_x dq/dx + F_y dq/dy).
     typename Ref::BasisMatrix cx = Ref::BasisMatrix::Zero(), cy = cx, ct = cx;

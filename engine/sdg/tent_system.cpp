@@ -2,6 +2,7 @@
 #include "sdgfrac/sdg/tent_system.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "sdgfrac/sdg/bernstein_basis.hpp"
 
@@ -250,27 +251,39 @@ void TentSystem<ND, NF>::solve_capacitance() {
       blocks[at].resize(rows, coupling_[t].rank * NF);
       nonzero[at] = 1;
     }
-    for (int m = 0; m < NF; ++m) {
-      const double* xm = x + static_cast<std::size_t>(cols) * 5 * c.functions[m];
-      for (int i = 0; i < r; ++i) {
-        const int row = r * m + i;
-        double f[5];
-        for (int d = 0; d < 5; ++d) f[d] = c.ft(i, d);
-        double v = 0;
-        for (int d = 0; d < 5; ++d) v += f[d] * xm[cols * d];
-        b[a][row] = v;
-        for (int j = 0; j < 2; ++j) {
-          const int t = 2 * o + j;
-          if (coupling_[t].other < 0) continue;
-          Mat& blk = blocks[static_cast<std::size_t>(a) * g + position_[t]];
-          const int first = first_column_[t], width = fixed ? 2 * NF : coupling_[t].rank * NF;
-          for (int q = 0; q < width; ++q) {
-            double w = 0;
-            for (int d = 0; d < 5; ++d) w += f[d] * xm[cols * d + first + q];
-            blk(row, q) = w;
+    // Row (m, i): F^T row i against o's rows at face function m, all C columns at once.
+    auto rows_of = [&]<int C>(std::integral_constant<int, C>) {
+      constexpr int W = C > 0 ? C : 1 + 8 * NF;  // C = 0: run-time width
+      const int width_all = C > 0 ? C : cols;
+      for (int m = 0; m < NF; ++m) {
+        const double* xm = x + static_cast<std::size_t>(width_all) * 5 * c.functions[m];
+        for (int i = 0; i < r; ++i) {
+          const int row = r * m + i;
+          double acc[W];
+          for (int q = 0; q < (C > 0 ? C : width_all); ++q) acc[q] = 0;
+          for (int d = 0; d < 5; ++d) {
+            const double f = c.ft(i, d);
+            const double* xd = xm + width_all * d;
+            for (int q = 0; q < (C > 0 ? C : width_all); ++q) acc[q] += f * xd[q];
+          }
+          b[a][row] = acc[0];
+          for (int j = 0; j < 2; ++j) {
+            const int t = 2 * o + j;
+            if (coupling_[t].other < 0) continue;
+            Mat& blk = blocks[static_cast<std::size_t>(a) * g + position_[t]];
+            const int first = first_column_[t], width = fixed ? 2 * NF : coupling_[t].rank * NF;
+            for (int q = 0; q < width; ++q) blk(row, q) = acc[first + q];
           }
         }
       }
+    };
+    if constexpr (fixed) {
+      if (cols == 1 + 4 * NF)
+        rows_of(std::integral_constant<int, 1 + 4 * NF>{});
+      else
+        rows_of(std::integral_constant<int, 0>{});
+    } else {
+      rows_of(std::integral_constant<int, 0>{});
     }
   }
   for (int a = 0; a < g; ++a) {

@@ -9,7 +9,7 @@
 //
 // Same algorithm as LAPACK dgetf2 / Eigen's unblocked LU: at step k the
 // largest |a_ik|, i >= k, is the pivot; rows are interchanged, L stored
-// below the diagonal (unit diagonal), U on and above it.
+// below the diagonal (unit diagonal), U on and above it. Row-major storage.
 #include <array>
 #include <cmath>
 
@@ -20,44 +20,46 @@ namespace sdgfrac::sdg {
 template <int N>
 class SmallLU {
  public:
-  using Matrix = Eigen::Matrix<double, N, N>;
+  using Matrix = Eigen::Matrix<double, N, N, Eigen::RowMajor>;
 
-  /// Factors a (column-major). A zero pivot is left in place: the solve
-  /// then yields non-finite values, which the caller detects.
+  /// Factors a (row-major: row interchanges and row updates are contiguous).
+  /// A zero pivot is left in place: the solve then yields non-finite
+  /// values, which the caller detects.
   void compute(const Matrix& a) {
     lu_ = a;
     double* m = lu_.data();
     for (int k = 0; k < N; ++k) {
       int p = k;
-      double big = std::abs(m[k + N * k]);
+      double big = std::abs(m[N * k + k]);
       for (int i = k + 1; i < N; ++i) {
-        const double v = std::abs(m[i + N * k]);
+        const double v = std::abs(m[N * i + k]);
         if (v > big) big = v, p = i;
       }
       pivot_[k] = p;
-      if (p != k)
-        for (int j = 0; j < N; ++j) std::swap(m[k + N * j], m[p + N * j]);
-      const double d = m[k + N * k];
+      if (p != k) swap_rows<N>(m + N * k, m + N * p);
+      const double d = m[N * k + k];
       inverse_diagonal_[k] = 1.0 / d;
       if (d == 0) continue;
-      double* lk = m + N * k;
-      for (int i = k + 1; i < N; ++i) lk[i] /= d;
+      // For N <= 32: row k of U with zeros at columns <= k, so that the
+      // update of a row runs over the whole row (compile-time length, no
+      // remainder code) and leaves columns <= k unchanged (a - l 0 = a).
+      // Above, the shorter loop over the columns > k wins.
+      const double* mk = m + N * k;
       if constexpr (N <= 32) {
-        // Trailing update over whole columns with the multipliers zero at
-        // rows <= k: a loop of compile-time length (no remainder code),
-        // rows <= k unchanged (a - 0 u = a).
-        alignas(64) double l[N];
-        for (int i = 0; i < N; ++i) l[i] = i > k ? lk[i] : 0.0;
-        for (int j = k + 1; j < N; ++j) {
-          double* aj = m + N * j;
-          const double ukj = aj[k];
-          for (int i = 0; i < N; ++i) aj[i] -= l[i] * ukj;
+        alignas(64) double u[N];
+        for (int j = 0; j < N; ++j) u[j] = j > k ? mk[j] : 0.0;
+        for (int i = k + 1; i < N; ++i) {
+          double* mi = m + N * i;
+          const double l = mi[k] / d;
+          for (int j = 0; j < N; ++j) mi[j] -= l * u[j];
+          mi[k] = l;  // after the row update: a scalar store just before it would stall its vector loads
         }
       } else {
-        for (int j = k + 1; j < N; ++j) {
-          double* aj = m + N * j;
-          const double ukj = aj[k];
-          for (int i = k + 1; i < N; ++i) aj[i] -= lk[i] * ukj;
+        for (int i = k + 1; i < N; ++i) {
+          double* mi = m + N * i;
+          const double l = mi[k] / d;
+          mi[k] = l;
+          for (int j = k + 1; j < N; ++j) mi[j] -= l * mk[j];
         }
       }
     }
@@ -75,9 +77,10 @@ class SmallLU {
     for (int i = 1; i < N; ++i) {
       double acc[C];
       double* bi = b + C * i;
+      const double* li = m + N * i;
       for (int c = 0; c < C; ++c) acc[c] = bi[c];
       for (int k = 0; k < i; ++k) {
-        const double l = m[i + N * k];
+        const double l = li[k];
         const double* bk = b + C * k;
         for (int c = 0; c < C; ++c) acc[c] -= l * bk[c];
       }
@@ -87,9 +90,10 @@ class SmallLU {
     for (int i = N - 1; i >= 0; --i) {
       double acc[C];
       double* bi = b + C * i;
+      const double* ui = m + N * i;
       for (int c = 0; c < C; ++c) acc[c] = bi[c];
       for (int k = i + 1; k < N; ++k) {
-        const double u = m[i + N * k];
+        const double u = ui[k];
         const double* bk = b + C * k;
         for (int c = 0; c < C; ++c) acc[c] -= u * bk[c];
       }

@@ -37,7 +37,7 @@ namespace sdgfrac::sdg {
 template <int ND, int NF>
 class TentSystem {
  public:
-  using Block = Eigen::Matrix<double, ND, ND>;
+  using Block = Eigen::Matrix<double, ND, ND, Eigen::RowMajor>;  ///< row-major, as SmallLU factors it
   using Vector = Eigen::Matrix<double, ND, 1>;
   using Factor = Eigen::Matrix<double, ND, Eigen::Dynamic, 0, ND, 4 * NF>;  ///< U: ND x r nf
   using Characteristic = Eigen::Matrix<double, 4, 5>;                      ///< F^T, r rows used

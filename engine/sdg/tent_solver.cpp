@@ -408,9 +408,9 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       if (f.kind != FacetKind::model) {
         // Constant affine map along the facet (same impedances everywhere);
         // data (loads, exterior states) vary and are integrated by quadrature.
-        jac = default_jacobian_[f.edge];
+        const Affine& djac = default_jacobian_[f.edge];
         offset.setZero();
-        facet_operators(f, jac, offset, own, nbr, data);
+        facet_operators(f, djac, offset, own, nbr, data);
         const FluxMatrix jump = f.area * (own - phin);
         for (int l = 0; l < nf; ++l)
           for (int m = 0; m < nf; ++m)
@@ -433,7 +433,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         if (has_data(f.kind))
           for (int q = 0; q < nq; ++q) {
             offset = global_offset(f, point_on(g, f, rule.points[q]));
-            facet_operators(f, jac, offset, own, nbr, data);
+            facet_operators(f, djac, offset, own, nbr, data);
             for (int l = 0; l < nf; ++l)
               rhs.template segment<5>(5 * ffk[l]) -= rule.weights[q] * f.area * rule.face_basis(l, q) * data;
           }

@@ -151,3 +151,33 @@ TEST(TentSystem, CapacitanceSolveAgreesWithDenseSolveOfTheAssembledTentMatrix) {
     EXPECT_LT(max_relative_difference(fb.data(), fa.data()), 1e-11) << "order " << order;
   }
 }
+
+// Model facets couple through the full trace (rank 4): the capacitance
+// blocks then have run-time sizes (the general path of TentSystem::solve).
+// Tolerance 1e-9: with the separated crack the p = 2 tent systems are worse
+// conditioned; the difference is 1.2e-10, and 1.7e-10 when the capacitance
+// system is instead solved by a dense full-pivoting LU (checked once), so
+// it is the conditioning, not the block elimination.
+TEST(TentSystem, CapacitanceSolveWithRankFourModelFacetsAgreesWithDenseSolve) {
+  const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
+  MidlineCrack crack(mesh, true, -1e5);
+  for (int order : {1, 2}) {
+    BoundaryConditions bc;
+    bc.outer = BoundaryCondition::pressure([](double t) { return 1e6 * t * 1e4; });
+    TentSolverSetup fast, dense;
+    fast.mesh = dense.mesh = &mesh;
+    fast.medium = dense.medium = ElasticMedium::from(sdgfrac::Material{});
+    fast.boundary = dense.boundary = &bc;
+    fast.edge_model = dense.edge_model = &crack;
+    dense.dense_reference = true;
+    auto a = make_tent_solver(order, fast), b = make_tent_solver(order, dense);
+    FrontSolution fa(order, mesh.triangle_count()), fb(order, mesh.triangle_count());
+    fa.project(mesh, pulse);
+    fb.project(mesh, pulse);
+    TwoSolvers both(*a, *b, fa, fb);
+    PitchOptions options{.wave_speed = fast.medium.dilatational_speed(), .safety = 0.9, .end_time = 0.2 / 2981.0,
+                         .flat_times = {}, .threads = 1};
+    advance_front(mesh, options, both);
+    EXPECT_LT(max_relative_difference(fb.data(), fa.data()), 1e-9) << "order " << order;
+  }
+}

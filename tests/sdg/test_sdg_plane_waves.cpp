@@ -4,7 +4,8 @@
 // and the density) at the end time must fall at rate >= p + 0.5. For p = 2
 // the tents are pitched with causality safety 0.5: with 0.9 the P wave, which
 // then travels along nearly characteristic fronts, converges at only 2.45-2.53
-// on these meshes (docs/verification-sdg.md).
+// on these meshes; on finer ones the rate rises to 2.73 and 3.15, so this is
+// pre-asymptotic, not a defect (docs/verification-sdg.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,4 +68,11 @@ TEST(PlaneWaveConvergence, PressureWaveOrder2ConvergesAtLeastAtRateTwoPointFive)
 }
 TEST(PlaneWaveConvergence, ShearWaveOrder2ConvergesAtLeastAtRateTwoPointFive) {
   expect_rate(WaveType::shear, 2, {4, 8, 16}, 0.5);
+}
+// Investigation, not run by default (19 s): at safety 0.9 the p = 2 P wave
+// converges at 2.53, 2.73, 3.15 on 8, 16, 32, 64 cells, i.e. the low rates
+// on the coarse meshes are pre-asymptotic (docs/verification-sdg.md).
+// Run with --gtest_also_run_disabled_tests --gtest_filter='*Safety09*'.
+TEST(PlaneWaveConvergence, DISABLED_PressureWaveOrder2AtSafety09ReachesRateThreeOnFinerMeshes) {
+  expect_rate(WaveType::pressure, 2, {8, 16, 32, 64}, 0.9);
 }

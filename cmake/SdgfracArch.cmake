@@ -1,5 +1,5 @@
 # Instruction-set flags for the project's own targets (docs/performance.md,
-# "## SDG tent solve": AVX2 + FMA make the p = 1 tent solve ~15 % and p = 2
+# "## SDG tent solve": AVX2 + FMA make the p = 1 tent solve ~20 % and p = 2
 # ~30 % faster). sdgfrac_arch_flags(<target>) adds -march=${SDGFRAC_ARCH}.
 #
 # SDGFRAC_ARCH: the -march value, empty for the compiler's default (SSE2 on

@@ -150,11 +150,18 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
 }
 
 double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s) {
-  // s(theta)^2 = <s_n>_+^2 + beta^2 s_t^2 <= max(1, beta^2) |sigma n|^2 <= max(1, beta^2) max |lambda_i|^2.
+  // Two bounds of s(theta)^2 = <s_n>_+^2 + beta^2 s_t^2, eq. (8), on the Mohr
+  // circle s_n = m + R cos psi, s_t = R sin psi:
+  //  (a) <= max(1, beta^2) |sigma n|^2 <= max(1, beta^2) max |lambda_i|^2 (tight in uniaxial tension);
+  //  (b) <= max(lambda_1, 0)^2 + beta^2 R^2 (tight in pure compression, where s = beta |s_t|:
+  //      the in-situ state, whose max |lambda| exceeds typical strengths, is skipped at once).
   const double m = 0.5 * (stress(0, 0) + stress(1, 1)), r = 0.5 * (stress(0, 0) - stress(1, 1));
   const double sxy = 0.5 * (stress(0, 1) + stress(1, 0));
   const double radius = std::hypot(r, sxy);  // Mohr circle
-  return std::max(1.0, beta_s) * (std::abs(m) + radius);
+  const double by_principal = std::max(1.0, beta_s) * (std::abs(m) + radius);
+  const double tension = std::max(m + radius, 0.0);
+  const double by_branches = std::sqrt(tension * tension + beta_s * beta_s * radius * radius);
+  return std::min(by_principal, by_branches);
 }
 
 std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, double beta_s, double strength,

@@ -158,3 +158,17 @@ TEST(Nucleation, BoundIsAboveEveryPlaneAndTightForUniaxialTension) {
   t << 4e6, 0, 0, 0;
   EXPECT_NEAR(effective_stress_bound(t, 1.0), 4e6, 1e-6);
 }
+
+// Pure compression (the Kirsch hoop stress -2 sigma at the wall of an
+// isotropically loaded hole, sigma_rr = 0): no plane is in tension, so
+// s = beta |s_t| <= beta R with R = sigma = 2.425 MPa the Mohr radius, reached
+// on the planes of maximum shear; the bound must be that, not 2 sigma.
+TEST(Nucleation, BoundIsTightInPureCompression) {
+  Eigen::Matrix2d s;
+  s << 0.0, 0.0, 0.0, -4.85e6;
+  for (double beta : {0.5, 1.0, 2.0}) {
+    EXPECT_NEAR(effective_stress_bound(s, beta), beta * 2.425e6, 1e-6);
+    EXPECT_NEAR(plane_effective_stress(s, pi / 4, beta), beta * 2.425e6, 1e-6);
+    EXPECT_TRUE(crack_requests(s, beta, beta * 2.425e6 * (1 + 1e-9)).empty());
+  }
+}

@@ -42,8 +42,10 @@ struct EffectiveStressMaximum {
 std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress, double beta_s,
                                                             int samples = 360);
 
-/// An upper bound of s(theta) over all planes: max(1, beta_s) max |principal
-/// stress| (|sigma n| <= max |lambda_i|). Below s_bar no plane can nucleate.
+/// An upper bound of s(theta) over all planes: the smaller of max(1, beta_s)
+/// max |principal stress| (|sigma n| <= max |lambda_i|) and
+/// sqrt(max(lambda_1, 0)^2 + beta_s^2 R^2) (R: Mohr-circle radius). Below
+/// s_bar no plane can nucleate.
 double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s);
 
 /// The crack requests at a vertex: the local maxima that exceed the vertex

@@ -13,6 +13,28 @@ double factorial(int n) {
   return f;
 }
 
+/// x^n for a small non-negative integer n (no std::pow on the hot path).
+double int_power(double x, int n) {
+  double r = 1;
+  for (int k = 0; k < n; ++k) r *= x;
+  return r;
+}
+
+/// B_alpha(l) = p! / prod(alpha_k!) prod l_k^alpha_k for every multi-index.
+template <std::size_t N, class Lambda>
+Eigen::VectorXd bernstein_values(int p, const std::vector<std::array<int, N>>& idx, const Lambda& l) {
+  Eigen::VectorXd b(idx.size());
+  const double pf = factorial(p);
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    double v = pf;
+    for (std::size_t k = 0; k < N; ++k) v *= int_power(l[k], idx[i][k]) / factorial(idx[i][k]);
+    b[i] = v;
+  }
+  return b;
+}
+
+constexpr int cached_degrees = 16;
+
 }  // namespace
 
 std::vector<std::array<int, 4>> tet_multi_indices(int p) {
@@ -47,15 +69,13 @@ int tet_index(int p, const std::array<int, 4>& alpha) {
 }
 
 Eigen::VectorXd tet_bernstein(int p, const Eigen::Vector4d& l) {
-  const auto idx = tet_multi_indices(p);
-  Eigen::VectorXd b(idx.size());
-  const double pf = factorial(p);
-  for (std::size_t i = 0; i < idx.size(); ++i) {
-    double v = pf;
-    for (int k = 0; k < 4; ++k) v *= std::pow(l[k], idx[i][k]) / factorial(idx[i][k]);
-    b[i] = v;
-  }
-  return b;
+  static const auto table = [] {
+    std::vector<std::vector<std::array<int, 4>>> t;
+    for (int q = 0; q < cached_degrees; ++q) t.push_back(tet_multi_indices(q));
+    return t;
+  }();
+  if (p >= 0 && p < cached_degrees) return bernstein_values(p, table[static_cast<std::size_t>(p)], l);
+  return bernstein_values(p, tet_multi_indices(p), l);
 }
 
 Eigen::MatrixXd tet_bernstein_lambda_derivatives(int p, const Eigen::Vector4d& l) {
@@ -77,15 +97,13 @@ Eigen::MatrixXd tet_bernstein_lambda_derivatives(int p, const Eigen::Vector4d& l
 }
 
 Eigen::VectorXd triangle_bernstein(int p, const Eigen::Vector3d& l) {
-  const auto idx = triangle_multi_indices(p);
-  Eigen::VectorXd b(idx.size());
-  const double pf = factorial(p);
-  for (std::size_t i = 0; i < idx.size(); ++i) {
-    double v = pf;
-    for (int k = 0; k < 3; ++k) v *= std::pow(l[k], idx[i][k]) / factorial(idx[i][k]);
-    b[i] = v;
-  }
-  return b;
+  static const auto table = [] {
+    std::vector<std::vector<std::array<int, 3>>> t;
+    for (int q = 0; q < cached_degrees; ++q) t.push_back(triangle_multi_indices(q));
+    return t;
+  }();
+  if (p >= 0 && p < cached_degrees) return bernstein_values(p, table[static_cast<std::size_t>(p)], l);
+  return bernstein_values(p, triangle_multi_indices(p), l);
 }
 
 }  // namespace sdgfrac::sdg

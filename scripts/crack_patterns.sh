@@ -18,7 +18,8 @@ mkdir -p "$out"
 cases=(
   "tr10us|10us|800us|12.5mm|0.1m"
   "tr1ms|1ms|1.1ms|12.5mm|0.1m"
-  "tr100ms|100ms|26.5ms|25mm|0.2m"
+  "tr100ms_74ms|100ms|74ms|25mm|0.2m"
+  "tr100ms|100ms|78ms|25mm|0.2m"
 )
 panels=()
 for c in "${cases[@]}"; do

@@ -83,15 +83,7 @@ void BM_DefaultProblemWithoutFracture(benchmark::State& state) {
   double cpu = 0;
   for (auto _ : state) {
     const double c0 = process_cpu_seconds();
-    sdg::RunSetup setup;
-    setup.mesh = &mesh;
-    setup.material = spec.material;
-    setup.order = spec.numerics.order;
-    setup.safety = spec.numerics.causality_safety;
-    setup.threads = spec.numerics.threads;
-    setup.boundary = wellbore_boundary(spec);
-    setup.initial = [&spec](const mesh::Point& x) { return wellbore_initial_state(spec, x); };
-    sdg::ElastodynamicsRun run(setup);
+    sdg::ElastodynamicsRun run(wellbore_run_setup(spec, mesh));
     EnergyOnFlatFronts energy;
     tets += run.run(spec.numerics.end_time, flat_front_times(spec.numerics.end_time), &energy).tetrahedra;
     benchmark::DoNotOptimize(energy.sum);

@@ -67,14 +67,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   fracture::CrackInterface cracks(mesh, spec.damage, spec.loading, result.vertex_strength);
   fracture::CrackEdgeModel crack_model(cracks);
 
-  sdg::RunSetup setup;
-  setup.mesh = &mesh;
-  setup.material = spec.material;
-  setup.order = spec.numerics.order;
-  setup.safety = spec.numerics.causality_safety;
-  setup.threads = spec.numerics.threads;
-  setup.boundary = wellbore_boundary(spec);  // perforation faces: overridden by the crack interface model
-  setup.initial = [&spec](const mesh::Point& x) { return wellbore_initial_state(spec, x); };
+  sdg::RunSetup setup = wellbore_run_setup(spec, mesh);  // perforation faces: overridden by the crack model
   // Nucleation and propagation at every pitched vertex (Fig. 2), except on
   // the outer boundary, which stands for the far field; crack tips advance
   // at most at c_lim, by default the Rayleigh speed (docs/fracture.md).

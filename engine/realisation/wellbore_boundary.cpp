@@ -23,4 +23,16 @@ sdg::State wellbore_initial_state(const RealisationSpec& spec, const mesh::Point
   return sdg::kirsch_state(spec.in_situ, spec.geometry.wellbore_radius, x);
 }
 
+sdg::RunSetup wellbore_run_setup(const RealisationSpec& spec, const mesh::Mesh& mesh) {
+  sdg::RunSetup setup;
+  setup.mesh = &mesh;
+  setup.material = spec.material;
+  setup.order = spec.numerics.order;
+  setup.safety = spec.numerics.causality_safety;
+  setup.threads = spec.numerics.threads;
+  setup.boundary = wellbore_boundary(spec);
+  setup.initial = [&spec](const mesh::Point& x) { return wellbore_initial_state(spec, x); };
+  return setup;
+}
+
 }  // namespace sdgfrac

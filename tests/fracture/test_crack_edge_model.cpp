@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "tensile_pulse.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/plane_wave.hpp"
@@ -21,15 +22,7 @@ using sdg::State;
 
 namespace {
 
-const double amplitude = 1e-5, width = 0.3, x_crack = 0.5;
-
-// sin^2 tensile pulse on [0.1, 0.4] at t = 0, moving +x.
-double pulse(double xi) {
-  const double a = 0.1;
-  if (xi <= a || xi >= a + width) return 0.0;
-  const double s = std::sin(M_PI * (xi - a) / width);
-  return amplitude * s * s;
-}
+using pulse_test::amplitude, pulse_test::width, pulse_test::x_crack, pulse_test::pulse;
 
 struct CrackLine {
   Material material;

@@ -6,6 +6,7 @@
 // with and without fracture see the same loading.
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/sdg/boundary_conditions.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
 
 namespace sdgfrac {
 
@@ -15,5 +16,11 @@ sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec);
 
 /// The Kirsch in-situ state (zero velocity) of `spec` at x: the initial state.
 sdg::State wellbore_initial_state(const RealisationSpec& spec, const mesh::Point& x);
+
+/// The elastodynamic run of `spec`'s wellbore problem on `mesh`: material,
+/// order, causality safety, threads, wellbore_boundary and the Kirsch
+/// initial state; no crack model (the caller adds it). `spec` must outlive
+/// the run (the initial state reads it).
+sdg::RunSetup wellbore_run_setup(const RealisationSpec& spec, const mesh::Mesh& mesh);
 
 }  // namespace sdgfrac

@@ -39,16 +39,7 @@ struct CrackLine {
   std::vector<int> line;  // interior edges on x = 0.5
 
   CrackLine(int n, bool tag_as_perforation) {
-    mesh = mesh::structured_rectangle(0, 0, 1, 1, n, n);
-    std::vector<mesh::TaggedEdge> tagged;
-    for (std::size_t e = 0; e < mesh.edge_count(); ++e) {
-      const auto& v = mesh.edges[e].vertices;
-      if (std::abs(mesh.vertices[v[0]].x() - x_crack) < 1e-12 && std::abs(mesh.vertices[v[1]].x() - x_crack) < 1e-12) {
-        line.push_back(static_cast<int>(e));
-        if (tag_as_perforation) tagged.push_back({v[0], v[1], mesh::EdgeTag::perforation, 0});
-      }
-    }
-    if (tag_as_perforation) mesh::build_topology(mesh, tagged);
+    mesh = pulse_test::crack_line_mesh(n, tag_as_perforation, line);
   }
   /// The pulse has crossed the line completely.
   double end_time() const { return 0.45 / medium.dilatational_speed(); }

@@ -128,28 +128,35 @@ class TwoSolvers : public TentSolveCallback {
   const TentSolver &a_, &b_;
   FrontSolution &fa_, &fb_;
 };
+
+/// Largest relative difference between the capacitance (fast) and the dense
+/// reference tent solves over 0.2 / c_d of a pressurised square, with an
+/// optional edge model on both.
+double capacitance_vs_dense_difference(const Mesh& mesh, int order, const EdgeTargetModel* model) {
+  BoundaryConditions bc;
+  bc.outer = BoundaryCondition::pressure([](double t) { return 1e6 * t * 1e4; });
+  TentSolverSetup fast, dense;
+  fast.mesh = dense.mesh = &mesh;
+  fast.medium = dense.medium = ElasticMedium::from(sdgfrac::Material{});
+  fast.boundary = dense.boundary = &bc;
+  fast.edge_model = dense.edge_model = model;
+  dense.dense_reference = true;
+  auto a = make_tent_solver(order, fast), b = make_tent_solver(order, dense);
+  FrontSolution fa(order, mesh.triangle_count()), fb(order, mesh.triangle_count());
+  fa.project(mesh, pulse);
+  fb.project(mesh, pulse);
+  TwoSolvers both(*a, *b, fa, fb);
+  PitchOptions options{.wave_speed = fast.medium.dilatational_speed(), .safety = 0.9, .end_time = 0.2 / 2981.0,
+                       .flat_times = {}, .threads = 1};
+  advance_front(mesh, options, both);
+  return max_relative_difference(fb.data(), fa.data());
+}
 }  // namespace
 
 TEST(TentSystem, CapacitanceSolveAgreesWithDenseSolveOfTheAssembledTentMatrix) {
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 5, 5);
-  for (int order : {1, 2}) {
-    BoundaryConditions bc;
-    bc.outer = BoundaryCondition::pressure([](double t) { return 1e6 * t * 1e4; });
-    TentSolverSetup fast, dense;
-    fast.mesh = dense.mesh = &mesh;
-    fast.medium = dense.medium = ElasticMedium::from(sdgfrac::Material{});
-    fast.boundary = dense.boundary = &bc;
-    dense.dense_reference = true;
-    auto a = make_tent_solver(order, fast), b = make_tent_solver(order, dense);
-    FrontSolution fa(order, mesh.triangle_count()), fb(order, mesh.triangle_count());
-    fa.project(mesh, pulse);
-    fb.project(mesh, pulse);
-    TwoSolvers both(*a, *b, fa, fb);
-    PitchOptions options{.wave_speed = fast.medium.dilatational_speed(), .safety = 0.9, .end_time = 0.2 / 2981.0,
-                         .flat_times = {}, .threads = 1};
-    advance_front(mesh, options, both);
-    EXPECT_LT(max_relative_difference(fb.data(), fa.data()), 1e-11) << "order " << order;
-  }
+  for (int order : {1, 2})
+    EXPECT_LT(capacitance_vs_dense_difference(mesh, order, nullptr), 1e-11) << "order " << order;
 }
 
 // Model facets couple through the full trace (rank 4): the capacitance
@@ -161,23 +168,6 @@ TEST(TentSystem, CapacitanceSolveAgreesWithDenseSolveOfTheAssembledTentMatrix) {
 TEST(TentSystem, CapacitanceSolveWithRankFourModelFacetsAgreesWithDenseSolve) {
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
   MidlineCrack crack(mesh, true, -1e5);
-  for (int order : {1, 2}) {
-    BoundaryConditions bc;
-    bc.outer = BoundaryCondition::pressure([](double t) { return 1e6 * t * 1e4; });
-    TentSolverSetup fast, dense;
-    fast.mesh = dense.mesh = &mesh;
-    fast.medium = dense.medium = ElasticMedium::from(sdgfrac::Material{});
-    fast.boundary = dense.boundary = &bc;
-    fast.edge_model = dense.edge_model = &crack;
-    dense.dense_reference = true;
-    auto a = make_tent_solver(order, fast), b = make_tent_solver(order, dense);
-    FrontSolution fa(order, mesh.triangle_count()), fb(order, mesh.triangle_count());
-    fa.project(mesh, pulse);
-    fb.project(mesh, pulse);
-    TwoSolvers both(*a, *b, fa, fb);
-    PitchOptions options{.wave_speed = fast.medium.dilatational_speed(), .safety = 0.9, .end_time = 0.2 / 2981.0,
-                         .flat_times = {}, .threads = 1};
-    advance_front(mesh, options, both);
-    EXPECT_LT(max_relative_difference(fb.data(), fa.data()), 1e-9) << "order " << order;
-  }
+  for (int order : {1, 2})
+    EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
 }

@@ -8,8 +8,7 @@ SDGFRAC=$1
 SRC=$2
 PY=${SDGFRAC_PYTHON:-/usr/bin/python3}
 . "$SRC/tests/cli/campaign_common.sh"
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
+campaign_scratch
 if ! "$PY" -c "import h5py" 2>/dev/null; then echo "SKIP: no python with h5py"; exit 0; fi
 small_campaign "$WORK/b.toml" 1
 sed -i 's/^"loading.ramp_time" = .*/"loading.ramp_time" = ["10us"]/' "$WORK/b.toml"

@@ -1,4 +1,4 @@
-# Shared helpers of the campaign_*.sh tests (sourced, not a test itself:
+# Shared helpers of the campaign_*.sh and report_*.sh tests (sourced, not a test itself:
 # ctest runs every tests/cli/*.sh, and this one just exits 0 when run alone).
 
 # A small campaign: 3 design points x $2 realisations, cheap mesh and end time.
@@ -44,6 +44,22 @@ SQL
 
 count_where() {  # count_where <store> <status>
   sqlite3 "$1/campaign.sqlite" "SELECT COUNT(*) FROM realisations WHERE status = '$2'"
+}
+
+# The Python with numpy, matplotlib and h5py that CMake found (SDGFRAC_PYTHON), or fail.
+plotting_python() {
+  if [ -z "${SDGFRAC_PYTHON:-}" ]; then
+    echo "SDGFRAC_PYTHON is not set (CMake found no Python with numpy, matplotlib and h5py)" >&2
+    exit 1
+  fi
+  echo "$SDGFRAC_PYTHON"
+}
+
+# A scratch directory $WORK removed on exit, and the failure flag $fail.
+campaign_scratch() {
+  WORK=$(mktemp -d)
+  trap 'rm -rf "$WORK"' EXIT
+  fail=0
 }
 
 return 0 2>/dev/null || exit 0

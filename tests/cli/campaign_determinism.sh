@@ -7,9 +7,7 @@ set -u
 SDGFRAC=$1
 SRC=$2
 . "$SRC/tests/cli/campaign_common.sh"
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-fail=0
+campaign_scratch
 small_campaign "$WORK/d.toml" 2
 
 "$SDGFRAC" campaign "$WORK/d.toml" --store "$WORK/one" --workers 1 --quiet >/dev/null 2>&1 || { echo "FAIL: 1 worker"; fail=1; }

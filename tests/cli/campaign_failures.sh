@@ -7,9 +7,7 @@ set -u
 SDGFRAC=$1
 SRC=$2
 . "$SRC/tests/cli/campaign_common.sh"
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-fail=0
+campaign_scratch
 small_campaign "$WORK/f.toml" 2
 # A second grid factor: a 1 ns limit (every such run fails) and a generous one.
 sed -i 's/^"loading.ramp_time" = .*/"loading.ramp_time" = ["10us"]\n"numerics.wall_time_limit" = ["1ns", "1000s"]/' "$WORK/f.toml"

@@ -7,9 +7,7 @@ set -u
 SDGFRAC=$1
 SRC=$2
 . "$SRC/tests/cli/campaign_common.sh"
-WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
-fail=0
+campaign_scratch
 R=3
 small_campaign "$WORK/c.toml" $R
 total=$((3 * R))

@@ -7,11 +7,8 @@
 set -euo pipefail
 sdgfrac=$1
 source_dir=$2
-python=${SDGFRAC_PYTHON:-}
-if [ -z "$python" ]; then
-  echo "SDGFRAC_PYTHON is not set (CMake found no Python with numpy, matplotlib and h5py)" >&2
-  exit 1
-fi
+. "$source_dir/tests/cli/campaign_common.sh"
+python=$(plotting_python)
 work=$(mktemp -d)
 campaign_pid=""
 cleanup() {

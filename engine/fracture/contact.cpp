@@ -127,4 +127,41 @@ InterfaceTargets interface_targets_in_mode(const RiemannSide& plus, const Rieman
   return t;
 }
 
+sdg::AffineTarget debonded_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
+                                          const Eigen::Vector2d& open_traction, double friction,
+                                          const DebondedMode& mode) {
+  using namespace sdg;
+  switch (mode.mode) {
+    case ContactMode::separation: return separation_affine(z_plus, z_minus, open_traction);  // eq. (4)
+    case ContactMode::bonded:
+    case ContactMode::contact_stick: return bonded_affine(z_plus, z_minus);  // eq. (3)
+    case ContactMode::contact_slip: break;
+  }
+  // Slip: normal components bonded (3); tangential traction on the cone edge,
+  // s*2 = S2 + mu_f (S1 - s_B1) dir, and v*2± from the characteristics of each side.
+  AffineTarget a = bonded_affine(z_plus, z_minus);
+  auto& J = a.jacobian;
+  const double k = friction * mode.slip_direction;
+  J.row(row_traction + 1) = -k * J.row(row_traction);
+  a.offset[row_traction + 1] = open_traction[1] + k * open_traction[0];
+  // v*2+ = v2+ + (s*2 - s2+)/Z2+, v*2- = v2- - (s*2 - s2-)/Z2-
+  J.row(row_velocity_plus + 1) = J.row(row_traction + 1) / z_plus[1];
+  J(row_velocity_plus + 1, col_traction_plus + 1) -= 1.0 / z_plus[1];
+  J(row_velocity_plus + 1, col_velocity_plus + 1) += 1.0;
+  a.offset[row_velocity_plus + 1] = a.offset[row_traction + 1] / z_plus[1];
+  J.row(row_velocity_minus + 1) = -J.row(row_traction + 1) / z_minus[1];
+  J(row_velocity_minus + 1, col_traction_minus + 1) += 1.0 / z_minus[1];
+  J(row_velocity_minus + 1, col_velocity_minus + 1) += 1.0;
+  a.offset[row_velocity_minus + 1] = -a.offset[row_traction + 1] / z_minus[1];
+  return a;
+}
+
+sdg::AffineTarget interface_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
+                                           double damage, const Eigen::Vector2d& open_traction, double friction,
+                                           const DebondedMode& mode) {
+  return sdg::blend_affine(sdg::bonded_affine(z_plus, z_minus),
+                           debonded_affine_in_mode(z_plus, z_minus, open_traction, friction, mode),
+                           damage);  // eq. (5)
+}
+
 }  // namespace sdgfrac::fracture

@@ -26,6 +26,10 @@ sdg::RiemannTarget CrackEdgeModel::target(const sdg::EdgePoint& at, const sdg::R
   return cracks_->targets(at.edge, at.s, at.t, plus, minus).macroscopic;
 }
 
+sdg::AffineTarget CrackEdgeModel::affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance) const {
+  return cracks_->affine_targets(at.edge, at.s, at.t, impedance);
+}
+
 void CrackEdgeModel::advance(const sdg::EdgeSweep& sweep) {
   cracks_->advance(sweep.edge, interval_of(sweep), traces_of(sweep));
 }
@@ -37,6 +41,11 @@ void CrackEdgeModel::predict(const sdg::EdgeSweep& sweep) {
 sdg::RiemannTarget CrackEdgeModel::corrected_target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
                                                     const sdg::RiemannSide& minus) const {
   return cracks_->corrected_targets(at.edge, at.s, at.t, plus, minus).macroscopic;
+}
+
+sdg::AffineTarget CrackEdgeModel::corrected_affine_target(const sdg::EdgePoint& at,
+                                                          const Eigen::Vector2d& impedance) const {
+  return cracks_->corrected_affine_targets(at.edge, at.s, at.t, impedance);
 }
 
 void CrackEdgeModel::correct(const sdg::EdgeSweep& sweep) {

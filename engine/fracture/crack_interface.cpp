@@ -132,6 +132,43 @@ InterfaceTargets CrackInterface::targets_with_damage(int edge, double xi, double
   return interface_targets_in_mode(plus, minus, damage, open_traction(edge, t), model_.friction, mode_at(edge, xi));
 }
 
+namespace {
+/// All values of f(i), i < n, equal.
+template <class F>
+bool all_equal(std::size_t n, F f) {
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(f(i) == f(0))) return false;
+  return true;
+}
+bool same_mode(const DebondedMode& a, const DebondedMode& b) {
+  return a.mode == b.mode && a.slip_direction == b.slip_direction;
+}
+}  // namespace
+
+bool CrackInterface::uniform_state(int edge) const {
+  const std::vector<InterfacePoint>& p = crack(edge).points;
+  return all_equal(p.size(), [&](std::size_t i) { return p[i].damage; }) &&
+         all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
+}
+
+bool CrackInterface::uniform_corrected_state(int edge) const {
+  if (!has_prediction(edge)) return uniform_state(edge);
+  const std::vector<InterfacePoint>& p = crack(edge).points;
+  const std::vector<double>& corrected = predictions_.at(static_cast<std::size_t>(edge)).corrected;
+  return all_equal(corrected.size(), [&](std::size_t i) { return corrected[i]; }) &&
+         all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
+}
+
+sdg::AffineTarget CrackInterface::affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const {
+  return interface_affine_in_mode(z, z, damage_at(edge, xi), open_traction(edge, t), model_.friction, mode_at(edge, xi));
+}
+
+sdg::AffineTarget CrackInterface::corrected_affine_targets(int edge, double xi, double t,
+                                                           const Eigen::Vector2d& z) const {
+  return interface_affine_in_mode(z, z, corrected_damage_at(edge, xi), open_traction(edge, t), model_.friction,
+                                  mode_at(edge, xi));
+}
+
 std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const IntervalFunction& interval,
                                                             const TraceFunction& traces, DamageTargetRule rule,
                                                             const std::vector<double>* solve_damage) const {

@@ -17,6 +17,10 @@ class PredictorPass final : public EdgeTargetModel {
   RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
     return model_.target(at, plus, minus);
   }
+  AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const override {
+    return model_.affine_target(at, impedance);
+  }
+  bool uniform_jacobian(int edge) const override { return model_.uniform_jacobian(edge); }
   void advance(const EdgeSweep& sweep) override { model_.predict(sweep); }
 
  private:
@@ -31,6 +35,10 @@ class CorrectorPass final : public EdgeTargetModel {
   RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
     return model_.corrected_target(at, plus, minus);
   }
+  AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const override {
+    return model_.corrected_affine_target(at, impedance);
+  }
+  bool uniform_jacobian(int edge) const override { return model_.corrected_uniform_jacobian(edge); }
   void advance(const EdgeSweep& sweep) override { model_.correct(sweep); }
 
  private:

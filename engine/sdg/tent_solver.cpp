@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/sdg/affine_target.hpp"
 #include "sdgfrac/sdg/reference_tetrahedron.hpp"
 #include "sdgfrac/sdg/tent_system.hpp"
 
@@ -33,9 +34,10 @@ enum class FacetKind { bonded, pressurised, boundary_traction, boundary_absorbin
 struct EdgeFrame {
   Eigen::Vector2d n, tangent;
   Eigen::Matrix2d R;  ///< columns n, tangent: global = R local
+  Eigen::Matrix2d zg;  ///< R diag(Z) R^T: the impedance in global components
 };
 
-EdgeFrame edge_frame(const mesh::Mesh& mesh, int e) {
+EdgeFrame edge_frame(const mesh::Mesh& mesh, int e, const Eigen::Vector2d& z) {
   const auto& ed = mesh.edges[e];
   const Eigen::Vector2d d = mesh.vertices[ed.vertices[1]] - mesh.vertices[ed.vertices[0]];
   EdgeFrame f;
@@ -43,6 +45,7 @@ EdgeFrame edge_frame(const mesh::Mesh& mesh, int e) {
   f.tangent = Eigen::Vector2d(-f.n.y(), f.n.x());
   f.R.col(0) = f.n;
   f.R.col(1) = f.tangent;
+  f.zg = f.R * z.asDiagonal() * f.R.transpose();
   return f;
 }
 
@@ -63,7 +66,7 @@ class TentKernel final : public TentSolver {
     frames_.resize(mesh_.edge_count());
     default_jacobian_.resize(mesh_.edge_count());
     for (std::size_t e = 0; e < mesh_.edge_count(); ++e) {
-      frames_[e] = edge_frame(mesh_, static_cast<int>(e));
+      frames_[e] = edge_frame(mesh_, static_cast<int>(e), z_);
       Facet f;
       f.edge = static_cast<int>(e);
       f.kind = default_kind(f.edge);
@@ -90,6 +93,12 @@ class TentKernel final : public TentSolver {
     EdgeFrame frame;
     double area = 0;     ///< |f| = |edge| (t_top - t_bottom) / 2
   };
+  /// Facet operators of an overridden edge at one quadrature point (facet_operators()).
+  struct ModelPoint {
+    FluxMatrix own;
+    Eigen::Matrix<double, 5, 4> across;
+    State data;
+  };
   struct Geometry {
     int triangle = -1, r = 0;        ///< V = triangles[triangle][r]
     std::array<Eigen::Vector3d, 4> p;  ///< P0..P3 in (x, y, t)
@@ -111,9 +120,9 @@ class TentKernel final : public TentSolver {
     return FacetKind::bonded;
   }
 
-  /// Targets (s*, v*+, v*-) in the local frame for local traces x = (s+, v+, s-, v-).
-  Vector6 local_target(const Facet& f, const EdgePoint& at, const Vector8& x) const {
-    RiemannSide plus{x.segment<2>(0), x.segment<2>(2), z_}, minus{x.segment<2>(4), x.segment<2>(6), z_};
+  /// Targets (s*, v*+, v*-) in the local frame.
+  RiemannTarget local_target(const Facet& f, const EdgePoint& at, const RiemannSide& plus,
+                             const RiemannSide& minus) const {
     RiemannTarget t;
     switch (f.kind) {
       case FacetKind::bonded:
@@ -141,36 +150,37 @@ class TentKernel final : public TentSolver {
         t = model_->target(at, plus, minus);
         break;
     }
-    Vector6 y;
-    y << t.traction, t.velocity_plus, t.velocity_minus;
-    return y;
+    return t;
   }
 
-  /// The affine map of the targets in global components, identified by
-  /// probing (exact for affine targets up to round-off).
+  /// The affine map of the targets in global components: the model's own
+  /// (closed form for crack edges), or identified by probing local_target().
   void global_affine(const Facet& f, const EdgePoint& at, Affine& jac, Vector6& offset) const {
-    const Vector6 y0 = local_target(f, at, Vector8::Zero());
-    Affine jl;
-    for (int c = 0; c < 8; ++c) {
-      const bool stress = (c % 4) < 2;
-      const double amp = stress ? z_[0] : 1.0;  // a stress probe of Z x (1 m/s)
-      Vector8 x = Vector8::Zero();
-      x[c] = amp;
-      jl.col(c) = (local_target(f, at, x) - y0) / amp;
+    const AffineTarget local =
+        f.kind == FacetKind::model
+            ? model_->affine_target(at, z_)
+            : probe_affine([&](const RiemannSide& plus, const RiemannSide& minus) { return local_target(f, at, plus, minus); },
+                           z_);
+    to_global(local, f.frame.R, jac, offset);
+  }
+
+  /// jac = diag(R, R, R) J diag(R, R, R, R)^T and offset = diag(R, R, R) y0, block by block.
+  static void to_global(const AffineTarget& local, const Eigen::Matrix2d& R, Affine& jac, Vector6& offset) {
+    for (int a = 0; a < 3; ++a) {
+      offset.template segment<2>(2 * a) = R * local.offset.template segment<2>(2 * a);
+      for (int b = 0; b < 4; ++b)
+        jac.template block<2, 2>(2 * a, 2 * b) = R * local.jacobian.template block<2, 2>(2 * a, 2 * b) * R.transpose();
     }
-    Eigen::Matrix<double, 6, 6> rout = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 8, 8> rin = Eigen::Matrix<double, 8, 8>::Zero();
-    for (int b = 0; b < 3; ++b) rout.block<2, 2>(2 * b, 2 * b) = f.frame.R;
-    for (int b = 0; b < 4; ++b) rin.block<2, 2>(2 * b, 2 * b) = f.frame.R;
-    jac = rout * jl * rin.transpose();
-    offset = rout * y0;
   }
 
   /// Only the offset of the affine map (the targets at zero traces), global components.
   Vector6 global_offset(const Facet& f, const EdgePoint& at) const {
-    const Vector6 y0 = local_target(f, at, Vector8::Zero());
+    const RiemannSide zero{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), z_};
+    const RiemannTarget y0 = local_target(f, at, zero, zero);
     Vector6 out;
-    for (int b = 0; b < 3; ++b) out.template segment<2>(2 * b) = f.frame.R * y0.template segment<2>(2 * b);
+    out.template segment<2>(0).noalias() = f.frame.R * y0.traction;
+    out.template segment<2>(2).noalias() = f.frame.R * y0.velocity_plus;
+    out.template segment<2>(4).noalias() = f.frame.R * y0.velocity_minus;
     return out;
   }
 
@@ -183,6 +193,17 @@ class TentKernel final : public TentSolver {
       jac = default_jacobian_[f.edge];
       offset = has_data(f.kind) ? global_offset(f, at) : Vector6::Zero();
     }
+  }
+
+  /// The data part of facet_operators() alone: G applied to the offset.
+  static State facet_data(const Facet& f, const Vector6& offset) {
+    const double nx = f.frame.n.x(), ny = f.frame.n.y();
+    const int vrow = f.plus ? 2 : 4;
+    const double sgn = f.plus ? 1.0 : -1.0;  // outward normal = sgn n
+    const double v0 = offset[vrow], v1 = offset[vrow + 1];
+    State data;
+    data << -sgn * nx * v0, -sgn * ny * v1, -sgn * 0.5 * (ny * v0 + nx * v1), -sgn * offset[0], -sgn * offset[1];
+    return data;
   }
 
   /// Facet operators for this tetrahedron's side: own (5x5 on q_K), across
@@ -210,7 +231,7 @@ class TentKernel final : public TentSolver {
       g_times(jac(0, nb_col + c), jac(1, nb_col + c), jac(vrow, nb_col + c), jac(vrow + 1, nb_col + c),
               [&](int r) -> double& { return across(r, c); });
     }
-    g_times(offset[0], offset[1], offset[vrow], offset[vrow + 1], [&](int r) -> double& { return data[r]; });
+    data = facet_data(f, offset);
     // own = M tr, tr: q -> (sigma n, v) = (nx sxx + ny sxy, nx sxy + ny syy, vx, vy).
     for (int r = 0; r < 5; ++r) {
       own(r, 0) = m_own(r, 0) * nx;
@@ -265,28 +286,46 @@ class TentKernel final : public TentSolver {
     return tr;
   }
 
-  /// Factors a constant across-operator E4 tr(q) as E F^T q with the fewest
-  /// characteristics: r = 2 when it sees only s + sign Z v (bonded, eq. (3)),
-  /// r = 0 when it vanishes (separation), else r = 4.
-  int factor_across(const Facet& f, const Eigen::Matrix<double, 5, 4>& e4, Eigen::Matrix<double, 5, 4>& e,
-                    Characteristic& ft) const {
-    const Characteristic tr = trace_map(f.frame.n);
+  /// How an across-operator E4 tr(q) (5x4 on the neighbour's (sigma n, v))
+  /// sees the neighbour: 0 when it vanishes (separation), +-1 when only
+  /// through the characteristic s + sign Z v (E4's velocity columns are its
+  /// traction columns times sign Z: bonded (3), and every target of a crack
+  /// point, which hears the other side through the characteristic it sends
+  /// into the edge), 2 otherwise.
+  int characteristic_sign(const Facet& f, const Eigen::Matrix<double, 5, 4>& e4) const {
     const double scale = e4.cwiseAbs().maxCoeff();
     if (scale == 0) return 0;
-    const Eigen::Matrix2d zg = f.frame.R * z_.asDiagonal() * f.frame.R.transpose();
-    for (double sign : {1.0, -1.0}) {
-      const Eigen::Matrix<double, 5, 2> ev = e4.leftCols<2>() * (sign * zg);
-      if ((ev - e4.rightCols<2>()).cwiseAbs().maxCoeff() <= 1e-12 * scale * z_[0]) {
-        e.setZero();
-        e.leftCols<2>() = e4.leftCols<2>();
-        ft.setZero();
-        ft.template topRows<2>() = tr.template topRows<2>() + sign * zg * tr.template bottomRows<2>();
-        return 2;
-      }
+    for (int sign : {1, -1}) {
+      const Eigen::Matrix<double, 5, 2> ev = e4.leftCols<2>() * (sign * f.frame.zg);
+      if ((ev - e4.rightCols<2>()).cwiseAbs().maxCoeff() <= 1e-12 * scale * z_[0]) return sign;
     }
-    e = e4;
-    ft = tr;
-    return 4;
+    return 2;
+  }
+
+  /// F^T of the rank-2 characteristic s + sign Z v (rows 0, 1), global components.
+  Characteristic characteristic_rows(const Facet& f, int sign) const {
+    const Characteristic tr = trace_map(f.frame.n);
+    Characteristic ft = Characteristic::Zero();
+    ft.template topRows<2>() = tr.template topRows<2>() + sign * f.frame.zg * tr.template bottomRows<2>();
+    return ft;
+  }
+
+  /// Factors a constant across-operator E4 tr(q) as E F^T q with the fewest
+  /// characteristics: r = 2 (characteristic_sign +-1), r = 0 when it
+  /// vanishes, else r = 4 (F^T = tr).
+  int factor_across(const Facet& f, const Eigen::Matrix<double, 5, 4>& e4, Eigen::Matrix<double, 5, 4>& e,
+                    Characteristic& ft) const {
+    const int sign = characteristic_sign(f, e4);
+    if (sign == 0) return 0;
+    if (sign == 2) {
+      e = e4;
+      ft = trace_map(f.frame.n);
+      return 4;
+    }
+    e.setZero();
+    e.leftCols<2>() = e4.leftCols<2>();
+    ft = characteristic_rows(f, sign);
+    return 2;
   }
 
   const Ref& ref_;
@@ -405,10 +444,14 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       Eigen::Matrix<double, 5, 4> nbr, e;
       Characteristic ft;
       State data;
-      if (f.kind != FacetKind::model) {
-        // Constant affine map along the facet (same impedances everywhere);
-        // data (loads, exterior states) vary and are integrated by quadrature.
-        const Affine& djac = default_jacobian_[f.edge];
+      if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge)) {
+        // Constant affine map along the facet (same impedances everywhere,
+        // or a model that says so: a crack edge with one D and one mode at
+        // all its points); data (loads, exterior states, the offset of the
+        // model's map) vary and are integrated by quadrature.
+        Affine model_jac;
+        if (f.kind == FacetKind::model) global_affine(f, point_on(g, f, rule.points[0]), model_jac, offset);
+        const Affine& djac = f.kind == FacetKind::model ? model_jac : default_jacobian_[f.edge];
         offset.setZero();
         facet_operators(f, djac, offset, own, nbr, data);
         const FluxMatrix jump = f.area * (own - phin);
@@ -432,8 +475,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         }
         if (has_data(f.kind))
           for (int q = 0; q < nq; ++q) {
-            offset = global_offset(f, point_on(g, f, rule.points[q]));
-            facet_operators(f, djac, offset, own, nbr, data);
+            data = facet_data(f, global_offset(f, point_on(g, f, rule.points[q])));
             for (int l = 0; l < nf; ++l)
               rhs.template segment<5>(5 * ffk[l]) -= rule.weights[q] * f.area * rule.face_basis(l, q) * data;
           }
@@ -441,18 +483,37 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         for (int l = 0; l < nf; ++l)
           for (int m = 0; m < nf; ++m)
             diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
-        auto& c = system.begin_coupling(k, j, f.neighbour, 4, trace_map(f.frame.n), ffn);
+        // The model's affine map at every quadrature point; the coupling has
+        // rank 2 when every point hears the neighbour through the same
+        // characteristic (always, for crack targets), so the tent keeps the
+        // fixed-size capacitance blocks; rank 4 otherwise.
+        thread_local std::vector<ModelPoint> points;
+        points.resize(nq);
+        int sign = 0;
         for (int q = 0; q < nq; ++q) {
+          ModelPoint& pt = points[q];
           global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
-          facet_operators(f, jac, offset, own, nbr, data);
+          facet_operators(f, jac, offset, pt.own, pt.across, pt.data);
+          const int sq = characteristic_sign(f, pt.across);
+          if (sq != 0) sign = (sign == 0 || sign == sq) ? sq : 2;
+        }
+        const int rank = sign == 0 ? 0 : (sign == 2 ? 4 : 2);
+        auto* c = rank > 0 ? &system.begin_coupling(k, j, f.neighbour, rank,
+                                                    rank == 2 ? characteristic_rows(f, sign) : trace_map(f.frame.n), ffn)
+                           : nullptr;
+        for (int q = 0; q < nq; ++q) {
+          const ModelPoint& pt = points[q];
           const double wq = rule.weights[q] * f.area;
           for (int l = 0; l < nf; ++l) {
             const double wl = wq * rule.face_basis(l, q);
-            rhs.template segment<5>(5 * ffk[l]) -= wl * data;
+            rhs.template segment<5>(5 * ffk[l]) -= wl * pt.data;
             for (int m = 0; m < nf; ++m) {
               const double w = wl * rule.face_basis(m, q);
-              diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * own;
-              c.u.block(5 * ffk[l], 4 * m, 5, 4) += w * nbr;
+              diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * pt.own;
+              if (rank == 2)
+                c->u.template block<5, 2>(5 * ffk[l], 2 * m) += w * pt.across.template leftCols<2>();
+              else if (rank == 4)
+                c->u.template block<5, 4>(5 * ffk[l], 4 * m) += w * pt.across;
             }
           }
         }

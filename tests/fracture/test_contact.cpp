@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "sdgfrac/fracture/contact.hpp"
 
@@ -198,4 +200,29 @@ TEST(Contact, OpenGapMeansSeparationEvenUnderCompression) {
   EXPECT_EQ(t.traction, Vector2d::Zero());
   EXPECT_LT(t.velocity_minus[0] - t.velocity_plus[0], 0.0);  // the gap closes
   EXPECT_EQ(select_debonded_mode(p, m, Vector2d::Zero(), 0.6, 2e-6).mode, ContactMode::separation);
+}
+
+TEST(LaggedMode, ClosedFormAffineMapEqualsTheTargetsInEveryMode) {
+  // interface_affine_in_mode is what the tent kernel solves with; it must be
+  // interface_targets_in_mode(...).macroscopic, for every mode and D.
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> stress(-5e6, 5e6), velocity(-2.0, 2.0), unit(0.0, 1.0);
+  const Vector2d z(rho * cd, rho * cs), S(-6e6, 0.0);
+  const std::vector<DebondedMode> modes{{ContactMode::separation, 0.0},
+                                        {ContactMode::contact_stick, 0.0},
+                                        {ContactMode::contact_slip, 1.0},
+                                        {ContactMode::contact_slip, -1.0}};
+  for (const DebondedMode& mode : modes)
+    for (int trial = 0; trial < 20; ++trial) {
+      const double D = trial == 0 ? 0.0 : (trial == 1 ? 1.0 : unit(rng));
+      const RiemannSide p{{stress(rng), stress(rng)}, {velocity(rng), velocity(rng)}, z};
+      const RiemannSide m{{stress(rng), stress(rng)}, {velocity(rng), velocity(rng)}, z};
+      const RiemannTarget expected = interface_targets_in_mode(p, m, D, S, 0.6, mode).macroscopic;
+      const RiemannTarget got = interface_affine_in_mode(z, z, D, S, 0.6, mode).apply(p, m);
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_NEAR(got.traction[i], expected.traction[i], 1e-7) << to_string(mode.mode) << " D " << D;
+        EXPECT_NEAR(got.velocity_plus[i], expected.velocity_plus[i], 1e-12) << to_string(mode.mode);
+        EXPECT_NEAR(got.velocity_minus[i], expected.velocity_minus[i], 1e-12) << to_string(mode.mode);
+      }
+    }
 }

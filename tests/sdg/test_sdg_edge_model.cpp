@@ -159,15 +159,77 @@ TEST(TentSystem, CapacitanceSolveAgreesWithDenseSolveOfTheAssembledTentMatrix) {
     EXPECT_LT(capacitance_vs_dense_difference(mesh, order, nullptr), 1e-11) << "order " << order;
 }
 
-// Model facets couple through the full trace (rank 4): the capacitance
-// blocks then have run-time sizes (the general path of TentSystem::solve).
+// A separated crack: its facets do not couple the two sides at all (rank 0).
 // Tolerance 1e-9: with the separated crack the p = 2 tent systems are worse
-// conditioned; the difference is 1.2e-10, and 1.7e-10 when the capacitance
-// system is instead solved by a dense full-pivoting LU (checked once), so
-// it is the conditioning, not the block elimination.
-TEST(TentSystem, CapacitanceSolveWithRankFourModelFacetsAgreesWithDenseSolve) {
+// conditioned; the difference was 1.2e-10 with rank-4 couplings, and
+// 1.7e-10 when the capacitance system is instead solved by a dense
+// full-pivoting LU (checked once), so it is the conditioning, not the block
+// elimination.
+TEST(TentSystem, CapacitanceSolveWithSeparatedModelFacetsAgreesWithDenseSolve) {
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
   MidlineCrack crack(mesh, true, -1e5);
   for (int order : {1, 2})
     EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
+}
+
+namespace {
+/// Affine targets that hear the other side's traction alone (not through
+/// its characteristic s + sign Z v): not physical, but the one kind of
+/// model whose facets need rank-4 couplings, and run-time capacitance
+/// blocks (the general path of TentSystem::solve).
+class CrossCoupledCrack : public EdgeTargetModel {
+ public:
+  explicit CrossCoupledCrack(const Mesh& m) : mesh_(m) {}
+  bool overrides(int e) const override { return on_midline(mesh_, e); }
+  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus) const override {
+    RiemannTarget t = bonded_target(plus, minus);
+    t.traction += 0.1 * (minus.traction - plus.traction);
+    return t;
+  }
+
+ private:
+  const Mesh& mesh_;
+};
+}  // namespace
+
+TEST(TentSystem, CapacitanceSolveWithRankFourModelFacetsAgreesWithDenseSolve) {
+  const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
+  CrossCoupledCrack crack(mesh);
+  for (int order : {1, 2})
+    EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
+}
+
+// A model that declares a uniform jacobian (one map per facet, the kernel's
+// default path) gives the solve of the per-point path.
+namespace {
+class BlendedCrack : public EdgeTargetModel {
+ public:
+  BlendedCrack(const Mesh& m, bool uniform) : mesh_(m), uniform_(uniform) {}
+  bool overrides(int e) const override { return on_midline(mesh_, e); }
+  bool uniform_jacobian(int) const override { return uniform_; }
+  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
+    const RiemannTarget b = bonded_target(plus, minus);
+    const RiemannTarget s = separation_target(plus, minus, Eigen::Vector2d(-2e5 * (1 + 1e4 * at.t), 0.0));
+    RiemannTarget t;  // (5) with D = 0.4
+    t.traction = 0.6 * b.traction + 0.4 * s.traction;
+    t.velocity_plus = 0.6 * b.velocity_plus + 0.4 * s.velocity_plus;
+    t.velocity_minus = 0.6 * b.velocity_minus + 0.4 * s.velocity_minus;
+    return t;
+  }
+
+ private:
+  const Mesh& mesh_;
+  bool uniform_;
+};
+}  // namespace
+
+TEST(EdgeTargetModel, UniformJacobianPathEqualsThePerPointPath) {
+  const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
+  const double t_end = 0.3 / 2981.0;
+  BlendedCrack per_point(mesh, false), uniform(mesh, true);
+  const auto a = run_with(mesh, &per_point, pulse, BoundaryCondition::traction_free(), t_end);
+  const auto b = run_with(mesh, &uniform, pulse, BoundaryCondition::traction_free(), t_end);
+  const auto bonded = run_with(mesh, nullptr, pulse, BoundaryCondition::traction_free(), t_end);
+  EXPECT_LT(max_relative_difference(a, b), 1e-10);
+  EXPECT_GT(max_relative_difference(a, bonded), 1e-3);  // the crack does change the solution
 }

@@ -13,6 +13,7 @@
 // interface takes from the bulk per unit length is s* . w (docs/fracture.md).
 #include <Eigen/Core>
 
+#include "sdgfrac/sdg/affine_target.hpp"
 #include "sdgfrac/sdg/riemann.hpp"
 
 namespace sdgfrac::fracture {
@@ -93,6 +94,19 @@ RiemannTarget debonded_target_in_mode(const RiemannSide& plus, const RiemannSide
 /// interface_targets with the debonded mode held fixed (affine in the traces).
 InterfaceTargets interface_targets_in_mode(const RiemannSide& plus, const RiemannSide& minus, double damage,
                                            const Eigen::Vector2d& open_traction, double friction,
+                                           const DebondedMode& mode);
+
+/// The affine map of debonded_target_in_mode (closed form: affine_target.hpp
+/// for separation and stick, the cone edge for slip).
+sdg::AffineTarget debonded_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
+                                          const Eigen::Vector2d& open_traction, double friction,
+                                          const DebondedMode& mode);
+
+/// The affine map of interface_targets_in_mode(...).macroscopic, eq. (5):
+/// (1 - D) bonded + D debonded, in closed form (one evaluation per point
+/// instead of probing).
+sdg::AffineTarget interface_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
+                                           double damage, const Eigen::Vector2d& open_traction, double friction,
                                            const DebondedMode& mode);
 
 }  // namespace sdgfrac::fracture

@@ -30,11 +30,15 @@ class CrackEdgeModel : public sdg::PredictorCorrectorModel {
   bool overrides(int edge) const override { return cracks_->is_crack(edge); }
   sdg::RiemannTarget target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
                             const sdg::RiemannSide& minus) const override;
+  sdg::AffineTarget affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance) const override;
+  bool uniform_jacobian(int edge) const override { return cracks_->uniform_state(edge); }
   void advance(const sdg::EdgeSweep& sweep) override;
 
   void predict(const sdg::EdgeSweep& sweep) override;
   sdg::RiemannTarget corrected_target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
                                       const sdg::RiemannSide& minus) const override;
+  sdg::AffineTarget corrected_affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance) const override;
+  bool corrected_uniform_jacobian(int edge) const override { return cracks_->uniform_corrected_state(edge); }
   void correct(const sdg::EdgeSweep& sweep) override;
 
   const CrackInterface& cracks() const { return *cracks_; }

@@ -95,6 +95,12 @@ class CrackInterface {
 
   /// Riemann targets (5) at (xi, t) of a crack edge, committed damage and mode: affine in the traces.
   InterfaceTargets targets(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus) const;
+  /// True when every point of the crack has the same D and the same debonded
+  /// mode: its targets' affine map is then the same all along the edge
+  /// (only S(t) varies).
+  bool uniform_state(int edge) const;
+  /// The affine map of targets(...).macroscopic for sides of impedance z (contact.hpp, closed form).
+  sdg::AffineTarget affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
   /// The same with a given damage (predictor-corrector re-solve).
   InterfaceTargets targets_with_damage(int edge, double xi, double t, const RiemannSide& plus,
                                        const RiemannSide& minus, double damage) const;
@@ -140,6 +146,10 @@ class CrackInterface {
   /// Targets (5) of the corrector solve: corrected_damage_at(), lagged mode; affine in the traces.
   InterfaceTargets corrected_targets(int edge, double xi, double t, const RiemannSide& plus,
                                      const RiemannSide& minus) const;
+  /// uniform_state() for the corrector solve: the corrected damage is the same at every point.
+  bool uniform_corrected_state(int edge) const;
+  /// The affine map of corrected_targets(...).macroscopic.
+  sdg::AffineTarget corrected_affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
   /// After the corrector solve: advances the committed points with the
   /// corrector's traces (targets at the corrected damage, D_t trapezoidal),
   /// commits and drops the prediction. std::logic_error without a prediction.

@@ -12,10 +12,11 @@
 // Contract of target(): during one tent solve it must be an AFFINE function
 // of the traces (plus, minus) for fixed `at` (state it depends on, such as D
 // or the contact mode, is read from the model's own storage and held fixed:
-// lagged), because the kernel identifies the affine map by evaluating it at
-// zero traces and at unit probes, and then solves all tetrahedra of the tent
-// together with it. Bonded, separation, stick and the mixtures (5) with a
-// fixed D are affine.
+// lagged), because the kernel solves all tetrahedra of the tent together
+// with its affine map, affine_target(). Bonded, separation, stick and the
+// mixtures (5) with a fixed D are affine. The default affine_target()
+// identifies the map by probing target() at zero traces and 8 unit probes; a
+// model that knows its map in closed form overrides it (9 times cheaper).
 //
 // Threading: target() and advance() may run concurrently for different
 // tents; concurrent tents never share an edge (their stars are disjoint), so
@@ -23,6 +24,7 @@
 #include <functional>
 
 #include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/affine_target.hpp"
 #include "sdgfrac/sdg/riemann.hpp"
 #include "sdgfrac/sdg/tent.hpp"
 
@@ -61,6 +63,15 @@ class EdgeTargetModel {
   virtual bool overrides(int edge) const = 0;
   /// Targets at a point of an overridden edge; affine in (plus, minus), see above.
   virtual RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const = 0;
+  /// The affine map of target() at `at` for sides of the given impedance (local frame).
+  virtual AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const {
+    return probe_affine([&](const RiemannSide& plus, const RiemannSide& minus) { return target(at, plus, minus); },
+                        impedance);
+  }
+  /// True when the jacobian of affine_target() is the same at every point of
+  /// `edge` for the coming solve (only the offset may vary along it): the
+  /// kernel then treats the edge like a default one, with one map per facet.
+  virtual bool uniform_jacobian(int edge) const { return false; }
   /// Called once per tent and overridden edge after the tent is solved.
   virtual void advance(const EdgeSweep& sweep) {}
 };

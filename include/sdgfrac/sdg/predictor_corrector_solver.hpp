@@ -41,6 +41,14 @@ class PredictorCorrectorModel : public EdgeTargetModel {
   /// affine in (plus, minus) like target().
   virtual RiemannTarget corrected_target(const EdgePoint& at, const RiemannSide& plus,
                                          const RiemannSide& minus) const = 0;
+  /// The affine map of corrected_target() (default: probed, like EdgeTargetModel::affine_target).
+  virtual AffineTarget corrected_affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const {
+    return probe_affine(
+        [&](const RiemannSide& plus, const RiemannSide& minus) { return corrected_target(at, plus, minus); },
+        impedance);
+  }
+  /// uniform_jacobian() for corrected_affine_target() (default: false).
+  virtual bool corrected_uniform_jacobian(int edge) const { return false; }
   /// Pass 2, after the corrector solve: commit the new state over the sweep
   /// and drop the prediction.
   virtual void correct(const EdgeSweep& sweep) = 0;

@@ -71,6 +71,21 @@ void BM_LaggedTargetEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_LaggedTargetEvaluation);
 
+// The closed-form affine map of the same targets, which the tent kernel
+// takes once per facet quadrature point (it used to probe 9 evaluations).
+void BM_LaggedAffineMap(benchmark::State& state) {
+  const Vector2d S(-10e6, 0.0), z = trace_bank(1).front().first.impedance;
+  const DebondedMode modes[] = {{ContactMode::separation, 0}, {ContactMode::contact_stick, 0},
+                                {ContactMode::contact_slip, 1}};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(interface_affine_in_mode(z, z, 0.5, S, 0.6, modes[i % 3]));
+    ++i;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LaggedAffineMap);
+
 void BM_NucleationCheckPerVertex(benchmark::State& state) {
   const int samples = static_cast<int>(state.range(0));
   const mesh::Mesh m = mesh::structured_rectangle(0, 0, 1, 1, 8, 8);

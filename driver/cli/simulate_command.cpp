@@ -33,9 +33,16 @@ std::string json_number(double x) {
   return s.str();
 }
 
-std::string metrics_json(const Metrics& m) {
+std::string metrics_json(const Metrics& m, const EnergyAudit& audit) {
   std::string out = "{";
   for (const auto& [name, value] : named_metrics(m)) out += "\"" + name + "\": " + json_number(value) + ", ";
+  if (audit.computed)
+    out += "\"energy_audit\": {\"numerical_dissipation\": " + json_number(audit.numerical_dissipation) +
+           ", \"inflow_dissipation\": " + json_number(audit.inflow_dissipation) +
+           ", \"crack_facet_dissipation\": " + json_number(audit.crack_facet_dissipation) +
+           ", \"interface_work\": " + json_number(audit.interface_work) +
+           ", \"closure\": " + json_number(audit.closure) +
+           ", \"interface_bookkeeping\": " + json_number(audit.interface_bookkeeping) + "}, ";
   out += "\"perforations\": [";
   for (std::size_t k = 0; k < m.perforations.size(); ++k) {
     const PerforationMetrics& p = m.perforations[k];
@@ -69,7 +76,7 @@ int run_simulate(const SimulateArguments& args) {
     bulk = store::write_bulk(args.out, 0, 0, store::bulk_from_result(result));
   }
   if (args.json) {
-    std::cout << metrics_json(result.metrics) << "\n";
+    std::cout << metrics_json(result.metrics, result.energy_audit) << "\n";
     return 0;
   }
   std::printf("realisation: %lld triangles, %lld tents, %lld tetrahedra, %.3g s simulated in %.3g s\n",
@@ -80,6 +87,14 @@ int run_simulate(const SimulateArguments& args) {
   for (const PerforationMetrics& p : result.metrics.perforations)
     std::printf("  perforation %d: %s, length %.4g m, reach %.4g m\n", p.index, p.active ? "active" : "inactive",
                 p.fracture_length, p.radial_reach);
+  if (const EnergyAudit& a = result.energy_audit; a.computed) {
+    const double w = result.metrics.input_work;
+    std::printf("  energy audit [J/m]: numerical dissipation %.6g (%.3g %% of the input work; inflow faces %.6g,\n"
+                "    crack facets %.6g), interface work %.6g, interface bookkeeping %.3g (%.3g %%), closure %.3g (%.2g %%)\n",
+                a.numerical_dissipation, 100 * a.numerical_dissipation / w, a.inflow_dissipation,
+                a.crack_facet_dissipation, a.interface_work, a.interface_bookkeeping, 100 * a.interface_bookkeeping / w,
+                a.closure, 100 * a.closure / w);
+  }
   if (!bulk.empty()) std::printf("wrote %s (and .xdmf beside it)\n", (std::filesystem::path(args.out) / bulk).c_str());
   return 0;
 }

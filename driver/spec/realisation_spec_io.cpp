@@ -126,6 +126,8 @@ std::vector<Entry> make_entries() {
                             FIELD(numerics.outer_boundary), "outer boundary condition"),
       number("numerics.wall_time_limit", D::time, FIELD(numerics.wall_time_limit),
              "wall-time limit of one run (0 = none)"),
+      boolean("numerics.energy_audit", FIELD(numerics.energy_audit),
+              "split the energy balance into numerical dissipation and interface bookkeeping (slower)"),
       {{"output.snapshot_times", ValueKind::number_list, D::time, {}, "flat-front snapshot times"},
        [](RealisationSpec& s, const Value& v) { s.output.snapshot_times = std::get<std::vector<double>>(v); },
        [](const RealisationSpec& s) { return Value(s.output.snapshot_times); }},

@@ -131,6 +131,17 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   m.dissipated_energy = cracks.dissipated_energy();
   const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy);
   m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
+  if (spec.numerics.energy_audit) {
+    EnergyAudit& a = result.energy_audit;
+    a.computed = true;
+    a.numerical_dissipation = run.numerical_dissipation();
+    a.interface_work = run.interface_work();
+    for (double d : run.ledger().inflow_dissipation) a.inflow_dissipation += d;
+    for (int e : cracks.crack_edges()) a.crack_facet_dissipation += run.ledger().facet_dissipation[e];
+    // Wall work = Delta(K + U) + numerical dissipation + interface work (the interface's s*.w holds the fluid work).
+    a.closure = run.boundary_work() - (final_energy.total() - initial.total()) - a.numerical_dissipation - a.interface_work;
+    a.interface_bookkeeping = (m.dissipated_energy - cracks.fluid_work()) - a.interface_work;
+  }
 
   result.energy_history = std::move(watch.history);
 

@@ -30,6 +30,7 @@ sdg::RunSetup wellbore_run_setup(const RealisationSpec& spec, const mesh::Mesh& 
   setup.order = spec.numerics.order;
   setup.safety = spec.numerics.causality_safety;
   setup.threads = spec.numerics.threads;
+  setup.energy_audit = spec.numerics.energy_audit;
   setup.boundary = wellbore_boundary(spec);
   setup.initial = [&spec](const mesh::Point& x) { return wellbore_initial_state(spec, x); };
   return setup;

@@ -35,6 +35,15 @@ ElastodynamicsRun::ElastodynamicsRun(RunSetup setup)
     solver_ = make_tent_solver(setup_.order, ts);
   }
   if (setup_.initial) front_.project(mesh_, setup_.initial);
+  if (setup_.energy_audit) ledger_.start_audit(mesh_.edge_count(), mesh_.triangle_count());
+}
+
+double ElastodynamicsRun::numerical_dissipation() const {
+  return ledger_.audit() ? ledger_.total_numerical_dissipation() : std::nan("");
+}
+
+double ElastodynamicsRun::interface_work() const {
+  return ledger_.audit() ? ledger_.total_interface_work() : std::nan("");
 }
 
 namespace {

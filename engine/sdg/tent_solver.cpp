@@ -22,6 +22,25 @@ double EdgeLedger::total_boundary_work() const {
   return sum;
 }
 
+void EdgeLedger::start_audit(std::size_t edges, std::size_t triangles) {
+  inflow_dissipation.assign(triangles, 0.0);
+  facet_dissipation.assign(edges, 0.0);
+  interface_work.assign(edges, 0.0);
+}
+
+double EdgeLedger::total_numerical_dissipation() const {
+  double sum = 0;
+  for (double d : inflow_dissipation) sum += d;
+  for (double d : facet_dissipation) sum += d;
+  return sum;
+}
+
+double EdgeLedger::total_interface_work() const {
+  double sum = 0;
+  for (double w : interface_work) sum += w;
+  return sum;
+}
+
 namespace {
 
 using Vector6 = Eigen::Matrix<double, 6, 1>;
@@ -84,6 +103,10 @@ class TentKernel final : public TentSolver {
   void solve(const Tent& tent, FrontSolution& front, EdgeLedger* ledger) const override;
 
  private:
+  struct Geometry;
+  /// The energy audit of a solved tent (EdgeLedger), from the front still holding the tent's inflow.
+  void audit_energy(const std::vector<Geometry>& geo, const System& system, const FrontSolution& front,
+                    EdgeLedger& ledger) const;
   struct Facet {
     int face = -1;       ///< 2 (edge VA) or 1 (edge VB)
     int edge = -1;
@@ -342,6 +365,63 @@ class TentKernel final : public TentSolver {
 };
 
 template <int P>
+void TentKernel<P>::audit_energy(const std::vector<Geometry>& geo, const System& system, const FrontSolution& front,
+                                 EdgeLedger& ledger) const {
+  FluxMatrix w = FluxMatrix::Identity();  // energy = 1/2 q . W A q: the shear stress counts twice
+  w(2, 2) = 2;
+  for (std::size_t k = 0; k < geo.size(); ++k) {
+    const Geometry& g = geo[k];
+    const auto& c = system.solution(static_cast<int>(k));
+    // Inflow face: -1/2 int [q] . W Phi(N_out) [q], [q] = q - q_below (>= 0 on a causal face).
+    const FluxMatrix wphi = w * flux(-0.5 * g.det * g.grad[3]);
+    const double* below = front.coefficients(g.triangle);
+    const auto& ff3 = ref_.face_functions[3];
+    std::array<State, nf> jump;
+    for (int l = 0; l < nf; ++l)
+      jump[l] = c.template segment<5>(5 * ff3[l]) - Eigen::Map<const State>(below + 5 * ref_.bottom_to_mesh[g.r][l]);
+    double inflow = 0;
+    for (int l = 0; l < nf; ++l)
+      for (int m = 0; m < nf; ++m) inflow += ref_.face_mass(l, m) * jump[l].dot(wphi * jump[m]);
+    ledger.inflow_dissipation[g.triangle] -= 0.5 * inflow;
+    // Vertical facets, once per edge (from side +; the boundary's only side is +).
+    for (const Facet& f : g.facets) {
+      const bool boundary = mesh_.edges[f.edge].triangles[1] < 0;
+      if (!f.plus || (!boundary && f.neighbour < 0)) continue;
+      const auto& rule = ref_.face_rules[f.face];
+      const auto& ffk = ref_.face_functions[f.face];
+      const auto& ffn = ref_.face_functions[f.face == 2 ? 1 : 2];
+      double dissipation = 0, work = 0;
+      Affine jac;
+      Vector6 offset;
+      for (std::size_t q = 0; q < rule.points.size(); ++q) {
+        State plus = State::Zero(), minus = State::Zero();
+        for (int l = 0; l < nf; ++l) plus += rule.face_basis(l, q) * c.template segment<5>(5 * ffk[l]);
+        if (!boundary)
+          for (int m = 0; m < nf; ++m)
+            minus += rule.face_basis(m, q) * system.solution(f.neighbour).template segment<5>(5 * ffn[m]);
+        Vector8 x = Vector8::Zero();
+        x.template segment<2>(0) = traction(plus, f.frame.n);
+        x.template segment<2>(2) = velocity(plus);
+        if (!boundary) {
+          x.template segment<2>(4) = traction(minus, f.frame.n);
+          x.template segment<2>(6) = velocity(minus);
+        }
+        facet_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+        const Vector6 y = jac * x + offset;
+        const auto s = y.template segment<2>(0), vp = y.template segment<2>(2), vm = y.template segment<2>(4);
+        double d = (s - x.template segment<2>(0)).dot(vp - x.template segment<2>(2));  // riemann.hpp's interface_dissipation
+        if (!boundary) d -= (s - x.template segment<2>(4)).dot(vm - x.template segment<2>(6));
+        const double wq = rule.weights[q] * f.area;
+        dissipation += wq * d;
+        if (!boundary) work += wq * s.dot(vm - vp);
+      }
+      ledger.facet_dissipation[f.edge] += dissipation;
+      ledger.interface_work[f.edge] += work;
+    }
+  }
+}
+
+template <int P>
 void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* ledger) const {
   const int n = static_cast<int>(tent.triangles.size());
   const int v = tent.vertex;
@@ -522,6 +602,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
   }
 
   if (dense_) system.solve_dense(); else system.solve();
+  if (ledger && ledger->audit()) audit_energy(geo, system, front, *ledger);  // before the front is overwritten
 
   // New front: the traces of the new tetrahedra on their top faces (face 0).
   for (int k = 0; k < n; ++k) {

@@ -398,14 +398,34 @@ TEST(FractureRunChecks, SinglePerforationNetworkStaysInA30DegreeCone) {
 // W; the tolerance is that, with margin, not a derived bound). D is ~12 % of
 // W here, so losing D from the books (imbalance 16 %), or counting it more
 // than ~5 % short or ~20 % over, fails.
+//
+// The energy audit (numerics.energy_audit, docs/formulation.md) then
+// accounts for the imbalance exactly: the scheme's discrete identity
+// W_wall = Delta(K + U) + numerical dissipation + int s*.w over crack facets
+// must close to round-off (tallies built from the solved traces, not from
+// the energies), and the fracture layer's books (D and fluid work, from
+// its points, trapezoidal in time) must agree with the kernel's s*.w.
 TEST(FractureRunChecks, EnergyBalanceOfAFracturingRun) {
   RealisationSpec spec = fracturing_spec();
   spec.output.energy_interval = 0;
+  spec.numerics.energy_audit = true;
   RealisationSpec intact = spec;
   intact.nucleation.model = NucleationModel::deterministic;
   intact.nucleation.deterministic_strength = 1e15;  // no crack ever nucleates
-  const Metrics f = run_realisation(spec).metrics;
-  const Metrics n = run_realisation(intact).metrics;
+  const RealisationResult fr = run_realisation(spec), nr = run_realisation(intact);
+  const Metrics &f = fr.metrics, &n = nr.metrics;
+  for (const RealisationResult* r : {&fr, &nr}) {
+    const EnergyAudit& a = r->energy_audit;
+    const double w = r->metrics.input_work;
+    std::printf("audit: numerical %.4f (inflow %.4f, crack facets %.4f), interface work %.4f, bookkeeping %.3e, "
+                "closure %.3e J/m\n",
+                a.numerical_dissipation, a.inflow_dissipation, a.crack_facet_dissipation, a.interface_work,
+                a.interface_bookkeeping, a.closure);
+    ASSERT_TRUE(a.computed);
+    EXPECT_GT(a.numerical_dissipation, 0.0);
+    EXPECT_LT(std::abs(a.closure), 1e-9 * w);
+    EXPECT_LT(std::abs(a.interface_bookkeeping), 5e-3 * w);
+  }
   auto imbalance = [](const Metrics& m) {
     return (m.input_work - m.kinetic_energy - m.strain_energy - m.dissipated_energy) / m.input_work;
   };

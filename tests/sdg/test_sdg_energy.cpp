@@ -113,3 +113,84 @@ TEST(EnergyBalance, EnergyGainIsTheBoundaryWorkLessANonNegativeSmallDissipation)
     EXPECT_GE(gain, 0.95 * h[i].boundary_work);
   }
 }
+
+namespace {
+
+/// A crack along x = 0.5 with faces in separation under a prescribed normal traction.
+class SeparatedMidline : public EdgeTargetModel {
+ public:
+  explicit SeparatedMidline(const sdgfrac::mesh::Mesh& m) : mesh_(m) {}
+  bool overrides(int e) const override {
+    const auto& ed = mesh_.edges[e];
+    return ed.triangles[1] >= 0 && std::abs(mesh_.vertices[ed.vertices[0]].x() - 0.5) < 1e-12 &&
+           std::abs(mesh_.vertices[ed.vertices[1]].x() - 0.5) < 1e-12;
+  }
+  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus) const override {
+    return separation_target(plus, minus, Eigen::Vector2d(-3e5, 0.0));
+  }
+
+ private:
+  const sdgfrac::mesh::Mesh& mesh_;
+};
+
+struct AuditedRun {
+  double energy_change = 0, boundary_work = 0, numerical = 0, interface = 0;
+  double closure() const { return boundary_work - energy_change - numerical - interface; }
+};
+
+/// A loaded square (pressure ramp on the outer boundary and the initial pulse), audited.
+AuditedRun audited_run(const sdgfrac::mesh::Mesh& mesh, int order, const EdgeTargetModel* model, bool absorbing) {
+  RunSetup setup;
+  setup.mesh = &mesh;
+  setup.order = order;
+  setup.threads = 2;
+  setup.initial = pulse;
+  setup.boundary.outer = absorbing ? BoundaryCondition::absorbing([](const sdgfrac::mesh::Point&, double) {
+                                       State q;
+                                       q << -1e6, -2e6, 0.0, 0.0, 0.0;
+                                       return q;
+                                     })
+                                   : BoundaryCondition::pressure([](double t) { return 2e6 * std::min(t / 1e-4, 1.0); });
+  setup.edge_model = model;
+  setup.energy_audit = true;
+  ElastodynamicsRun run(setup);
+  const double e0 = run.energy().total();
+  run.run(0.8 / run.medium().dilatational_speed());
+  return {run.energy().total() - e0, run.boundary_work(), run.numerical_dissipation(), run.interface_work()};
+}
+
+}  // namespace
+
+// The discrete energy identity of the scheme (docs/formulation.md, "Energy
+// audit"): the work through the boundary equals the change of energy plus
+// the upwind dissipation of the inflow jumps and of the facet targets plus
+// the work the interfaces take, to round-off (the loads are polynomial in t
+// and x here except the in-situ exterior state, which is constant).
+TEST(EnergyAudit, BoundaryWorkEqualsEnergyChangePlusNumericalDissipation) {
+  const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 8, 8);
+  for (int order : {1, 2})
+    for (bool absorbing : {false, true}) {
+      const AuditedRun r = audited_run(mesh, order, nullptr, absorbing);
+      const double scale = std::abs(r.energy_change) + std::abs(r.boundary_work) + r.numerical;
+      std::printf("  order %d %s: work %.6e, energy change %.6e, numerical %.6e, closure %.2e\n", order,
+                  absorbing ? "absorbing" : "pressure", r.boundary_work, r.energy_change, r.numerical, r.closure());
+      EXPECT_GT(r.numerical, 0.0);
+      EXPECT_EQ(r.interface, 0.0);  // bonded facets take nothing
+      EXPECT_LT(std::abs(r.closure()), 1e-9 * scale)
+          << "order " << order << (absorbing ? " absorbing" : " pressure") << ": work " << r.boundary_work
+          << ", energy change " << r.energy_change << ", numerical " << r.numerical;
+    }
+}
+
+TEST(EnergyAudit, CrackFacetsCloseTheBalanceWithTheirInterfaceWork) {
+  const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 8, 8);
+  SeparatedMidline crack(mesh);
+  for (int order : {1, 2}) {
+    const AuditedRun r = audited_run(mesh, order, &crack, false);
+    const double scale = std::abs(r.energy_change) + std::abs(r.boundary_work) + r.numerical + std::abs(r.interface);
+    std::printf("  order %d: work %.6e, energy change %.6e, numerical %.6e, interface %.6e, closure %.2e\n", order,
+                r.boundary_work, r.energy_change, r.numerical, r.interface, r.closure());
+    EXPECT_GT(std::abs(r.interface), 1e-3 * scale);  // the pressurised crack does work
+    EXPECT_LT(std::abs(r.closure()), 1e-9 * scale) << "order " << order << ": interface work " << r.interface;
+  }
+}

@@ -79,6 +79,23 @@ struct EnergySample {
   double time = 0, input_work = 0, kinetic = 0, strain = 0, dissipated = 0;
 };
 
+/// The energy audit of a run (numerics.energy_audit; docs/formulation.md,
+/// "Energy audit"): where the input work went, by the scheme's own discrete
+/// identity, so that energy_balance_error can be split into numerical
+/// dissipation and the error of the interface bookkeeping [J/m].
+struct EnergyAudit {
+  bool computed = false;
+  double numerical_dissipation = 0;  ///< upwind dissipation of inflow jumps and facet targets
+  double inflow_dissipation = 0;     ///< its part on the inflow faces (jumps across the old front)
+  double crack_facet_dissipation = 0;  ///< its part on the vertical facets of crack edges
+  double interface_work = 0;         ///< int s*.w over crack facets, by the tent solves' quadrature
+  /// Wall work + fluid work - Delta(K + U) - numerical_dissipation - interface_work - fluid work
+  /// (zero up to round-off and the quadrature of non-polynomial loads).
+  double closure = 0;
+  /// (dissipated - fluid work) of the crack points (trapezoidal in time, Metrics) minus interface_work.
+  double interface_bookkeeping = 0;
+};
+
 struct RealisationResult {
   Metrics metrics;
   mesh::Mesh mesh;                         ///< the space mesh at the end
@@ -89,6 +106,7 @@ struct RealisationResult {
   std::vector<GrowthEvent> growth_events;
   /// Requests at crack vertices held back by the tip-speed limit (checks, not distinct cracks).
   std::int64_t deferred_growth = 0;
+  EnergyAudit energy_audit;
 };
 
 /// Receives progress and may stop a run (wall-time limits, cancellation).

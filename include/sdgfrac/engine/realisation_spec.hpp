@@ -77,6 +77,7 @@ struct Numerics {
   int threads = 1;
   OuterBoundary outer_boundary = OuterBoundary::absorbing;
   double wall_time_limit = 0.0;   ///< [s] of wall time; 0 = none
+  bool energy_audit = false;      ///< keep the scheme's energy audit (RealisationResult::energy_audit)
 };
 
 struct Output {

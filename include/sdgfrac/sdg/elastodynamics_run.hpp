@@ -36,6 +36,9 @@ struct RunSetup {
   /// to be the same sdg::PredictorCorrectorModel (else std::invalid_argument);
   /// without an edge model there is nothing to correct and it has no effect.
   bool predictor_corrector = false;
+  /// Keep the energy audit of the scheme (EdgeLedger::start_audit; costs a
+  /// pass over every solved tent's faces).
+  bool energy_audit = false;
   bool progress_line = false;  ///< a progress line on stderr (simulated time, tents/s)
   std::function<bool()> keep_going;  ///< optional: false stops the run
   /// Optional: called after each tent is solved, with the front holding the
@@ -87,6 +90,13 @@ class ElastodynamicsRun {
   FrontEnergy energy() const;
   /// Work done on the body through the domain boundary so far (edge by edge, summed in order).
   double boundary_work() const { return ledger_.total_boundary_work(); }
+  /// With RunSetup::energy_audit: numerical dissipation (inflow jumps + facet
+  /// targets) and the work the crack interfaces took from the bulk, so far
+  /// [J/m]; NaN without the audit.
+  double numerical_dissipation() const;
+  double interface_work() const;
+  /// The per-edge / per-triangle tallies (boundary work; the audit's when kept).
+  const EdgeLedger& ledger() const { return ledger_; }
   /// Energy norm of q - exact(., t) on the current flat front:
   /// sqrt(int (e_sigma : S e_sigma + rho |e_v|^2) dx).
   double energy_norm_error(const std::function<State(const mesh::Point&, double)>& exact, double t) const;

@@ -33,6 +33,24 @@ struct EdgeLedger {
   std::vector<double> boundary_work;  ///< int s*.v* over the edge's boundary facets [J/m]
   explicit EdgeLedger(std::size_t edges = 0) : boundary_work(edges, 0.0) {}
   double total_boundary_work() const;
+
+  // --- Energy audit (optional, start_audit): the discrete energy identity of
+  // the scheme (docs/formulation.md, "Energy audit"): per tent,
+  //   E_top = E_bottom - D_inflow - sum_facets (D_facet + s*.w) + boundary work,
+  // so over a run  W_boundary = Delta E + D_numerical + W_interface.
+  /// Turns the audit on (sizes the tallies; cleared).
+  void start_audit(std::size_t edges, std::size_t triangles);
+  bool audit() const { return !inflow_dissipation.empty(); }
+  /// Upwind dissipation of the jumps across the inflow faces (the old front), per triangle [J/m].
+  std::vector<double> inflow_dissipation;
+  /// Dissipation of the Riemann targets against the traces on the vertical
+  /// facets (riemann.hpp's interface_dissipation; one-sided on the boundary), per edge [J/m].
+  std::vector<double> facet_dissipation;
+  /// int s*.w over the vertical facets of interior edges, w = v*- - v*+: the
+  /// work the interfaces take from the bulk (zero on bonded edges), per edge [J/m].
+  std::vector<double> interface_work;
+  double total_numerical_dissipation() const;  ///< inflow + facet dissipation
+  double total_interface_work() const;
 };
 
 class TentSolver {

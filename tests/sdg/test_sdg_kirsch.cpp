@@ -39,7 +39,7 @@ TEST(Kirsch, HoopStressAtTheWallIsTheClassicalConcentration) {
 
 TEST(Kirsch, StressIsInEquilibriumByFiniteDifferences) {
   const double h = 1e-6;
-  for (const Eigen::Vector2d x : {Eigen::Vector2d(0.13, 0.05), Eigen::Vector2d(-0.2, 0.31), Eigen::Vector2d(0.05, -0.12)}) {
+  for (const Eigen::Vector2d& x : {Eigen::Vector2d(0.13, 0.05), Eigen::Vector2d(-0.2, 0.31), Eigen::Vector2d(0.05, -0.12)}) {
     const State dx = (kirsch_state(anisotropic, a, x + Eigen::Vector2d(h, 0)) - kirsch_state(anisotropic, a, x - Eigen::Vector2d(h, 0))) / (2 * h);
     const State dy = (kirsch_state(anisotropic, a, x + Eigen::Vector2d(0, h)) - kirsch_state(anisotropic, a, x - Eigen::Vector2d(0, h))) / (2 * h);
     const double scale = anisotropic.sigma_H() / a;  // typical stress gradient

@@ -139,11 +139,12 @@ struct AuditedRun {
 };
 
 /// A loaded square (pressure ramp on the outer boundary and the initial pulse), audited.
-AuditedRun audited_run(const sdgfrac::mesh::Mesh& mesh, int order, const EdgeTargetModel* model, bool absorbing) {
+AuditedRun audited_run(const sdgfrac::mesh::Mesh& mesh, int order, const EdgeTargetModel* model, bool absorbing,
+                       int threads = 2) {
   RunSetup setup;
   setup.mesh = &mesh;
   setup.order = order;
-  setup.threads = 2;
+  setup.threads = threads;
   setup.initial = pulse;
   setup.boundary.outer = absorbing ? BoundaryCondition::absorbing([](const sdgfrac::mesh::Point&, double) {
                                        State q;
@@ -193,4 +194,13 @@ TEST(EnergyAudit, CrackFacetsCloseTheBalanceWithTheirInterfaceWork) {
     EXPECT_GT(std::abs(r.interface), 1e-3 * scale);  // the pressurised crack does work
     EXPECT_LT(std::abs(r.closure()), 1e-9 * scale) << "order " << order << ": interface work " << r.interface;
   }
+}
+
+TEST(EnergyAudit, TalliesAreTheSameForOneAndTwoThreads) {
+  const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 8, 8);
+  SeparatedMidline crack(mesh);
+  const AuditedRun one = audited_run(mesh, 1, &crack, false, 1), two = audited_run(mesh, 1, &crack, false, 2);
+  EXPECT_EQ(one.numerical, two.numerical);
+  EXPECT_EQ(one.interface, two.interface);
+  EXPECT_EQ(one.boundary_work, two.boundary_work);
 }

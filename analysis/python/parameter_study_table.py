@@ -1,0 +1,65 @@
+"""Markdown tables of the crack-pattern parameter study (docs/crack-parameter-study.md).
+
+Usage: parameter_study_table.py OUT_DIR NAME|DESCRIPTION [NAME|DESCRIPTION ...]
+
+For each case reads OUT_DIR/NAME/metrics.json (the `sdgfrac simulate --json`
+output) and measures OUT_DIR/NAME/bulk/realisation_0.h5 with
+crack_geometry.py (near = within 0.1 m of the wellbore wall). Prints two
+tables: the engine's metrics (DESIGN.md section 6) and where the cracks are.
+"""
+import json
+import os
+import sys
+
+from crack_geometry import crack_geometry
+
+
+def _fmt(value, spec="{}"):
+    return "-" if value is None else spec.format(value)
+
+
+def _pct(value):
+    return "-" if value is None else f"{100 * value:.0f} %"
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    out = argv[1]
+    cases = [a.split("|", 1) for a in argv[2:]]
+    metrics, geometry = {}, {}
+    for name, _ in cases:
+        with open(os.path.join(out, name, "metrics.json")) as f:
+            metrics[name] = json.load(f)
+        geometry[name] = crack_geometry(os.path.join(out, name, "bulk", "realisation_0.h5"))
+
+    print("| case | triangles | t [ms] | active perf. | cracks | microcracks | branchings "
+          "| fully damaged length [m] | damage-weighted length [m] | radial reach [m] "
+          "| breakdown p [MPa] | energy balance error | wall [s] |")
+    print("| --- |" + " --- |" * 12)
+    for name, what in cases:
+        m = metrics[name]
+        bp = m.get("breakdown_pressure")
+        print(f"| {what} | {m['triangles']:,} | {1e3 * m['simulated_time']:.2f} | {m['active_perforations']} "
+              f"| {m['crack_count']} | {m['microcracks']} | {m['branching_events']} "
+              f"| {m['fracture_length']:.1f} | {m['damage_weighted_length']:.1f} | {m['radial_reach']:.2f} "
+              f"| {'-' if bp is None else f'{bp / 1e6:.1f}'} | {m['energy_balance_error']:.3f} "
+              f"| {m['wall_time']:.0f} |")
+    print()
+    print("| case | crack edges | crack length [m] | within 0.1 m of wall | fully damaged within 0.1 m "
+          "| connected to a perforation | nucleations (near wall) | median s_bar of nuclei [MPa] "
+          "| median s_bar near wall / beyond 0.5 m [MPa] |")
+    print("| --- |" + " --- |" * 8)
+    for name, what in cases:
+        g = geometry[name]
+        mpa = lambda v: _fmt(None if v is None else v / 1e6, "{:.1f}")  # noqa: E731
+        print(f"| {what} | {g['crack_edges']} | {g['crack_length']:.1f} | {_pct(g['near_fraction'])} "
+              f"| {_pct(g['full_near_fraction'])} | {_pct(g['perforation_fraction'])} "
+              f"| {g['nucleations']} ({g['nucleations_near']}) | {mpa(g['nucleation_strength_median'])} "
+              f"| {mpa(g['strength_near_median'])} / {mpa(g['strength_far_median'])} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

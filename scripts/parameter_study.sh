@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Parameter study of the crack patterns (docs/crack-parameter-study.md):
+# one realisation per case, each varying one candidate cause of the
+# distributed microcracking of docs/crack-patterns.md (p_max, beta_s,
+# Weibull patch areas on the graded mesh, nucleation model, seed) from the
+# baseline t_r = 100 us, t = 1 ms, default mesh, seed 1.
+# Usage: scripts/parameter_study.sh [OUT_DIR [CASE ...]]
+#   OUT_DIR defaults to out/parameter-study; CASE names restrict the run to
+#   those cases (default: all). A case whose OUT_DIR/CASE/metrics.json
+#   exists is not rerun. SDGFRAC=path selects the binary (default
+#   build/bin/sdgfrac). One run at a time, one thread each (numerics.threads=1),
+#   so the wall times are comparable. Prints a markdown table at the end.
+# Cost on the 2-core VM: about 40 min of one core for all cases (see the doc).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/parameter-study}
+shift || true
+sdgfrac=${SDGFRAC:-build/bin/sdgfrac}
+python=/usr/bin/python3
+[ -x "$sdgfrac" ] || { echo "no sdgfrac binary at $sdgfrac (build it or set SDGFRAC)" >&2; exit 2; }
+mkdir -p "$out"
+
+base="loading.ramp_time=100us numerics.end_time=1ms seeds.strength=1"
+# name | what varies | --set overrides on top of the baseline (later keys win)
+cases=(
+  "baseline|baseline: t_r = 100 us, p_max = 40 MPa, beta_s = 1, Weibull, 12.5 mm / 0.1 m, seed 1|"
+  "beta_s_0.5|beta_s = 0.5|damage.beta_s=0.5"
+  "beta_s_0|beta_s = 0 (tension only)|damage.beta_s=0"
+  "p_max_20MPa|p_max = 20 MPa|loading.peak_pressure=20MPa"
+  "p_max_80MPa|p_max = 80 MPa|loading.peak_pressure=80MPa"
+  "deterministic|deterministic nucleation (2.9 MPa everywhere)|nucleation.model=deterministic"
+  "mesh_25mm_0.2m|mesh 25 mm / 0.2 m|mesh.h_min=25mm mesh.h_max=0.2m"
+  "seed_2|seed 2|seeds.strength=2"
+  "seed_3|seed 3|seeds.strength=3"
+  "baseline_500us|baseline to t = 500 us|numerics.end_time=500us"
+  "mesh_25mm_0.2m_500us|mesh 25 mm / 0.2 m to t = 500 us|mesh.h_min=25mm mesh.h_max=0.2m numerics.end_time=500us"
+  "mesh_6.25mm_0.1m_500us|mesh 6.25 mm / 0.1 m to t = 500 us|mesh.h_min=6.25mm numerics.end_time=500us"
+  "mesh_uniform_25mm_500us|uniform mesh 25 mm to t = 500 us|mesh.h_min=25mm mesh.h_max=25mm numerics.end_time=500us"
+)
+# Optional extra cases (ramp times), run only when named on the command line.
+extra=(
+  "beta_s_0_tr1ms|beta_s = 0, t_r = 1 ms, t = 1.1 ms|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms"
+  "baseline_tr1ms|t_r = 1 ms, t = 1.1 ms|loading.ramp_time=1ms numerics.end_time=1.1ms"
+  "beta_s_0_tr10us|beta_s = 0, t_r = 10 us, t = 800 us|damage.beta_s=0 loading.ramp_time=10us numerics.end_time=800us"
+  "baseline_tr10us|t_r = 10 us, t = 800 us|loading.ramp_time=10us numerics.end_time=800us"
+)
+
+wanted=("$@")
+selected=()
+for c in "${cases[@]}" "${extra[@]}"; do
+  name=${c%%|*}
+  if [ ${#wanted[@]} -eq 0 ]; then
+    for d in "${cases[@]}"; do [ "${d%%|*}" = "$name" ] && selected+=("$c"); done
+  else
+    for w in "${wanted[@]}"; do [ "$w" = "$name" ] && selected+=("$c"); done
+  fi
+done
+
+for c in "${selected[@]}"; do
+  IFS='|' read -r name what overrides <<< "$c"
+  [ -f "$out/$name/metrics.json" ] && continue
+  sets=()
+  for kv in $base $overrides; do sets+=(--set "$kv"); done
+  echo "== $name ($what)" >&2
+  rm -rf "$out/$name.partial" && mkdir -p "$out/$name.partial"
+  echo "$sdgfrac simulate --quiet --json --out $out/$name ${sets[*]} --set numerics.threads=1" \
+    > "$out/$name.partial/command.txt"
+  "$sdgfrac" simulate --quiet --json --out "$out/$name.partial" "${sets[@]}" --set numerics.threads=1 \
+    > "$out/$name.partial/metrics.json.tmp" 2> "$out/$name.partial/log.txt" || { cat "$out/$name.partial/log.txt" >&2; exit 1; }
+  mv "$out/$name.partial/metrics.json.tmp" "$out/$name.partial/metrics.json"
+  rm -rf "${out:?}/$name" && mv "$out/$name.partial" "$out/$name"
+  echo "   $(date -u +%H:%M:%S) done" >&2
+done
+
+# Table of every case that has finished (whether run now or before).
+rows=()
+for c in "${cases[@]}" "${extra[@]}"; do
+  IFS='|' read -r name what _ <<< "$c"
+  [ -f "$out/$name/metrics.json" ] && rows+=("$name|$what")
+done
+"$python" analysis/python/parameter_study_table.py "$out" "${rows[@]}"

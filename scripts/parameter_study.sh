@@ -24,27 +24,23 @@ base="loading.ramp_time=100us numerics.end_time=1ms seeds.strength=1"
 # name | what varies | --set overrides on top of the baseline (later keys win)
 cases=(
   "baseline|baseline: t_r = 100 us, p_max = 40 MPa, beta_s = 1, Weibull, 12.5 mm / 0.1 m, seed 1|"
+  "seed_2|baseline, seed 2|seeds.strength=2"
+  "seed_3|baseline, seed 3|seeds.strength=3"
   "beta_s_0.5|beta_s = 0.5|damage.beta_s=0.5"
   "beta_s_0|beta_s = 0 (tension only)|damage.beta_s=0"
+  "beta_s_0_seed_2|beta_s = 0, seed 2|damage.beta_s=0 seeds.strength=2"
+  "beta_s_0_seed_3|beta_s = 0, seed 3|damage.beta_s=0 seeds.strength=3"
   "p_max_20MPa|p_max = 20 MPa|loading.peak_pressure=20MPa"
   "p_max_80MPa|p_max = 80 MPa|loading.peak_pressure=80MPa"
-  "deterministic|deterministic nucleation (2.9 MPa everywhere)|nucleation.model=deterministic"
+  "deterministic|deterministic nucleation, 2.9 MPa everywhere|nucleation.model=deterministic"
+  "deterministic_16MPa|deterministic nucleation, 16 MPa everywhere|nucleation.model=deterministic nucleation.deterministic_strength=16MPa"
+  "deterministic_30MPa|deterministic nucleation, 30 MPa everywhere|nucleation.model=deterministic nucleation.deterministic_strength=30MPa"
   "mesh_25mm_0.2m|mesh 25 mm / 0.2 m|mesh.h_min=25mm mesh.h_max=0.2m"
-  "seed_2|seed 2|seeds.strength=2"
-  "seed_3|seed 3|seeds.strength=3"
+  "mesh_uniform_25mm|uniform mesh 25 mm|mesh.h_min=25mm mesh.h_max=25mm"
   "baseline_500us|baseline to t = 500 us|numerics.end_time=500us"
   "mesh_25mm_0.2m_500us|mesh 25 mm / 0.2 m to t = 500 us|mesh.h_min=25mm mesh.h_max=0.2m numerics.end_time=500us"
   "mesh_6.25mm_0.1m_500us|mesh 6.25 mm / 0.1 m to t = 500 us|mesh.h_min=6.25mm numerics.end_time=500us"
-  "mesh_uniform_25mm_500us|uniform mesh 25 mm to t = 500 us|mesh.h_min=25mm mesh.h_max=25mm numerics.end_time=500us"
 )
-# Optional extra cases (ramp times), run only when named on the command line.
-extra=(
-  "beta_s_0_tr1ms|beta_s = 0, t_r = 1 ms, t = 1.1 ms|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms"
-  "baseline_tr1ms|t_r = 1 ms, t = 1.1 ms|loading.ramp_time=1ms numerics.end_time=1.1ms"
-  "beta_s_0_tr10us|beta_s = 0, t_r = 10 us, t = 800 us|damage.beta_s=0 loading.ramp_time=10us numerics.end_time=800us"
-  "baseline_tr10us|t_r = 10 us, t = 800 us|loading.ramp_time=10us numerics.end_time=800us"
-)
-
 wanted=("$@")
 selected=()
 for c in "${cases[@]}" "${extra[@]}"; do

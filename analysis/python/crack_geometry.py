@@ -1,27 +1,31 @@
 """Where the cracks of one realisation are: near the wellbore wall or in the far field.
 
-Usage: crack_geometry.py BULK.h5 [NEAR_DISTANCE_M]   (prints one JSON object)
+Usage: crack_geometry.py BULK.h5   (prints one JSON object)
 
 Reads a realisation's bulk file (docs/store.md: /mesh/vertices,
 /mesh/edge_vertices, /mesh/edge_tags, /cracks/edges, /cracks/damage,
 /cracks/perforation, /growth/*, /strength) and measures each crack edge's
 distance from the wall as r_mid - a, with r_mid the distance of its midpoint
 from the wellbore centre and a the wall radius (both taken from the wall
-edges, tag 2). "Near" means within NEAR_DISTANCE_M of the wall (default
-0.1 m, one perforation length: the perforation tips are at r = 2a).
+edges, tag 2). Three bands of distance d from the wall: "near" d < 0.1 m
+(alongside the perforations, whose tips are one perforation length, 0.1 m,
+from the wall by default), "mid" 0.1 m <= d < 0.3 m (the first two
+perforation lengths beyond the tips), "far" d >= 0.3 m.
 
 Returned quantities (lengths in m, stresses in Pa), over the crack edges
 grown during the run (the perforations themselves are left out, as in the
 engine's metrics):
   crack_edges, crack_length            all grown crack edges, any damage
   full_edges, full_length              edges with D >= 0.99 (the fracture_length metric)
-  near_fraction, full_near_fraction    share of crack_length / full_length within the near band
+  near/mid/far_fraction                share of crack_length in each band
   perforation_fraction                 share of crack_length connected to a perforation
-  nucleations, nucleations_near        growth events that start a crack at a vertex not yet on one
+                                       (/cracks/perforation >= 0)
+  nucleations, nucleations_near/mid/far
+                                       growth events that start a crack at a vertex not yet
+                                       on one (/growth/at_tip = 0), by band of the vertex
   nucleation_strength_median           median s_bar at the nucleated vertices
-  strength_near_median, strength_far_median
-                                       median vertex strength s_bar within the near band /
-                                       beyond 0.5 m from the wall (the Weibull patch-size effect)
+  strength_near/mid/far_median         median vertex strength s_bar in each band
+                                       (the Weibull patch-size effect of the graded mesh)
 """
 import json
 import sys
@@ -31,9 +35,11 @@ import numpy as np
 
 TAG_WELLBORE, TAG_PERFORATION = 2, 3
 FULL_DAMAGE = 0.99  # as the fracture_length metric (DESIGN.md section 6)
+BANDS = (0.1, 0.3)  # distance from the wall [m] separating near | mid | far
+BAND_NAMES = ("near", "mid", "far")
 
 
-def crack_geometry(path, near=0.1):
+def crack_geometry(path):
     with h5py.File(path, "r") as f:
         xy = np.asarray(f["/mesh/vertices"], dtype=float).reshape(-1, 2)
         edges = np.asarray(f["/mesh/edge_vertices"]).reshape(-1, 2)
@@ -59,39 +65,36 @@ def crack_geometry(path, near=0.1):
 
     segments = xy[cracks]  # (K, 2, 2)
     length = np.linalg.norm(segments[:, 1] - segments[:, 0], axis=1)
-    distance = np.linalg.norm(segments.mean(axis=1) - centre, axis=1) - radius
+    band = np.digitize(np.linalg.norm(segments.mean(axis=1) - centre, axis=1) - radius, BANDS)
+    vertex_band = np.digitize(vertex_distance, BANDS)
     full = damage >= FULL_DAMAGE
-    is_near = distance < near
+    total = length.sum()
 
-    def share(mask, within):
-        total = length[within].sum()
-        return float(length[within & mask].sum() / total) if total > 0 else None
+    def share(mask):
+        return float(length[mask].sum() / total) if total > 0 else None
 
-    everything = np.ones(len(length), bool)
     nucleated = grown_at[at_tip == 0]
-    far_field = vertex_distance > 0.5
-    return {
+    result = {
         "crack_edges": int(len(cracks)),
-        "crack_length": float(length.sum()),
+        "crack_length": float(total),
         "full_edges": int(full.sum()),
         "full_length": float(length[full].sum()),
-        "near_fraction": share(is_near, everything),
-        "full_near_fraction": share(is_near, full),
-        "perforation_fraction": share(perf >= 0, everything),
+        "perforation_fraction": share(perf >= 0),
         "nucleations": int(len(nucleated)),
-        "nucleations_near": int((vertex_distance[nucleated] < near).sum()),
         "nucleation_strength_median": float(np.median(strength[nucleated])) if len(nucleated) else None,
-        "strength_near_median": float(np.median(strength[vertex_distance < near])),
-        "strength_far_median": float(np.median(strength[far_field])) if far_field.any() else None,
     }
+    for k, name in enumerate(BAND_NAMES):
+        result[f"{name}_fraction"] = share(band == k)
+        result[f"nucleations_{name}"] = int((vertex_band[nucleated] == k).sum())
+        result[f"strength_{name}_median"] = float(np.median(strength[vertex_band == k]))
+    return result
 
 
 def main(argv):
-    if len(argv) not in (2, 3):
+    if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
-    near = float(argv[2]) if len(argv) == 3 else 0.1
-    print(json.dumps(crack_geometry(argv[1], near)))
+    print(json.dumps(crack_geometry(argv[1])))
     return 0
 
 

@@ -4,8 +4,9 @@ Usage: parameter_study_table.py OUT_DIR NAME|DESCRIPTION [NAME|DESCRIPTION ...]
 
 For each case reads OUT_DIR/NAME/metrics.json (the `sdgfrac simulate --json`
 output) and measures OUT_DIR/NAME/bulk/realisation_0.h5 with
-crack_geometry.py (near = within 0.1 m of the wellbore wall). Prints two
-tables: the engine's metrics (DESIGN.md section 6) and where the cracks are.
+crack_geometry.py (bands of distance from the wellbore wall: near < 0.1 m,
+mid 0.1-0.3 m, far >= 0.3 m). Prints two tables: the engine's metrics
+(DESIGN.md section 6) and where the cracks are and nucleated.
 """
 import json
 import os
@@ -47,17 +48,18 @@ def main(argv):
               f"| {'-' if bp is None else f'{bp / 1e6:.1f}'} | {m['energy_balance_error']:.3f} "
               f"| {m['wall_time']:.0f} |")
     print()
-    print("| case | crack edges | crack length [m] | within 0.1 m of wall | fully damaged within 0.1 m "
-          "| connected to a perforation | nucleations (near wall) | median s_bar of nuclei [MPa] "
-          "| median s_bar near wall / beyond 0.5 m [MPa] |")
-    print("| --- |" + " --- |" * 8)
+    print("| case | crack edges | crack length [m] | length near / mid / far | connected to a perforation "
+          "| nucleations near / mid / far | median s_bar of nuclei [MPa] "
+          "| median s_bar near / mid / far [MPa] |")
+    print("| --- |" + " --- |" * 7)
     for name, what in cases:
         g = geometry[name]
         mpa = lambda v: _fmt(None if v is None else v / 1e6, "{:.1f}")  # noqa: E731
-        print(f"| {what} | {g['crack_edges']} | {g['crack_length']:.1f} | {_pct(g['near_fraction'])} "
-              f"| {_pct(g['full_near_fraction'])} | {_pct(g['perforation_fraction'])} "
-              f"| {g['nucleations']} ({g['nucleations_near']}) | {mpa(g['nucleation_strength_median'])} "
-              f"| {mpa(g['strength_near_median'])} / {mpa(g['strength_far_median'])} |")
+        bands = ("near", "mid", "far")
+        print(f"| {what} | {g['crack_edges']} | {g['crack_length']:.1f} "
+              f"| {' / '.join(_pct(g[b + '_fraction']) for b in bands)} | {_pct(g['perforation_fraction'])} "
+              f"| {' / '.join(str(g['nucleations_' + b]) for b in bands)} | {mpa(g['nucleation_strength_median'])} "
+              f"| {' / '.join(mpa(g['strength_' + b + '_median']) for b in bands)} |")
     return 0
 
 

@@ -41,6 +41,21 @@ cases=(
   "mesh_25mm_0.2m_500us|mesh 25 mm / 0.2 m to t = 500 us|mesh.h_min=25mm mesh.h_max=0.2m numerics.end_time=500us"
   "mesh_6.25mm_0.1m_500us|mesh 6.25 mm / 0.1 m to t = 500 us|mesh.h_min=6.25mm numerics.end_time=500us"
 )
+# Further cases, run only when named on the command line: beta_s = 0 on other
+# meshes and ramp times, other ramp times, and slower loading (breakdown pressure).
+extra=(
+  "beta_s_0_mesh_25mm_0.2m|beta_s = 0, mesh 25 mm / 0.2 m|damage.beta_s=0 mesh.h_min=25mm mesh.h_max=0.2m"
+  "beta_s_0_mesh_uniform_25mm|beta_s = 0, uniform mesh 25 mm|damage.beta_s=0 mesh.h_min=25mm mesh.h_max=25mm"
+  "beta_s_0_500us|beta_s = 0 to t = 500 us|damage.beta_s=0 numerics.end_time=500us"
+  "beta_s_0_mesh_6.25mm_0.1m_500us|beta_s = 0, mesh 6.25 mm / 0.1 m to t = 500 us|damage.beta_s=0 mesh.h_min=6.25mm numerics.end_time=500us"
+  "tr10us|t_r = 10 us, t = 800 us|loading.ramp_time=10us numerics.end_time=800us"
+  "beta_s_0_tr10us|beta_s = 0, t_r = 10 us, t = 800 us|damage.beta_s=0 loading.ramp_time=10us numerics.end_time=800us"
+  "tr1ms|t_r = 1 ms, t = 1.1 ms|loading.ramp_time=1ms numerics.end_time=1.1ms"
+  "beta_s_0_tr1ms|beta_s = 0, t_r = 1 ms, t = 1.1 ms|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms"
+  "tr10ms_mesh_25mm_0.2m|t_r = 10 ms, t = 10 ms, mesh 25 mm / 0.2 m|loading.ramp_time=10ms numerics.end_time=10ms mesh.h_min=25mm mesh.h_max=0.2m"
+  "beta_s_0_tr10ms_mesh_25mm_0.2m|beta_s = 0, t_r = 10 ms, t = 10 ms, mesh 25 mm / 0.2 m|damage.beta_s=0 loading.ramp_time=10ms numerics.end_time=10ms mesh.h_min=25mm mesh.h_max=0.2m"
+)
+
 wanted=("$@")
 selected=()
 for c in "${cases[@]}" "${extra[@]}"; do

@@ -20,6 +20,11 @@ engine's metrics):
   near/mid/far_fraction                share of crack_length in each band
   perforation_fraction                 share of crack_length connected to a perforation
                                        (/cracks/perforation >= 0)
+  sector_fraction                      share of crack_length within +-10 deg of a perforation's
+                                       direction (4 perforations: 22 % if cracks were isotropic):
+                                       main cracks along the perforations whether or not they are
+                                       connected to them (the engine's active_perforations needs
+                                       the connection)
   nucleations, nucleations_near/mid/far
                                        growth events that start a crack at a vertex not yet
                                        on one (/growth/at_tip = 0), by band of the vertex
@@ -37,6 +42,7 @@ TAG_WELLBORE, TAG_PERFORATION = 2, 3
 FULL_DAMAGE = 0.99  # as the fracture_length metric (DESIGN.md section 6)
 BANDS = (0.1, 0.3)  # distance from the wall [m] separating near | mid | far
 BAND_NAMES = ("near", "mid", "far")
+SECTOR_HALF_ANGLE = np.radians(10.0)  # half-width of the sector around a perforation's direction
 
 
 def crack_geometry(path):
@@ -56,6 +62,8 @@ def crack_geometry(path):
     # /cracks/edges also lists the perforations (pre-existing cracks): leave them out.
     perforation_edges = {tuple(sorted(e)) for e in edges[tags == TAG_PERFORATION].tolist()}
     grown = np.array([tuple(sorted(e)) not in perforation_edges for e in cracks.tolist()], dtype=bool)
+    perforation_mid = xy[cracks[~grown]].mean(axis=1)
+    perforation_of = perf[~grown]
     cracks, damage, perf = cracks[grown].reshape(-1, 2), damage[grown], perf[grown]
 
     wall = xy[np.unique(edges[tags == TAG_WELLBORE].ravel())]
@@ -73,6 +81,15 @@ def crack_geometry(path):
     def share(mask):
         return float(length[mask].sum() / total) if total > 0 else None
 
+    # Sectors of +-SECTOR_HALF_ANGLE around each perforation's direction (from its edges' midpoints).
+    mid = segments.mean(axis=1) - centre
+    angle = np.arctan2(mid[:, 1], mid[:, 0])
+    in_sector = np.zeros(len(length), bool)
+    for k in np.unique(perforation_of):
+        d = (perforation_mid[perforation_of == k] - centre).mean(axis=0)
+        off = np.abs(np.angle(np.exp(1j * (angle - np.arctan2(d[1], d[0])))))
+        in_sector |= off < SECTOR_HALF_ANGLE
+
     nucleated = grown_at[at_tip == 0]
     result = {
         "crack_edges": int(len(cracks)),
@@ -80,6 +97,7 @@ def crack_geometry(path):
         "full_edges": int(full.sum()),
         "full_length": float(length[full].sum()),
         "perforation_fraction": share(perf >= 0),
+        "sector_fraction": share(in_sector),
         "nucleations": int(len(nucleated)),
         "nucleation_strength_median": float(np.median(strength[nucleated])) if len(nucleated) else None,
     }

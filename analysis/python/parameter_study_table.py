@@ -49,15 +49,16 @@ def main(argv):
               f"| {m['wall_time']:.0f} |")
     print()
     print("| case | crack edges | crack length [m] | length near / mid / far | connected to a perforation "
-          "| nucleations near / mid / far | median s_bar of nuclei [MPa] "
+          "| within 10 deg of a perforation | nucleations near / mid / far | median s_bar of nuclei [MPa] "
           "| median s_bar near / mid / far [MPa] |")
-    print("| --- |" + " --- |" * 7)
+    print("| --- |" + " --- |" * 8)
     for name, what in cases:
         g = geometry[name]
         mpa = lambda v: _fmt(None if v is None else v / 1e6, "{:.1f}")  # noqa: E731
         bands = ("near", "mid", "far")
         print(f"| {what} | {g['crack_edges']} | {g['crack_length']:.1f} "
               f"| {' / '.join(_pct(g[b + '_fraction']) for b in bands)} | {_pct(g['perforation_fraction'])} "
+              f"| {_pct(g['sector_fraction'])} "
               f"| {' / '.join(str(g['nucleations_' + b]) for b in bands)} | {mpa(g['nucleation_strength_median'])} "
               f"| {' / '.join(mpa(g['strength_' + b + '_median']) for b in bands)} |")
     return 0

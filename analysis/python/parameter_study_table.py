@@ -6,7 +6,9 @@ For each case reads OUT_DIR/NAME/metrics.json (the `sdgfrac simulate --json`
 output) and measures OUT_DIR/NAME/bulk/realisation_0.h5 with
 crack_geometry.py (bands of distance from the wellbore wall: near < 0.1 m,
 mid 0.1-0.3 m, far >= 0.3 m). Prints two tables: the engine's metrics
-(DESIGN.md section 6) and where the cracks are and nucleated.
+(DESIGN.md section 6; "unbalanced" is input work - kinetic - strain -
+dissipated, the numerator of energy_balance_error) and where the cracks are
+and nucleated.
 """
 import json
 import os
@@ -37,15 +39,17 @@ def main(argv):
 
     print("| case | triangles | t [ms] | active perf. | cracks | microcracks | branchings "
           "| fully damaged length [m] | damage-weighted length [m] | radial reach [m] "
-          "| breakdown p [MPa] | energy balance error | wall [s] |")
-    print("| --- |" + " --- |" * 12)
+          "| breakdown p [MPa] | energy balance error | unbalanced / dissipated [kJ] | wall [s] |")
+    print("| --- |" + " --- |" * 13)
     for name, what in cases:
         m = metrics[name]
         bp = m.get("breakdown_pressure")
+        unbalanced = m["input_work"] - (m["kinetic_energy"] + m["strain_energy"] + m["dissipated_energy"])
         print(f"| {what} | {m['triangles']:,} | {1e3 * m['simulated_time']:.2f} | {m['active_perforations']} "
               f"| {m['crack_count']} | {m['microcracks']} | {m['branching_events']} "
               f"| {m['fracture_length']:.1f} | {m['damage_weighted_length']:.1f} | {m['radial_reach']:.2f} "
               f"| {'-' if bp is None else f'{bp / 1e6:.1f}'} | {m['energy_balance_error']:.3f} "
+              f"| {unbalanced / 1e3:.1f} / {m['dissipated_energy'] / 1e3:.1f} "
               f"| {m['wall_time']:.0f} |")
     print()
     print("| case | crack edges | crack length [m] | length near / mid / far | connected to a perforation "

@@ -29,7 +29,8 @@ def main(argv):
     out, half, columns = argv[1], float(argv[2]), int(argv[3])
     panels = [a.rsplit("=", 1) for a in argv[4:]]
     rows = math.ceil(len(panels) / columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(3.6 * columns + 0.8, 3.8 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns + 1.0, 3.3 * rows), squeeze=False,
+                             layout="constrained")
     norm = plt.Normalize(0.0, 1.0)
     lines = None
     for ax, (title, path) in zip(axes.ravel(), panels):
@@ -43,7 +44,7 @@ def main(argv):
     for ax in axes.ravel()[len(panels):]:
         ax.set_axis_off()
     if lines is not None:
-        fig.colorbar(lines, ax=list(axes.ravel()), label="damage D", shrink=0.6)
+        fig.colorbar(lines, ax=axes, label="damage D", shrink=0.5)
     fig.savefig(out, dpi=100)
     return 0
 

@@ -42,7 +42,8 @@ cases=(
   "mesh_6.25mm_0.1m_500us|mesh 6.25 mm / 0.1 m to t = 500 us|mesh.h_min=6.25mm numerics.end_time=500us"
 )
 # Further cases, run only when named on the command line: beta_s = 0 on other
-# meshes and ramp times, other ramp times, and slower loading (breakdown pressure).
+# meshes, pressures and ramp times; edge directions (perturbed mesh, largest
+# edge misalignment); other ramp times; slower loading (breakdown pressure).
 extra=(
   "beta_s_0_mesh_25mm_0.2m|beta_s = 0, mesh 25 mm / 0.2 m|damage.beta_s=0 mesh.h_min=25mm mesh.h_max=0.2m"
   "beta_s_0_mesh_uniform_25mm|beta_s = 0, uniform mesh 25 mm|damage.beta_s=0 mesh.h_min=25mm mesh.h_max=25mm"
@@ -52,6 +53,10 @@ extra=(
   "mesh_6.25mm_0.1m|mesh 6.25 mm / 0.1 m|mesh.h_min=6.25mm"
   "beta_s_0_mesh_6.25mm_0.1m|beta_s = 0, mesh 6.25 mm / 0.1 m|damage.beta_s=0 mesh.h_min=6.25mm"
   "beta_s_0_mesh_6.25mm_0.1m_500us|beta_s = 0, mesh 6.25 mm / 0.1 m to t = 500 us|damage.beta_s=0 mesh.h_min=6.25mm numerics.end_time=500us"
+  "mesh_perturbed|perturbed mesh (seeds.mesh = 1)|seeds.mesh=1"
+  "beta_s_0_mesh_perturbed|beta_s = 0, perturbed mesh (seeds.mesh = 1)|damage.beta_s=0 seeds.mesh=1"
+  "beta_s_0_misalignment_15deg|beta_s = 0, edges at most 15 deg off the request|damage.beta_s=0 nucleation.max_misalignment=15deg"
+  "beta_s_0_misalignment_45deg|beta_s = 0, edges at most 45 deg off the request|damage.beta_s=0 nucleation.max_misalignment=45deg"
   "tr10us|t_r = 10 us, t = 800 us|loading.ramp_time=10us numerics.end_time=800us"
   "beta_s_0_tr10us|beta_s = 0, t_r = 10 us, t = 800 us|damage.beta_s=0 loading.ramp_time=10us numerics.end_time=800us"
   "tr1ms|t_r = 1 ms, t = 1.1 ms|loading.ramp_time=1ms numerics.end_time=1.1ms"

@@ -43,7 +43,8 @@ cases=(
 )
 # Further cases, run only when named on the command line: beta_s = 0 on other
 # meshes, pressures and ramp times; edge directions (perturbed mesh, largest
-# edge misalignment); other ramp times; slower loading (breakdown pressure).
+# edge misalignment); other ramp times; slower loading (breakdown pressure);
+# no fracture at all (the energy balance of the elastic solve alone).
 extra=(
   "beta_s_0_mesh_25mm_0.2m|beta_s = 0, mesh 25 mm / 0.2 m|damage.beta_s=0 mesh.h_min=25mm mesh.h_max=0.2m"
   "beta_s_0_mesh_uniform_25mm|beta_s = 0, uniform mesh 25 mm|damage.beta_s=0 mesh.h_min=25mm mesh.h_max=25mm"
@@ -63,6 +64,11 @@ extra=(
   "beta_s_0_tr1ms|beta_s = 0, t_r = 1 ms, t = 1.1 ms|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms"
   "beta_s_0_tr1ms_p_max_80MPa|beta_s = 0, t_r = 1 ms, t = 1.1 ms, p_max = 80 MPa|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms loading.peak_pressure=80MPa"
   "beta_s_0_tr1ms_mesh_25mm_0.2m|beta_s = 0, t_r = 1 ms, t = 1.1 ms, mesh 25 mm / 0.2 m|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms mesh.h_min=25mm mesh.h_max=0.2m"
+  "elastic|no fracture (uniform strength 10 GPa)|nucleation.model=deterministic nucleation.deterministic_strength=10GPa"
+  "elastic_mesh_25mm_0.2m|no fracture, mesh 25 mm / 0.2 m|nucleation.model=deterministic nucleation.deterministic_strength=10GPa mesh.h_min=25mm mesh.h_max=0.2m"
+  "elastic_500us|no fracture, to t = 500 us|nucleation.model=deterministic nucleation.deterministic_strength=10GPa numerics.end_time=500us"
+  "elastic_mesh_6.25mm_0.1m_500us|no fracture, mesh 6.25 mm / 0.1 m to t = 500 us|nucleation.model=deterministic nucleation.deterministic_strength=10GPa mesh.h_min=6.25mm numerics.end_time=500us"
+  "elastic_tr10ms_mesh_25mm_0.2m|no fracture, t_r = 10 ms, t = 10 ms, mesh 25 mm / 0.2 m|nucleation.model=deterministic nucleation.deterministic_strength=10GPa loading.ramp_time=10ms numerics.end_time=10ms mesh.h_min=25mm mesh.h_max=0.2m"
   "tr10ms_mesh_25mm_0.2m|t_r = 10 ms, t = 10 ms, mesh 25 mm / 0.2 m|loading.ramp_time=10ms numerics.end_time=10ms mesh.h_min=25mm mesh.h_max=0.2m"
   "beta_s_0_tr10ms_mesh_25mm_0.2m|beta_s = 0, t_r = 10 ms, t = 10 ms, mesh 25 mm / 0.2 m|damage.beta_s=0 loading.ramp_time=10ms numerics.end_time=10ms mesh.h_min=25mm mesh.h_max=0.2m"
 )

@@ -9,7 +9,8 @@
 #   those cases (default: all). A case whose OUT_DIR/CASE/metrics.json
 #   exists is not rerun. SDGFRAC=path selects the binary (default
 #   build/bin/sdgfrac). One run at a time, one thread each (numerics.threads=1),
-#   so the wall times are comparable. Prints a markdown table at the end.
+#   so the wall times are comparable. Prints the markdown tables at the end;
+#   with FIGURE=path.png also draws the doc's figure.
 # Cost on the 2-core VM: about 40 min of one core for all cases (see the doc).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -109,3 +110,20 @@ for c in "${cases[@]}" "${extra[@]}"; do
   [ -f "$out/$name/metrics.json" ] && rows+=("$name|$what")
 done
 "$python" analysis/python/parameter_study_table.py "$out" "${rows[@]}"
+
+# The figure of docs/crack-parameter-study.md, when FIGURE=path.png is set
+# (needs these cases, some of them further ones: name them on the command line).
+if [ -n "${FIGURE:-}" ]; then
+  h=bulk/realisation_0.h5
+  "$python" analysis/python/crack_pattern_grid.py "$FIGURE" 0.8 4 \
+    "(a) baseline (beta_s = 1), seed 1=$out/baseline/$h" "(b) baseline, seed 2=$out/seed_2/$h" \
+    "(c) beta_s = 0.5=$out/beta_s_0.5/$h" "(d) beta_s = 0=$out/beta_s_0/$h" \
+    "(e) p_max = 20 MPa=$out/p_max_20MPa/$h" "(f) p_max = 80 MPa=$out/p_max_80MPa/$h" \
+    "(g) uniform strength 30 MPa=$out/deterministic_30MPa/$h" "(h) beta_s = 0, p_max = 80 MPa=$out/beta_s_0_p_max_80MPa/$h" \
+    "(i) mesh 25 mm / 0.2 m=$out/mesh_25mm_0.2m/$h" "(j) uniform mesh 25 mm=$out/mesh_uniform_25mm/$h" \
+    "(k) mesh 6.25 mm / 0.1 m=$out/mesh_6.25mm_0.1m/$h" "(l) beta_s = 0, mesh 6.25 mm / 0.1 m=$out/beta_s_0_mesh_6.25mm_0.1m/$h" \
+    "(m) t_r = 10 us, t = 800 us=$out/tr10us/$h" "(n) beta_s = 0, t_r = 10 us, t = 800 us=$out/beta_s_0_tr10us/$h" \
+    "(o) t_r = 1 ms, t = 1.1 ms=$out/tr1ms/$h" \
+    "(p) beta_s = 0, p_max = 80 MPa, t_r = 1 ms, t = 1.1 ms=$out/beta_s_0_tr1ms_p_max_80MPa/$h"
+  echo "figure: $FIGURE" >&2
+fi

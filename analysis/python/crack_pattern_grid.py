@@ -6,7 +6,8 @@ As crack_pattern.py (same drawing: mesh, wall, perforations, crack edges
 coloured by damage D, view = square of the given half-width around the
 wellbore), but with the panels in rows of COLUMNS, for more cases than fit
 in one row. A dashed circle marks 0.1 m from the wall (the "near" band of
-crack_geometry.py).
+crack_geometry.py). The PNG is written with a 96-colour palette (small
+enough for docs/figures).
 """
 import math
 import sys
@@ -16,6 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
+from PIL import Image  # noqa: E402
 
 from report_gallery import _draw_pattern, _read_pattern  # noqa: E402
 
@@ -46,6 +48,8 @@ def main(argv):
     if lines is not None:
         fig.colorbar(lines, ax=axes, label="damage D", shrink=0.5)
     fig.savefig(out, dpi=100)
+    # Many panels of thin lines: a 96-colour palette keeps the PNG at a third of its size.
+    Image.open(out).convert("RGB").quantize(colors=96).save(out, optimize=True)
     return 0
 
 

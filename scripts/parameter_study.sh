@@ -52,6 +52,8 @@ extra=(
   "beta_s_0_500us|beta_s = 0 to t = 500 us|damage.beta_s=0 numerics.end_time=500us"
   "beta_s_0_p_max_20MPa|beta_s = 0, p_max = 20 MPa|damage.beta_s=0 loading.peak_pressure=20MPa"
   "beta_s_0_p_max_80MPa|beta_s = 0, p_max = 80 MPa|damage.beta_s=0 loading.peak_pressure=80MPa"
+  "beta_s_0_p_max_80MPa_seed_2|beta_s = 0, p_max = 80 MPa, seed 2|damage.beta_s=0 loading.peak_pressure=80MPa seeds.strength=2"
+  "beta_s_0_p_max_80MPa_seed_3|beta_s = 0, p_max = 80 MPa, seed 3|damage.beta_s=0 loading.peak_pressure=80MPa seeds.strength=3"
   "mesh_6.25mm_0.1m|mesh 6.25 mm / 0.1 m|mesh.h_min=6.25mm"
   "beta_s_0_mesh_6.25mm_0.1m|beta_s = 0, mesh 6.25 mm / 0.1 m|damage.beta_s=0 mesh.h_min=6.25mm"
   "beta_s_0_mesh_6.25mm_0.1m_500us|beta_s = 0, mesh 6.25 mm / 0.1 m to t = 500 us|damage.beta_s=0 mesh.h_min=6.25mm numerics.end_time=500us"

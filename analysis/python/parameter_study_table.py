@@ -7,7 +7,7 @@ output) and measures OUT_DIR/NAME/bulk/realisation_0.h5 with
 crack_geometry.py (bands of distance from the wellbore wall: near < 0.1 m,
 mid 0.1-0.3 m, far >= 0.3 m). Prints two tables: the engine's metrics
 (DESIGN.md section 6; "unbalanced" is input work - kinetic - strain -
-dissipated, the numerator of energy_balance_error) and where the cracks are
+dissipated, the numerator of energy_balance_error, per metre of thickness) and where the cracks are
 and nucleated.
 """
 import json
@@ -39,7 +39,7 @@ def main(argv):
 
     print("| case | triangles | t [ms] | active perf. | cracks | microcracks | branchings "
           "| fully damaged length [m] | damage-weighted length [m] | radial reach [m] "
-          "| breakdown p [MPa] | energy balance error | unbalanced / dissipated [kJ] | wall [s] |")
+          "| breakdown p [MPa] | energy balance error | unbalanced / dissipated [kJ/m] | wall [s] |")
     print("| --- |" + " --- |" * 13)
     for name, what in cases:
         m = metrics[name]

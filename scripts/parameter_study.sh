@@ -5,13 +5,14 @@
 # Weibull patch areas on the graded mesh, nucleation model, seed) from the
 # baseline t_r = 100 us, t = 1 ms, default mesh, seed 1.
 # Usage: scripts/parameter_study.sh [OUT_DIR [CASE ...]]
-#   OUT_DIR defaults to out/parameter-study; CASE names restrict the run to
-#   those cases (default: all). A case whose OUT_DIR/CASE/metrics.json
+#   OUT_DIR defaults to out/parameter-study; CASE names pick the cases to
+#   run, from both lists below (default: the main cases). A case whose OUT_DIR/CASE/metrics.json
 #   exists is not rerun. SDGFRAC=path selects the binary (default
 #   build/bin/sdgfrac). One run at a time, one thread each (numerics.threads=1),
 #   so the wall times are comparable. Prints the markdown tables at the end;
 #   with FIGURE=path.png also draws the doc's figure.
-# Cost on the 2-core VM: about 40 min of one core for all cases (see the doc).
+# Cost on the 2-core VM (one core, shared machine): about 16 min for the 17
+# main cases, 35 min with all further ones (docs/crack-parameter-study.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/parameter-study}

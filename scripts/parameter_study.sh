@@ -70,6 +70,7 @@ extra=(
   "beta_s_0_tr1ms_mesh_25mm_0.2m|beta_s = 0, t_r = 1 ms, t = 1.1 ms, mesh 25 mm / 0.2 m|damage.beta_s=0 loading.ramp_time=1ms numerics.end_time=1.1ms mesh.h_min=25mm mesh.h_max=0.2m"
   "beta_s_0_tr10us_p_max_80MPa|beta_s = 0, t_r = 10 us, t = 800 us, p_max = 80 MPa|damage.beta_s=0 loading.ramp_time=10us numerics.end_time=800us loading.peak_pressure=80MPa"
   "beta_s_0_tr10ms_p_max_80MPa_mesh_25mm_0.2m|beta_s = 0, t_r = 10 ms, t = 10 ms, p_max = 80 MPa, mesh 25 mm / 0.2 m|damage.beta_s=0 loading.ramp_time=10ms numerics.end_time=10ms loading.peak_pressure=80MPa mesh.h_min=25mm mesh.h_max=0.2m"
+  "beta_s_0_tr100ms_p_max_80MPa_mesh_25mm_0.2m|beta_s = 0, t_r = 100 ms, t = 50 ms, p_max = 80 MPa, mesh 25 mm / 0.2 m|damage.beta_s=0 loading.ramp_time=100ms numerics.end_time=50ms loading.peak_pressure=80MPa mesh.h_min=25mm mesh.h_max=0.2m"
   "elastic|no fracture (uniform strength 10 GPa)|nucleation.model=deterministic nucleation.deterministic_strength=10GPa"
   "elastic_mesh_25mm_0.2m|no fracture, mesh 25 mm / 0.2 m|nucleation.model=deterministic nucleation.deterministic_strength=10GPa mesh.h_min=25mm mesh.h_max=0.2m"
   "elastic_500us|no fracture, to t = 500 us|nucleation.model=deterministic nucleation.deterministic_strength=10GPa numerics.end_time=500us"

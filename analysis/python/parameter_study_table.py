@@ -37,34 +37,42 @@ def main(argv):
             metrics[name] = json.load(f)
         geometry[name] = crack_geometry(os.path.join(out, name, "bulk", "realisation_0.h5"))
 
-    print("| case | triangles | t [ms] | active perf. | cracks | microcracks | branchings "
-          "| fully damaged length [m] | damage-weighted length [m] | radial reach [m] "
-          "| breakdown p [MPa] | energy balance error | unbalanced / dissipated [kJ/m] | wall [s] |")
-    print("| --- |" + " --- |" * 13)
-    for name, what in cases:
+    def metrics_row(name, what):
         m = metrics[name]
         bp = m.get("breakdown_pressure")
         unbalanced = m["input_work"] - (m["kinetic_energy"] + m["strain_energy"] + m["dissipated_energy"])
-        print(f"| {what} | {m['triangles']:,} | {1e3 * m['simulated_time']:.2f} | {m['active_perforations']} "
-              f"| {m['crack_count']} | {m['microcracks']} | {m['branching_events']} "
-              f"| {m['fracture_length']:.1f} | {m['damage_weighted_length']:.1f} | {m['radial_reach']:.2f} "
-              f"| {'-' if bp is None else f'{bp / 1e6:.1f}'} | {m['energy_balance_error']:.3f} "
-              f"| {unbalanced / 1e3:.1f} / {m['dissipated_energy'] / 1e3:.1f} "
-              f"| {m['wall_time']:.0f} |")
-    print()
-    print("| case | crack edges | crack length [m] | length near / mid / far | connected to a perforation "
-          "| within 10 deg of a perforation | nucleations near / mid / far | median s_bar of nuclei [MPa] "
-          "| median s_bar near / mid / far [MPa] |")
-    print("| --- |" + " --- |" * 8)
-    for name, what in cases:
+        return (f"| {what} | {m['triangles']:,} | {1e3 * m['simulated_time']:.2f} | {m['active_perforations']} "
+                f"| {m['crack_count']} | {m['microcracks']} | {m['branching_events']} "
+                f"| {m['fracture_length']:.1f} | {m['damage_weighted_length']:.1f} | {m['radial_reach']:.2f} "
+                f"| {'-' if bp is None else f'{bp / 1e6:.1f}'} | {m['energy_balance_error']:.3f} "
+                f"| {unbalanced / 1e3:.1f} / {m['dissipated_energy'] / 1e3:.1f} "
+                f"| {m['wall_time']:.0f} |")
+
+    def geometry_row(name, what):
         g = geometry[name]
         mpa = lambda v: _fmt(None if v is None else v / 1e6, "{:.1f}")  # noqa: E731
         bands = ("near", "mid", "far")
-        print(f"| {what} | {g['crack_edges']} | {g['crack_length']:.1f} "
-              f"| {' / '.join(_pct(g[b + '_fraction']) for b in bands)} | {_pct(g['perforation_fraction'])} "
-              f"| {_pct(g['sector_fraction'])} "
-              f"| {' / '.join(str(g['nucleations_' + b]) for b in bands)} | {mpa(g['nucleation_strength_median'])} "
-              f"| {' / '.join(mpa(g['strength_' + b + '_median']) for b in bands)} |")
+        return (f"| {what} | {g['crack_edges']} | {g['crack_length']:.1f} "
+                f"| {' / '.join(_pct(g[b + '_fraction']) for b in bands)} | {_pct(g['perforation_fraction'])} "
+                f"| {_pct(g['sector_fraction'])} "
+                f"| {' / '.join(str(g['nucleations_' + b]) for b in bands)} | {mpa(g['nucleation_strength_median'])} "
+                f"| {' / '.join(mpa(g['strength_' + b + '_median']) for b in bands)} |")
+
+    tables = [
+        ("| case | triangles | t [ms] | active perf. | cracks | microcracks | branchings "
+         "| fully damaged length [m] | damage-weighted length [m] | radial reach [m] "
+         "| breakdown p [MPa] | energy balance error | unbalanced / dissipated [kJ/m] | wall [s] |", 13, metrics_row),
+        ("| case | crack edges | crack length [m] | length near / mid / far | connected to a perforation "
+         "| within 10 deg of a perforation | nucleations near / mid / far | median s_bar of nuclei [MPa] "
+         "| median s_bar near / mid / far [MPa] |", 8, geometry_row),
+    ]
+    for k, (header, columns, row) in enumerate(tables):
+        if k:
+            print()
+        print(header)
+        print("| --- |" + " --- |" * columns)
+        for name, what in cases:
+            print(row(name, what))
     return 0
 
 

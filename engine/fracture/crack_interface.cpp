@@ -26,6 +26,7 @@ CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model,
     CrackEdge& c = slots_[e];
     c.edge = e;
     c.perforation = true;
+    c.damaged_at = 0.0;
     c.points.assign(rule_.points.size(), InterfacePoint{});
     for (auto& p : c.points) p.damage = 1.0, p.mode = {ContactMode::contact_stick, 0.0};  // closed, debonded
     order_.push_back(e);
@@ -218,7 +219,15 @@ std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, int pitche
 void CrackInterface::commit(int edge, std::vector<InterfacePoint> points) {
   if (!is_crack(edge) || points.size() != rule_.points.size())
     throw std::invalid_argument("commit: not a crack edge or wrong point count");
-  slots_[edge].points = std::move(points);
+  CrackEdge& c = slots_[edge];
+  c.points = std::move(points);
+  if (std::isfinite(c.damaged_at)) return;
+  double D = 0, latest = -std::numeric_limits<double>::infinity();
+  for (std::size_t q = 0; q < c.points.size(); ++q) {
+    D += rule_.weights[q] * c.points[q].damage;
+    latest = std::max(latest, c.points[q].time);
+  }
+  if (D >= fully_damaged) c.damaged_at = latest;
 }
 
 DamageTargetRule CrackInterface::default_rule() const {
@@ -299,6 +308,7 @@ CrackNetwork CrackInterface::network() const {
     net.damage.push_back(D);
     net.opening.push_back(opening);
     net.perforation.push_back(mesh_->edges[e].perforation);
+    net.damaged_at.push_back(c.damaged_at);
   }
   return net;
 }

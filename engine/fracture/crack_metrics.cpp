@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -228,17 +229,51 @@ void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& net, const Netw
   m.crack_count = branches;
 }
 
-void record_activation(const std::vector<double>& growth, double time, double pressure, double activation_length,
-                       Metrics& m) {
-  if (m.perforations.size() < growth.size()) m.perforations.resize(growth.size());
-  for (std::size_t k = 0; k < growth.size(); ++k) {
-    auto& pm = m.perforations[k];
-    pm.index = static_cast<int>(k);
-    if (growth[k] >= activation_length && std::isnan(pm.activation_time)) {
-      pm.activation_time = time;
-      if (std::isnan(m.breakdown_pressure)) m.breakdown_pressure = pressure;
-    }
+CrackNetwork network_at(const CrackNetwork& net, double t) {
+  if (net.damaged_at.size() != net.edges.size())
+    throw std::invalid_argument("network_at: the network has no damaged_at times");
+  CrackNetwork at = net;
+  for (std::size_t i = 0; i < at.edges.size(); ++i)
+    if (!(net.damaged_at[i] <= t)) at.damage[i] = 0.0;
+  return at;
+}
+
+void activation_from_damage_times(const mesh::Mesh& mesh, const CrackNetwork& net, const NetworkOptions& opt,
+                                  const std::function<double(double)>& pressure, Metrics& m) {
+  if (net.damaged_at.size() != net.edges.size())
+    throw std::invalid_argument("activation_from_damage_times: the network has no damaged_at times");
+  std::vector<double> times;
+  for (double t : net.damaged_at)
+    if (std::isfinite(t)) times.push_back(t);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  const std::size_t P = static_cast<std::size_t>(perforation_count(mesh));
+  if (m.perforations.size() < P) m.perforations.resize(P);
+  m.breakdown_pressure = std::numeric_limits<double>::quiet_NaN();
+  if (times.empty()) {
+    for (std::size_t k = 0; k < P; ++k) m.perforations[k].activation_time = std::numeric_limits<double>::quiet_NaN();
+    return;
   }
+  auto growth_at = [&](std::size_t i) { return perforation_growth(mesh, network_at(net, times[i]), opt); };
+  const std::vector<double> final_growth = growth_at(times.size() - 1);
+  double first = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < P; ++k) {
+    PerforationMetrics& pm = m.perforations[k];
+    pm.index = static_cast<int>(k);
+    pm.activation_time = std::numeric_limits<double>::quiet_NaN();
+    if (!(final_growth[k] >= opt.activation_length)) continue;
+    std::size_t lo = 0, hi = times.size() - 1;  // growth reaches L_act at hi, find the first such index
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (growth_at(mid)[k] >= opt.activation_length)
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    pm.activation_time = times[lo];
+    first = std::min(first, times[lo]);
+  }
+  if (std::isfinite(first)) m.breakdown_pressure = pressure(first);
 }
 
 }  // namespace sdgfrac::fracture

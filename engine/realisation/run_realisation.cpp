@@ -33,10 +33,6 @@ struct EnergyWatch : sdg::FlatFrontObserver {
   const fracture::CrackInterface* cracks = nullptr;
   double initial_strain = 0;
   std::vector<EnergySample> history;
-  // Activation of perforations (DESIGN §6), checked on every flat front.
-  fracture::NetworkOptions network;
-  const Loading* loading = nullptr;
-  Metrics* metrics = nullptr;
 
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     sdg::FrontEnergy e = run.energy();
@@ -44,8 +40,6 @@ struct EnergyWatch : sdg::FlatFrontObserver {
       throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
     history.push_back({t, run.boundary_work() + cracks->fluid_work(), e.kinetic, e.strain - initial_strain,
                        cracks->dissipated_energy()});
-    const auto growth = fracture::perforation_growth(run.mesh(), cracks->network(), network);
-    fracture::record_activation(growth, t, loading->pressure(t), network.activation_length, *metrics);
   }
 };
 
@@ -99,15 +93,15 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   watch.cracks = &cracks;
   watch.initial_strain = initial.strain;
   watch.history.push_back({0.0, 0.0, initial.kinetic, 0.0, 0.0});
-  watch.network.activation_length = spec.activation_length;
-  watch.network.wellbore_radius = spec.geometry.wellbore_radius;
-  watch.loading = &spec.loading;
-  watch.metrics = &result.metrics;
+  fracture::NetworkOptions network;  // DESIGN §6
+  network.activation_length = spec.activation_length;
+  network.wellbore_radius = spec.geometry.wellbore_radius;
   result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
   for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
     result.metrics.perforations[k].index = static_cast<int>(k);
   std::vector<double> flat_times = spec.output.snapshot_times;
-  // Flat fronts for the energy history and the activation times: every
+  // Flat fronts for the energy history (activation times come from the
+  // edges' damaged_at, at the end): every
   // energy_interval, or 40 per run when none is asked for.
   const double interval =
       spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
@@ -148,8 +142,10 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   result.growth_events = growth.events();
   result.deferred_growth = growth.deferred();
   result.cracks = cracks.network();
-  fracture::assign_perforations(mesh, result.cracks, watch.network);
-  fracture::network_metrics(mesh, result.cracks, watch.network, m);
+  fracture::assign_perforations(mesh, result.cracks, network);
+  fracture::network_metrics(mesh, result.cracks, network, m);
+  fracture::activation_from_damage_times(mesh, result.cracks, network,
+                                         [&spec](double t) { return spec.loading.pressure(t); }, m);
   m.wall_time = seconds_since(start);
   if (observer) observer->progress(spec.numerics.end_time, m.tents);
   return result;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/interface_state.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 
 using namespace sdgfrac;
@@ -440,4 +441,41 @@ TEST(FractureRunChecks, EnergyBalanceOfAFracturingRun) {
   EXPECT_GE(imbalance(f), 0.0);
   EXPECT_NEAR(imbalance(f), imbalance(n), 0.015);
   EXPECT_NEAR(f.energy_balance_error, std::abs(imbalance(f)), 1e-12);
+}
+
+// Activation times from the edges' damage times (DESIGN §6; crack_metrics.hpp):
+// an edge has a damage time exactly when it ended fully damaged, no earlier
+// than the growth event that made it and no later than the run; active
+// perforations have an activation time in the run, inactive ones none, and
+// the breakdown pressure is p at the first activation.
+TEST(FractureRunChecks, ActivationTimesComeFromWhenEdgesBecameFullyDamaged) {
+  const RealisationSpec spec = fracturing_spec();
+  const FinishedRun run = finished_run(spec);
+  const RealisationResult& r = run.result;
+  const CrackNetwork& net = r.cracks;
+  ASSERT_EQ(net.damaged_at.size(), net.edges.size());
+  std::size_t timed = 0;
+  for (std::size_t i = 0; i < net.edges.size(); ++i) {
+    EXPECT_EQ(std::isfinite(net.damaged_at[i]), net.damage[i] >= fracture::fully_damaged) << "edge " << i;
+    if (!std::isfinite(net.damaged_at[i])) continue;
+    ++timed;
+    EXPECT_LE(net.damaged_at[i], spec.numerics.end_time * (1 + 1e-12));
+    const auto it = run.made.find(edge_between(r.mesh, net.edges[i][0], net.edges[i][1]));
+    if (it != run.made.end()) EXPECT_GE(net.damaged_at[i], it->second) << "edge " << i;
+  }
+  ASSERT_GT(timed, 10u) << "the run must fracture for the check to mean anything";
+  double first = std::numeric_limits<double>::infinity();
+  int active = 0;
+  for (const PerforationMetrics& p : r.metrics.perforations) {
+    EXPECT_EQ(p.active, std::isfinite(p.activation_time)) << "perforation " << p.index;
+    if (!p.active) continue;
+    ++active;
+    EXPECT_GT(p.activation_time, 0.0);
+    EXPECT_LE(p.activation_time, spec.numerics.end_time);
+    first = std::min(first, p.activation_time);
+  }
+  ASSERT_GT(active, 0);
+  EXPECT_DOUBLE_EQ(r.metrics.breakdown_pressure, spec.loading.pressure(first));
+  std::printf("%d active, first activation at %.3f us, breakdown %.2f MPa\n", active, 1e6 * first,
+              r.metrics.breakdown_pressure / 1e6);
 }

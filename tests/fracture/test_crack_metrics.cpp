@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "crack_mesh.hpp"
 #include "sdgfrac/fracture/crack_metrics.hpp"
@@ -123,16 +125,53 @@ TEST(CrackMetrics, BranchAtThePerforationTipAndLoopsCountOnce) {
   EXPECT_EQ(m.active_perforations, 2);
 }
 
-TEST(CrackMetrics, ActivationTimesAndBreakdownPressureAreRecordedOnce) {
+TEST(CrackMetrics, ActivationTimesComeFromTheEdgesDamageTimes) {
+  // Perforation 0 (+x, tip (8,6)) grows 2 cells = 0.333 m, one edge at 3e-4 s
+  // and one at 5e-4 s; perforation 1 grows one cell at 2e-4 s; a third edge
+  // beyond perforation 1 is damaged only to 0.5 (never in the graph).
+  // L_act = 0.25 m: perforation 0 is active from 5e-4 s (growth h, then 2h),
+  // perforation 1 never (h = 0.167 m); with L_act = 0.1 m, 1 activates at
+  // 2e-4 s and 0 at 3e-4 s, and the breakdown is p(2e-4).
+  Builder b;
+  b.net.damaged_at.assign(b.net.edges.size(), 0.0);  // perforations
+  auto timed = [&](int i, int j, int di, int dj, double t, double D = 1.0) {
+    b.path(i, j, di, dj, 1, D);
+    b.net.damaged_at.push_back(D >= fully_damaged ? t : std::numeric_limits<double>::infinity());
+  };
+  timed(8, 6, 1, 0, 3e-4);
+  timed(9, 6, 1, 0, 5e-4);
+  timed(6, 8, 0, 1, 2e-4);
+  timed(6, 9, 0, 1, 1e-4, 0.5);
+  auto pressure = [](double t) { return 1e11 * t; };  // 10 MPa at 1e-4 s
+  NetworkOptions o = options();
+  o.activation_length = 0.25;
   Metrics m;
-  record_activation({0.0, 0.01, 0.0, 0.0}, 1e-4, 10e6, 0.05, m);
-  EXPECT_TRUE(std::isnan(m.breakdown_pressure));
-  record_activation({0.0, 0.06, 0.0, 0.0}, 2e-4, 20e6, 0.05, m);
-  record_activation({0.07, 0.08, 0.0, 0.0}, 3e-4, 30e6, 0.05, m);
-  EXPECT_DOUBLE_EQ(m.perforations[1].activation_time, 2e-4);
-  EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 3e-4);
+  activation_from_damage_times(b.g.mesh, b.net, o, pressure, m);
+  ASSERT_EQ(m.perforations.size(), 4u);
+  EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 5e-4);
+  EXPECT_TRUE(std::isnan(m.perforations[1].activation_time));
   EXPECT_TRUE(std::isnan(m.perforations[2].activation_time));
+  EXPECT_DOUBLE_EQ(m.breakdown_pressure, 50e6);
+  o.activation_length = 0.1;
+  activation_from_damage_times(b.g.mesh, b.net, o, pressure, m);
+  EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 3e-4);
+  EXPECT_DOUBLE_EQ(m.perforations[1].activation_time, 2e-4);
   EXPECT_DOUBLE_EQ(m.breakdown_pressure, 20e6);
+  // Growth at each time agrees with network_at.
+  EXPECT_NEAR(perforation_growth(b.g.mesh, network_at(b.net, 4e-4), o)[0], h, 1e-12);
+  EXPECT_NEAR(perforation_growth(b.g.mesh, network_at(b.net, 1.0), o)[0], 2 * h, 1e-12);
+}
+
+TEST(CrackMetrics, NoGrowthMeansNoActivationAndNoBreakdown) {
+  Builder b;
+  b.net.damaged_at.assign(b.net.edges.size(), 0.0);
+  Metrics m;
+  activation_from_damage_times(b.g.mesh, b.net, options(), [](double) { return 1.0; }, m);
+  EXPECT_TRUE(std::isnan(m.breakdown_pressure));
+  for (const auto& p : m.perforations) EXPECT_TRUE(std::isnan(p.activation_time));
+  Builder untimed;
+  EXPECT_THROW(activation_from_damage_times(untimed.g.mesh, untimed.net, options(), [](double) { return 1.0; }, m),
+               std::invalid_argument);
 }
 
 TEST(CrackMetrics, NetworkEdgeThatIsNoMeshEdgeIsRejected) {

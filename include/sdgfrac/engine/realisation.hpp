@@ -58,6 +58,9 @@ struct CrackNetwork {
   std::vector<double> damage;             ///< mean D over the edge's quadrature points
   std::vector<double> opening;            ///< mean normal displacement jump [m]
   std::vector<int> perforation;           ///< perforation the edge connects to, -1 for microcracks
+  /// Time the edge's mean D first reached fully_damaged (0.99) [s], +inf if
+  /// never (0 for perforations); may be empty for hand-built networks.
+  std::vector<double> damaged_at;
 };
 
 /// One crack edge made during the run (paper §2.2, Fig. 2; fracture/crack_growth.hpp):

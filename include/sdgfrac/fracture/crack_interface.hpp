@@ -27,6 +27,7 @@
 // mutex (add_crack from concurrent tents is safe).
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -41,6 +42,9 @@ struct CrackEdge {
   int edge = -1;
   bool perforation = false;  ///< pre-existing, fully debonded, pressurised
   double created = 0;        ///< time the crack was made [s]
+  /// Time its weighted mean D first reached fully_damaged: the latest point
+  /// time of the commit that got it there [s]; +inf until then, 0 for perforations.
+  double damaged_at = std::numeric_limits<double>::infinity();
   std::vector<InterfacePoint> points;
 };
 

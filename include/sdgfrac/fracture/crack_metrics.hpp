@@ -22,17 +22,19 @@
 // - radial reach: largest |x - c| - R over the vertices of the perforation
 //   networks (perforations included), per perforation and overall.
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/interface_state.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 
 namespace sdgfrac::fracture {
 
 struct NetworkOptions {
   double activation_length = 0.05;  ///< L_act [m]
-  double full_damage = 0.99;        ///< D of a fully damaged edge
-  double crack_damage = 0.99;       ///< D from which a new crack edge belongs to the crack graph
+  double full_damage = fully_damaged;   ///< D of a fully damaged edge
+  double crack_damage = fully_damaged;  ///< D from which a new crack edge belongs to the crack graph (CrackNetwork::damaged_at's threshold)
   Eigen::Vector2d wellbore_centre = Eigen::Vector2d::Zero();
   double wellbore_radius = 0.1;     ///< R [m]
 };
@@ -55,10 +57,20 @@ void assign_perforations(const mesh::Mesh& mesh, CrackNetwork& network, const Ne
 void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
                      Metrics& metrics);
 
-/// During a run: records the activation time of perforations whose growth
-/// reached L_act for the first time, and the breakdown pressure p(t) at the
-/// first activation. `metrics.perforations` must have one entry per perforation.
-void record_activation(const std::vector<double>& growth, double time, double pressure, double activation_length,
-                       Metrics& metrics);
+/// The network as it was at time t: new crack edges whose damaged_at is
+/// later than t get D = 0 (D never decreases, so an edge was in the crack
+/// graph at t exactly when damaged_at <= t). Needs network.damaged_at.
+CrackNetwork network_at(const CrackNetwork& network, double t);
+
+/// Activation time of each perforation active at the end (DESIGN §6): the
+/// earliest damaged_at at which its network's growth reached L_act
+/// (perforation_growth of network_at(t) is non-decreasing in t, so a
+/// bisection over the edges' damaged_at times), and the breakdown pressure
+/// p(t) at the first activation. Resolved to the time of the tent that
+/// completed an edge, not to flat fronts. Sets perforations[k].activation_time
+/// (NaN if inactive) and breakdown_pressure (NaN if none is active).
+/// Throws std::invalid_argument without damaged_at.
+void activation_from_damage_times(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
+                                  const std::function<double(double)>& pressure, Metrics& metrics);
 
 }  // namespace sdgfrac::fracture

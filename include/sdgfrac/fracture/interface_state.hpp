@@ -41,6 +41,10 @@ struct EdgeFrame {
 EdgeFrame edge_frame(const mesh::Mesh& mesh, int edge);
 
 /// State at one quadrature point of a crack edge.
+/// Mean D from which a crack edge counts as fully damaged (crack graph,
+/// fracture length, CrackNetwork::damaged_at).
+inline constexpr double fully_damaged = 0.99;
+
 struct InterfacePoint {
   double damage = 0;                               ///< D
   Eigen::Vector2d jump = Eigen::Vector2d::Zero();  ///< delta = u- - u+, local frame [m]

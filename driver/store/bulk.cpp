@@ -28,6 +28,7 @@ void check_sizes(const BulkData& b) {
   const bool ok = b.vertices.size() % 2 == 0 && b.triangles.size() % 3 == 0 && b.edge_vertices.size() % 2 == 0 &&
                   b.edge_tags.size() == b.edge_vertices.size() / 2 && (b.strength.empty() || b.strength.size() == n) &&
                   b.crack_edges.size() % 2 == 0 && b.crack_damage.size() == k && b.crack_opening.size() == k &&
+                  (b.crack_damaged_at.empty() || b.crack_damaged_at.size() == k) &&
                   b.crack_perforation.size() == k && b.energy_input_work.size() == b.energy_time.size() &&
                   b.energy_kinetic.size() == b.energy_time.size() && b.energy_strain.size() == b.energy_time.size() &&
                   b.energy_dissipated.size() == b.energy_time.size() && growth_sizes_agree(b);
@@ -46,11 +47,14 @@ std::string xdmf_text(const std::string& h5, const BulkData& b) {
   if (e > 0)
     grids.push_back({"edges", "Polyline", "/mesh/edge_vertices", e, "/mesh/vertices", n,
                      {{"edge_tag", "Cell", "/mesh/edge_tags", {e}, true}}});
-  if (k > 0)
-    grids.push_back({"cracks", "Polyline", "/cracks/edges", k, "/mesh/vertices", n,
-                     {{"damage", "Cell", "/cracks/damage", {k}, false},
-                      {"opening", "Cell", "/cracks/opening", {k}, false},
-                      {"perforation", "Cell", "/cracks/perforation", {k}, true}}});
+  if (k > 0) {
+    io::XdmfGrid cracks{"cracks", "Polyline", "/cracks/edges", k, "/mesh/vertices", n,
+                        {{"damage", "Cell", "/cracks/damage", {k}, false},
+                         {"opening", "Cell", "/cracks/opening", {k}, false},
+                         {"perforation", "Cell", "/cracks/perforation", {k}, true}}};
+    if (b.crack_damaged_at.size() == k) cracks.attributes.push_back({"damaged_at", "Cell", "/cracks/damaged_at", {k}, false});
+    grids.push_back(cracks);
+  }
   return io::xdmf_text(h5, grids);
 }
 
@@ -73,6 +77,8 @@ std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, i
     f.write("/cracks/edges", std::span<const std::int32_t>(b.crack_edges), {k, 2});
     f.write("/cracks/damage", std::span<const double>(b.crack_damage), {k});
     f.write("/cracks/opening", std::span<const double>(b.crack_opening), {k});
+    if (b.crack_damaged_at.size() == k && k > 0)
+      f.write("/cracks/damaged_at", std::span<const double>(b.crack_damaged_at), {k});
     f.write("/cracks/perforation", std::span<const std::int32_t>(b.crack_perforation), {k});
     f.write("/energy/time", std::span<const double>(b.energy_time), {t});
     f.write("/energy/input_work", std::span<const double>(b.energy_input_work), {t});

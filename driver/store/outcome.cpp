@@ -1,5 +1,6 @@
 #include "sdgfrac/store/outcome.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
@@ -30,6 +31,7 @@ BulkData bulk_from_result(const RealisationResult& result) {
   }
   b.crack_damage = result.cracks.damage;
   b.crack_opening = result.cracks.opening;
+  for (double t : result.cracks.damaged_at) b.crack_damaged_at.push_back(std::isfinite(t) ? t : -1.0);
   b.crack_perforation.assign(result.cracks.perforation.begin(), result.cracks.perforation.end());
   for (const auto& s : result.energy_history) {
     b.energy_time.push_back(s.time);
@@ -152,6 +154,7 @@ std::vector<char> encode(const Outcome& o) {
     w.put(b.crack_edges);
     w.put(b.crack_damage);
     w.put(b.crack_opening);
+    w.put(b.crack_damaged_at);
     w.put(b.crack_perforation);
     w.put(b.energy_time);
     w.put(b.energy_input_work);
@@ -204,6 +207,7 @@ Outcome decode(std::span<const char> bytes) {
     b.crack_edges = r.get_vector<std::int32_t>();
     b.crack_damage = r.get_vector<double>();
     b.crack_opening = r.get_vector<double>();
+    b.crack_damaged_at = r.get_vector<double>();
     b.crack_perforation = r.get_vector<std::int32_t>();
     b.energy_time = r.get_vector<double>();
     b.energy_input_work = r.get_vector<double>();

@@ -174,6 +174,7 @@ TEST(Store, OutcomeSurvivesTheMpiEncodingUnchanged) {
   b.crack_edges = {1, 2};
   b.crack_damage = {0.99};
   b.crack_opening = {1e-5};
+  b.crack_damaged_at = {-1.0};
   b.crack_perforation = {-1};
   b.energy_time = {0, 1e-5};
   b.energy_input_work = b.energy_kinetic = b.energy_strain = b.energy_dissipated = {0, 1};
@@ -196,6 +197,7 @@ TEST(Store, OutcomeSurvivesTheMpiEncodingUnchanged) {
   ASSERT_TRUE(back.bulk);
   EXPECT_EQ(back.bulk->strength, b.strength);
   EXPECT_EQ(back.bulk->crack_perforation, b.crack_perforation);
+  EXPECT_EQ(back.bulk->crack_damaged_at, b.crack_damaged_at);
   EXPECT_EQ(back.bulk->growth_from_vertex, b.growth_from_vertex);
   EXPECT_EQ(back.bulk->growth_misalignment, b.growth_misalignment);
   EXPECT_EQ(back.bulk->growth_effective_stress, b.growth_effective_stress);
@@ -215,6 +217,7 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   b.crack_edges = {1, 2};
   b.crack_damage = {1.0};
   b.crack_opening = {2e-5};
+  b.crack_damaged_at = {3.5e-6};
   b.crack_perforation = {0};
   b.growth_edge = {1};
   b.growth_vertex = {1};
@@ -236,6 +239,7 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   EXPECT_EQ(f.read_doubles("/strength"), b.strength);
   EXPECT_EQ(f.read_int32("/cracks/edges"), b.crack_edges);
   EXPECT_EQ(f.read_doubles("/cracks/opening"), b.crack_opening);
+  EXPECT_EQ(f.read_doubles("/cracks/damaged_at"), b.crack_damaged_at);
   EXPECT_TRUE(f.exists("/energy/dissipated"));
   EXPECT_EQ(f.read_int32("/growth/edge"), b.growth_edge);
   EXPECT_EQ(f.read_int32("/growth/from_vertex"), b.growth_from_vertex);
@@ -249,6 +253,7 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   EXPECT_NE(text.find("TopologyType=\"Triangle\" NumberOfElements=\"2\""), std::string::npos);
   EXPECT_NE(text.find("realisation_7.h5:/cracks/edges"), std::string::npos);
   EXPECT_NE(text.find("Name=\"strength\""), std::string::npos);
+  EXPECT_NE(text.find("realisation_7.h5:/cracks/damaged_at"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "bulk/realisation_7.h5.partial"));
   fs::remove_all(dir);
 }

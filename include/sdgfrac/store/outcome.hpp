@@ -24,6 +24,9 @@ struct BulkData {
   std::vector<std::int32_t> crack_edges;    ///< K x 2
   std::vector<double> crack_damage;         ///< K
   std::vector<double> crack_opening;        ///< K [m]
+  /// K [s]: when the edge's mean D first reached 0.99 (CrackNetwork::damaged_at),
+  /// -1 if it never did; may be empty (then not written).
+  std::vector<double> crack_damaged_at;
   std::vector<std::int32_t> crack_perforation;  ///< K, -1 microcrack
   std::vector<double> energy_time, energy_input_work, energy_kinetic, energy_strain, energy_dissipated;
   // Crack-edge creation events (RealisationResult::growth_events), G each.

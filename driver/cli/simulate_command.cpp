@@ -84,9 +84,13 @@ int run_simulate(const SimulateArguments& args) {
               static_cast<long long>(result.metrics.tetrahedra), result.metrics.simulated_time,
               result.metrics.wall_time);
   for (const auto& [name, value] : named_metrics(result.metrics)) std::printf("  %-24s %.6g\n", name.c_str(), value);
-  for (const PerforationMetrics& p : result.metrics.perforations)
-    std::printf("  perforation %d: %s, length %.4g m, reach %.4g m\n", p.index, p.active ? "active" : "inactive",
-                p.fracture_length, p.radial_reach);
+  for (const PerforationMetrics& p : result.metrics.perforations) {
+    char activated[64] = "";
+    if (std::isfinite(p.activation_time))
+      std::snprintf(activated, sizeof activated, ", activated at %.2f us", 1e6 * p.activation_time);
+    std::printf("  perforation %d: %s, length %.4g m, reach %.4g m%s\n", p.index, p.active ? "active" : "inactive",
+                p.fracture_length, p.radial_reach, activated);
+  }
   if (const EnergyAudit& a = result.energy_audit; a.computed) {
     const double w = result.metrics.input_work;
     std::printf("  energy audit [J/m]: numerical dissipation %.6g (%.3g %% of the input work; inflow faces %.6g,\n"

@@ -1,16 +1,13 @@
-# Version and git revision, written to generated/sdgfrac/version.hpp.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE SDGFRAC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-  RESULT_VARIABLE _git_rc ERROR_QUIET)
-if(NOT _git_rc EQUAL 0 OR NOT SDGFRAC_GIT_REVISION)
-  set(SDGFRAC_GIT_REVISION "unknown")
-endif()
-execute_process(COMMAND git status --porcelain --untracked-files=no
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE _dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(_dirty)
-  set(SDGFRAC_GIT_REVISION "${SDGFRAC_GIT_REVISION}-dirty")
-endif()
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cmake/version.hpp.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated/sdgfrac/version.hpp @ONLY)
+# Version and git revision in generated/sdgfrac/version.hpp: written now and
+# refreshed at every build by the sdgfrac_version target
+# (SdgfracWriteVersion.cmake), which the targets including it depend on.
+set(SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR})
+include(SdgfracWriteVersion)
+add_custom_target(sdgfrac_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DSDGFRAC_PYTHON=${SDGFRAC_PYTHON}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/SdgfracWriteVersion.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/sdgfrac/version.hpp
+  COMMENT "sdgfrac: git revision"
+  VERBATIM)

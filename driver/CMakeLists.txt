@@ -12,4 +12,7 @@ file(GLOB _cli_src CONFIGURE_DEPENDS ${_d}/cli/*.cpp)
 add_executable(sdgfrac ${_cli_src})
 target_link_libraries(sdgfrac PRIVATE sdgfrac_driver CLI11::CLI11)
 set_target_properties(sdgfrac PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Both include generated/sdgfrac/version.hpp: refresh the git revision first.
+add_dependencies(sdgfrac_driver sdgfrac_version)
+add_dependencies(sdgfrac sdgfrac_version)
 target_compile_definitions(sdgfrac PRIVATE SDGFRAC_ANALYSIS_DIR="${PROJECT_SOURCE_DIR}/analysis")

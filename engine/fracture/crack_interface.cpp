@@ -160,14 +160,18 @@ bool CrackInterface::uniform_corrected_state(int edge) const {
          all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
 }
 
+sdg::AffineTarget CrackInterface::affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
+                                                             double damage) const {
+  return interface_affine_in_mode(z, z, damage, open_traction(edge, t), model_.friction, mode_at(edge, xi));
+}
+
 sdg::AffineTarget CrackInterface::affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const {
-  return interface_affine_in_mode(z, z, damage_at(edge, xi), open_traction(edge, t), model_.friction, mode_at(edge, xi));
+  return affine_targets_with_damage(edge, xi, t, z, damage_at(edge, xi));
 }
 
 sdg::AffineTarget CrackInterface::corrected_affine_targets(int edge, double xi, double t,
                                                            const Eigen::Vector2d& z) const {
-  return interface_affine_in_mode(z, z, corrected_damage_at(edge, xi), open_traction(edge, t), model_.friction,
-                                  mode_at(edge, xi));
+  return affine_targets_with_damage(edge, xi, t, z, corrected_damage_at(edge, xi));
 }
 
 std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const IntervalFunction& interval,

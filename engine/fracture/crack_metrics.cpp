@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -254,8 +255,14 @@ void activation_from_damage_times(const mesh::Mesh& mesh, const CrackNetwork& ne
     for (std::size_t k = 0; k < P; ++k) m.perforations[k].activation_time = std::numeric_limits<double>::quiet_NaN();
     return;
   }
-  auto growth_at = [&](std::size_t i) { return perforation_growth(mesh, network_at(net, times[i]), opt); };
-  const std::vector<double> final_growth = growth_at(times.size() - 1);
+  std::map<std::size_t, std::vector<double>> growth_cache;  // the bisections of all perforations share probes
+  auto growth_at = [&](std::size_t i) -> const std::vector<double>& {
+    auto it = growth_cache.find(i);
+    if (it == growth_cache.end())
+      it = growth_cache.emplace(i, perforation_growth(mesh, network_at(net, times[i]), opt)).first;
+    return it->second;
+  };
+  const std::vector<double>& final_growth = growth_at(times.size() - 1);  // std::map: references stay valid
   double first = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < P; ++k) {
     PerforationMetrics& pm = m.perforations[k];

@@ -35,6 +35,19 @@ Eigen::VectorXd bernstein_values(int p, const std::vector<std::array<int, N>>& i
 
 constexpr int cached_degrees = 16;
 
+/// bernstein_values with the multi-indices of degrees below cached_degrees
+/// built once (`indices` is tet_multi_indices or triangle_multi_indices).
+template <std::size_t N, class Lambda>
+Eigen::VectorXd cached_bernstein(int p, std::vector<std::array<int, N>> (*indices)(int), const Lambda& l) {
+  static const auto table = [indices] {
+    std::vector<std::vector<std::array<int, N>>> t;
+    for (int q = 0; q < cached_degrees; ++q) t.push_back(indices(q));
+    return t;
+  }();
+  if (p >= 0 && p < cached_degrees) return bernstein_values(p, table[static_cast<std::size_t>(p)], l);
+  return bernstein_values(p, indices(p), l);
+}
+
 }  // namespace
 
 std::vector<std::array<int, 4>> tet_multi_indices(int p) {
@@ -68,15 +81,7 @@ int tet_index(int p, const std::array<int, 4>& alpha) {
   throw std::invalid_argument("tet_index: not a multi-index of this degree");
 }
 
-Eigen::VectorXd tet_bernstein(int p, const Eigen::Vector4d& l) {
-  static const auto table = [] {
-    std::vector<std::vector<std::array<int, 4>>> t;
-    for (int q = 0; q < cached_degrees; ++q) t.push_back(tet_multi_indices(q));
-    return t;
-  }();
-  if (p >= 0 && p < cached_degrees) return bernstein_values(p, table[static_cast<std::size_t>(p)], l);
-  return bernstein_values(p, tet_multi_indices(p), l);
-}
+Eigen::VectorXd tet_bernstein(int p, const Eigen::Vector4d& l) { return cached_bernstein<4>(p, tet_multi_indices, l); }
 
 Eigen::MatrixXd tet_bernstein_lambda_derivatives(int p, const Eigen::Vector4d& l) {
   const auto idx = tet_multi_indices(p);
@@ -97,13 +102,7 @@ Eigen::MatrixXd tet_bernstein_lambda_derivatives(int p, const Eigen::Vector4d& l
 }
 
 Eigen::VectorXd triangle_bernstein(int p, const Eigen::Vector3d& l) {
-  static const auto table = [] {
-    std::vector<std::vector<std::array<int, 3>>> t;
-    for (int q = 0; q < cached_degrees; ++q) t.push_back(triangle_multi_indices(q));
-    return t;
-  }();
-  if (p >= 0 && p < cached_degrees) return bernstein_values(p, table[static_cast<std::size_t>(p)], l);
-  return bernstein_values(p, triangle_multi_indices(p), l);
+  return cached_bernstein<3>(p, triangle_multi_indices, l);
 }
 
 }  // namespace sdgfrac::sdg

@@ -9,46 +9,33 @@ namespace sdgfrac::sdg {
 
 namespace {
 
-/// Pass 1's view of the model: lagged targets, advance() = predict().
-class PredictorPass final : public EdgeTargetModel {
+/// One pass's view of the model: pass 1 (predictor) sees the lagged
+/// targets and advance() = predict(); pass 2 (corrector) the corrected
+/// targets and advance() = correct().
+class PassView final : public EdgeTargetModel {
  public:
-  explicit PredictorPass(PredictorCorrectorModel& model) : model_(model) {}
+  PassView(PredictorCorrectorModel& model, bool corrector) : model_(model), corrector_(corrector) {}
   bool overrides(int edge) const override { return model_.overrides(edge); }
   RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
-    return model_.target(at, plus, minus);
+    return corrector_ ? model_.corrected_target(at, plus, minus) : model_.target(at, plus, minus);
   }
   AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const override {
-    return model_.affine_target(at, impedance);
+    return corrector_ ? model_.corrected_affine_target(at, impedance) : model_.affine_target(at, impedance);
   }
-  bool uniform_jacobian(int edge) const override { return model_.uniform_jacobian(edge); }
-  void advance(const EdgeSweep& sweep) override { model_.predict(sweep); }
+  bool uniform_jacobian(int edge) const override {
+    return corrector_ ? model_.corrected_uniform_jacobian(edge) : model_.uniform_jacobian(edge);
+  }
+  void advance(const EdgeSweep& sweep) override { corrector_ ? model_.correct(sweep) : model_.predict(sweep); }
 
  private:
   PredictorCorrectorModel& model_;
-};
-
-/// Pass 2's view: corrected targets, advance() = correct().
-class CorrectorPass final : public EdgeTargetModel {
- public:
-  explicit CorrectorPass(PredictorCorrectorModel& model) : model_(model) {}
-  bool overrides(int edge) const override { return model_.overrides(edge); }
-  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
-    return model_.corrected_target(at, plus, minus);
-  }
-  AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const override {
-    return model_.corrected_affine_target(at, impedance);
-  }
-  bool uniform_jacobian(int edge) const override { return model_.corrected_uniform_jacobian(edge); }
-  void advance(const EdgeSweep& sweep) override { model_.correct(sweep); }
-
- private:
-  PredictorCorrectorModel& model_;
+  bool corrector_;
 };
 
 class PredictorCorrectorSolver final : public TentSolver {
  public:
   PredictorCorrectorSolver(int order, const TentSolverSetup& setup, PredictorCorrectorModel& model)
-      : mesh_(*setup.mesh), model_(model), predictor_pass_(model), corrector_pass_(model) {
+      : mesh_(*setup.mesh), model_(model), predictor_pass_(model, false), corrector_pass_(model, true) {
     TentSolverSetup first = setup, second = setup;
     first.edge_model = &predictor_pass_;
     first.edge_model_advance = &predictor_pass_;
@@ -94,8 +81,8 @@ class PredictorCorrectorSolver final : public TentSolver {
 
   const mesh::Mesh& mesh_;
   PredictorCorrectorModel& model_;
-  PredictorPass predictor_pass_;
-  CorrectorPass corrector_pass_;
+  PassView predictor_pass_;
+  PassView corrector_pass_;
   std::unique_ptr<TentSolver> predictor_, corrector_;
 };
 

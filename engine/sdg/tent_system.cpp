@@ -8,6 +8,22 @@
 
 namespace sdgfrac::sdg {
 
+namespace {
+/// Calls f(std::integral_constant<int, C>) for the column count C of a block
+/// [r_k, U_k0, U_k1]: 1 + (r_0 + r_1) NF with ranks 0, 2 or 4.
+template <int NF, class F>
+void with_columns(int columns, F&& f) {
+  switch (columns) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 1 + 2 * NF: return f(std::integral_constant<int, 1 + 2 * NF>{});
+    case 1 + 4 * NF: return f(std::integral_constant<int, 1 + 4 * NF>{});
+    case 1 + 6 * NF: return f(std::integral_constant<int, 1 + 6 * NF>{});
+    case 1 + 8 * NF: return f(std::integral_constant<int, 1 + 8 * NF>{});
+    default: throw std::logic_error("tent solve: coupling rank must be 0, 2 or 4");
+  }
+}
+}  // namespace
+
 template <int ND, int NF>
 void TentSystem<ND, NF>::reset(int n) {
   n_ = n;
@@ -106,16 +122,8 @@ void TentSystem<ND, NF>::solve() {
     total += static_cast<std::size_t>(ND) * cols;
   }
   if (solved_.size() < total) solved_.resize(total);
-  for (int k = 0; k < n; ++k) {
-    switch (columns_[k]) {
-      case 1: solve_block<1>(k); break;
-      case 1 + 2 * NF: solve_block<1 + 2 * NF>(k); break;
-      case 1 + 4 * NF: solve_block<1 + 4 * NF>(k); break;
-      case 1 + 6 * NF: solve_block<1 + 6 * NF>(k); break;
-      case 1 + 8 * NF: solve_block<1 + 8 * NF>(k); break;
-      default: throw std::logic_error("tent solve: coupling rank must be 0, 2 or 4");
-    }
-  }
+  for (int k = 0; k < n; ++k)
+    with_columns<NF>(columns_[k], [&](auto c) { solve_block<decltype(c)::value>(k); });
   order_ring();
   if (!ring_.empty()) {
     if (uniform)
@@ -124,13 +132,7 @@ void TentSystem<ND, NF>::solve() {
       solve_capacitance<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, 4 * NF, 4 * NF>>();
   }
   for (int k = 0; k < n; ++k) {
-    switch (columns_[k]) {
-      case 1: finish_block<1>(k); break;
-      case 1 + 2 * NF: finish_block<1 + 2 * NF>(k); break;
-      case 1 + 4 * NF: finish_block<1 + 4 * NF>(k); break;
-      case 1 + 6 * NF: finish_block<1 + 6 * NF>(k); break;
-      case 1 + 8 * NF: finish_block<1 + 8 * NF>(k); break;
-    }
+    with_columns<NF>(columns_[k], [&](auto c) { finish_block<decltype(c)::value>(k); });
     if (!x_[k].allFinite()) throw std::runtime_error("tent solve: non-finite solution");
   }
 }

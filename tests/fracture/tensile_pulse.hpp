@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/plane_wave.hpp"
 
 namespace sdgfrac::fracture::pulse_test {
 
@@ -34,5 +35,18 @@ inline mesh::Mesh crack_line_mesh(int n, bool tag_as_perforation, std::vector<in
   if (tag_as_perforation) mesh::build_topology(mesh, tagged);
   return mesh;
 }
+
+/// The reference material, its incident pulse and the n x n crack-line mesh.
+struct CrackLine {
+  Material material;
+  sdg::ElasticMedium medium = sdg::ElasticMedium::from(material);
+  sdg::PlaneWave incident{medium, sdg::WaveType::pressure, 0.0, pulse};
+  mesh::Mesh mesh;
+  std::vector<int> line;  // interior edges on x = x_crack
+
+  CrackLine(int n, bool tag_as_perforation) { mesh = crack_line_mesh(n, tag_as_perforation, line); }
+  /// The pulse has crossed the line completely.
+  double end_time() const { return 0.45 / medium.dilatational_speed(); }
+};
 
 }  // namespace sdgfrac::fracture::pulse_test

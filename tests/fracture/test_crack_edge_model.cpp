@@ -24,20 +24,11 @@ namespace {
 
 using pulse_test::amplitude, pulse_test::width, pulse_test::x_crack, pulse_test::pulse;
 
-struct CrackLine {
-  Material material;
-  sdg::ElasticMedium medium = sdg::ElasticMedium::from(material);
-  sdg::PlaneWave incident{medium, sdg::WaveType::pressure, 0.0, pulse};
-  // Reflected from a free surface at x_crack: P wave along -x with w_r(eta) = -w(2 x0 + eta).
+/// The 16 x 16 crack line, and the pulse reflected from a free surface at
+/// x_crack: P wave along -x with w_r(eta) = -w(2 x0 + eta).
+struct CrackLine : pulse_test::CrackLine {
   sdg::PlaneWave reflected{medium, sdg::WaveType::pressure, M_PI, [](double eta) { return -pulse(2 * x_crack + eta); }};
-  int n = 16;
-  mesh::Mesh mesh;
-  std::vector<int> line;  // crack edges along x = 0.5
-
-  explicit CrackLine(bool tag_as_perforation) {
-    mesh = pulse_test::crack_line_mesh(n, tag_as_perforation, line);
-  }
-  double end_time() const { return 0.45 / medium.dilatational_speed(); }
+  explicit CrackLine(bool tag_as_perforation) : pulse_test::CrackLine(16, tag_as_perforation) {}
 };
 
 }  // namespace

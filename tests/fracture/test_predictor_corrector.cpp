@@ -31,19 +31,15 @@ namespace {
 
 using pulse_test::amplitude, pulse_test::width, pulse_test::x_crack, pulse_test::pulse;
 
-struct CrackLine {
-  Material material;
-  sdg::ElasticMedium medium = sdg::ElasticMedium::from(material);
-  sdg::PlaneWave incident{medium, sdg::WaveType::pressure, 0.0, pulse};
-  mesh::Mesh mesh;
-  std::vector<int> line;  // interior edges on x = 0.5
+using pulse_test::CrackLine;
 
-  CrackLine(int n, bool tag_as_perforation) {
-    mesh = pulse_test::crack_line_mesh(n, tag_as_perforation, line);
-  }
-  /// The pulse has crossed the line completely.
-  double end_time() const { return 0.45 / medium.dilatational_speed(); }
-};
+/// a == b element by element (bitwise for doubles), naming the first difference.
+::testing::AssertionResult same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes " << a.size() << " and " << b.size();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i])) return ::testing::AssertionFailure() << "element " << i << ": " << a[i] << " != " << b[i];
+  return ::testing::AssertionSuccess();
+}
 
 struct LineRun {
   std::vector<double> front;   ///< the final front solution
@@ -187,8 +183,7 @@ TEST(PredictorCorrectorSolve, WithoutCrackEdgesItIsThePlainSolveBitForBit) {
   const LineRun plain = run_line(o);
   o.predictor_corrector = true;
   const LineRun pc = run_line(o);
-  ASSERT_EQ(plain.front.size(), pc.front.size());
-  for (std::size_t i = 0; i < plain.front.size(); ++i) ASSERT_EQ(plain.front[i], pc.front[i]) << i;
+  ASSERT_TRUE(same_bits(plain.front, pc.front));
 }
 
 TEST(PredictorCorrectorSolve, WithDamageThatCannotChangeItIsThePlainSolveBitForBit) {
@@ -200,10 +195,8 @@ TEST(PredictorCorrectorSolve, WithDamageThatCannotChangeItIsThePlainSolveBitForB
   const LineRun plain = run_line(o);
   o.predictor_corrector = true;
   const LineRun pc = run_line(o);
-  ASSERT_EQ(plain.front.size(), pc.front.size());
-  for (std::size_t i = 0; i < plain.front.size(); ++i) ASSERT_EQ(plain.front[i], pc.front[i]) << i;
-  ASSERT_EQ(plain.state.size(), pc.state.size());
-  for (std::size_t i = 0; i < plain.state.size(); ++i) ASSERT_EQ(plain.state[i], pc.state[i]) << i;
+  ASSERT_TRUE(same_bits(plain.front, pc.front));
+  ASSERT_TRUE(same_bits(plain.state, pc.state));
 }
 
 TEST(PredictorCorrectorSolve, DamageAndOpeningConvergeAtSecondOrderInTimeWhereTheLaggedSolveIsFirstOrder) {
@@ -319,10 +312,8 @@ TEST(PredictorCorrectorSolve, OneAndTwoThreadsGiveTheSameBits) {
   const LineRun one = run_line(o);
   o.threads = 2;
   const LineRun two = run_line(o);
-  ASSERT_EQ(one.state.size(), two.state.size());
-  for (std::size_t i = 0; i < one.state.size(); ++i) ASSERT_EQ(one.state[i], two.state[i]) << i;
-  ASSERT_EQ(one.front.size(), two.front.size());
-  for (std::size_t i = 0; i < one.front.size(); ++i) ASSERT_EQ(one.front[i], two.front[i]) << i;
+  ASSERT_TRUE(same_bits(one.state, two.state));
+  ASSERT_TRUE(same_bits(one.front, two.front));
   EXPECT_GT(one.max_damage, 0.1);
 }
 

@@ -105,6 +105,9 @@ class CrackInterface {
   bool uniform_state(int edge) const;
   /// The affine map of targets(...).macroscopic for sides of impedance z (contact.hpp, closed form).
   sdg::AffineTarget affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
+  /// The same with a given damage (as targets_with_damage).
+  sdg::AffineTarget affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
+                                               double damage) const;
   /// The same with a given damage (predictor-corrector re-solve).
   InterfaceTargets targets_with_damage(int edge, double xi, double t, const RiemannSide& plus,
                                        const RiemannSide& minus, double damage) const;

@@ -30,6 +30,7 @@ sdgfrac_arch_flags(sdgfrac_options)  # -march=${SDGFRAC_ARCH} (cmake/SdgfracArch
 add_subdirectory(engine)
 add_subdirectory(driver)
 add_subdirectory(analysis)
+add_subdirectory(tools)
 
 if(SDGFRAC_BUILD_TESTS)
   enable_testing()

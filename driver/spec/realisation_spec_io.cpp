@@ -128,6 +128,8 @@ std::vector<Entry> make_entries() {
              "wall-time limit of one run (0 = none)"),
       boolean("numerics.energy_audit", FIELD(numerics.energy_audit),
               "split the energy balance into numerical dissipation and interface bookkeeping (slower)"),
+      boolean("numerics.curved_wall", FIELD(numerics.curved_wall),
+              "load the polygonal wellbore wall as the circle it stands for (false: chords under -p n)"),
       {{"output.snapshot_times", ValueKind::number_list, D::time, {}, "flat-front snapshot times"},
        [](RealisationSpec& s, const Value& v) { s.output.snapshot_times = std::get<std::vector<double>>(v); },
        [](const RealisationSpec& s) { return Value(s.output.snapshot_times); }},

@@ -4,6 +4,8 @@
 // from side - (n points from + to -).
 #include "sdgfrac/sdg/riemann.hpp"
 
+#include <array>
+
 namespace sdgfrac::sdg {
 
 RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus) {
@@ -44,6 +46,22 @@ RiemannTarget boundary_traction_target(const RiemannSide& interior, const Eigen:
   }
   target.velocity_minus = target.velocity_plus;  // no exterior body: the one velocity of the edge
   return target;
+}
+
+CurvedBoundaryTraction curved_boundary_traction(const Eigen::Vector2d& n, const Eigen::Vector2d& c,
+                                                const Eigen::Vector2d& load) {
+  // s* = sigma n - d (c . n) - c (d . n) + (d . c)(c . n) c with d = sigma c - S splits into
+  // a part linear in sigma (d = sigma c) and the load's part (d = -S), each without cancellation.
+  auto part = [&](const Eigen::Matrix2d& sigma, const Eigen::Vector2d& d) -> Eigen::Vector2d {
+    return sigma * n - d * c.dot(n) - c * d.dot(n) + d.dot(c) * c.dot(n) * c;
+  };
+  CurvedBoundaryTraction out;
+  out.offset = part(Eigen::Matrix2d::Zero(), -load);
+  const std::array<Eigen::Matrix2d, 3> units{(Eigen::Matrix2d() << 1, 0, 0, 0).finished(),
+                                             (Eigen::Matrix2d() << 0, 0, 0, 1).finished(),
+                                             (Eigen::Matrix2d() << 0, 1, 1, 0).finished()};
+  for (int k = 0; k < 3; ++k) out.stress_map.col(k) = part(units[k], units[k] * c);
+  return out;
 }
 
 RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior) {

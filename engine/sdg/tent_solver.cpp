@@ -280,6 +280,62 @@ class TentKernel final : public TentSolver {
 
   bool has_data(FacetKind k) const { return k != FacetKind::bonded; }
 
+  /// A traction facet standing in for a curved boundary (BoundaryCondition::true_normal).
+  bool curved(const Facet& f) const {
+    return f.kind == FacetKind::boundary_traction && static_cast<bool>(bc_.on(mesh_.edges[f.edge].tag).true_normal);
+  }
+  /// Targets of a curved-boundary facet as an affine map of the full interior
+  /// state q: (s*, v*) = map q + offset, s* = the curved_boundary_traction,
+  /// v* = v + Z^-1 (s* - sigma n) (eq. (4b) for one side).
+  void curved_targets(const Facet& f, const EdgePoint& at, Eigen::Matrix<double, 4, 5>& map,
+                      Eigen::Vector4d& offset) const {
+    const BoundaryCondition& bc = bc_.on(mesh_.edges[f.edge].tag);
+    const Eigen::Vector2d c = bc.true_normal(at.x);
+    const Eigen::Vector2d load = bc.traction ? bc.traction(at.x, at.t, c) : Eigen::Vector2d::Zero();
+    const CurvedBoundaryTraction ct = curved_boundary_traction(f.frame.n, c, load);
+    const Eigen::Matrix2d zinv = f.frame.R * z_.cwiseInverse().asDiagonal() * f.frame.R.transpose();
+    const Eigen::Vector2d& n = f.frame.n;
+    Eigen::Matrix<double, 2, 3> traction_map;  // sigma -> sigma n
+    traction_map << n.x(), 0, n.y(), 0, n.y(), n.x();
+    map.setZero();
+    map.template block<2, 3>(0, 0) = ct.stress_map;
+    map.template block<2, 3>(2, 0) = zinv * (ct.stress_map - traction_map);
+    map.template block<2, 2>(2, 3).setIdentity();
+    offset << ct.offset, zinv * ct.offset;
+  }
+  /// F_hat = own q + data on a curved-boundary facet (this side is +).
+  void curved_operators(const Facet& f, const EdgePoint& at, FluxMatrix& own, State& data) const {
+    Eigen::Matrix<double, 4, 5> map;
+    Eigen::Vector4d offset;
+    curved_targets(f, at, map, offset);
+    const double nx = f.frame.n.x(), ny = f.frame.n.y();
+    own.row(0) = -nx * map.row(2);  // -sym(v* ⊗ n)
+    own.row(1) = -ny * map.row(3);
+    own.row(2) = -0.5 * (ny * map.row(2) + nx * map.row(3));
+    own.row(3) = -map.row(0);  // -s*
+    own.row(4) = -map.row(1);
+    data << -nx * offset[2], -ny * offset[3], -0.5 * (ny * offset[2] + nx * offset[3]), -offset[0], -offset[1];
+  }
+  /// (s*, v*+, v*-) of a boundary facet from the interior state at a point.
+  Vector6 boundary_targets(const Facet& f, const EdgePoint& at, const State& q) const {
+    Vector6 y;
+    if (curved(f)) {
+      Eigen::Matrix<double, 4, 5> map;
+      Eigen::Vector4d offset;
+      curved_targets(f, at, map, offset);
+      y.template head<4>() = map * q + offset;
+    } else {
+      Affine jac;
+      Vector6 offset;
+      facet_affine(f, at, jac, offset);
+      Vector8 x = Vector8::Zero();
+      x << traction(q, f.frame.n), velocity(q), Eigen::Vector4d::Zero();
+      y = jac * x + offset;
+    }
+    y.template segment<2>(4) = y.template segment<2>(2);  // one velocity on the boundary
+    return y;
+  }
+
   /// Phi(N) = N_t A + (the N_x, N_y parts of F_x, F_y) (ElasticMedium::flux_matrix, with A kept).
   FluxMatrix flux(const Eigen::Vector3d& N) const {
     FluxMatrix phi;
@@ -406,8 +462,14 @@ void TentKernel<P>::audit_energy(const std::vector<Geometry>& geo, const System&
           x.template segment<2>(4) = traction(minus, f.frame.n);
           x.template segment<2>(6) = velocity(minus);
         }
-        facet_affine(f, point_on(g, f, rule.points[q]), jac, offset);
-        const Vector6 y = jac * x + offset;
+        const EdgePoint at = point_on(g, f, rule.points[q]);
+        Vector6 y;
+        if (boundary) {
+          y = boundary_targets(f, at, plus);
+        } else {
+          facet_affine(f, at, jac, offset);
+          y = jac * x + offset;
+        }
         const auto s = y.template segment<2>(0), vp = y.template segment<2>(2), vm = y.template segment<2>(4);
         double d = (s - x.template segment<2>(0)).dot(vp - x.template segment<2>(2));  // riemann.hpp's interface_dissipation
         if (!boundary) d -= (s - x.template segment<2>(4)).dot(vm - x.template segment<2>(6));
@@ -524,7 +586,23 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
       Eigen::Matrix<double, 5, 4> nbr, e;
       Characteristic ft;
       State data;
-      if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge)) {
+      if (curved(f)) {
+        // The targets depend on the full interior stress (its component along
+        // the true wall) and on the point: quadrature of the facet operators.
+        for (int l = 0; l < nf; ++l)
+          for (int m = 0; m < nf; ++m)
+            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+        for (int q = 0; q < nq; ++q) {
+          curved_operators(f, point_on(g, f, rule.points[q]), own, data);
+          const double wq = rule.weights[q] * f.area;
+          for (int l = 0; l < nf; ++l) {
+            const double wl = wq * rule.face_basis(l, q);
+            rhs.template segment<5>(5 * ffk[l]) -= wl * data;
+            for (int m = 0; m < nf; ++m)
+              diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += wl * rule.face_basis(m, q) * own;
+          }
+        }
+      } else if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge)) {
         // Constant affine map along the facet (same impedances everywhere,
         // or a model that says so: a crack edge with one D and one mode at
         // all its points); data (loads, exterior states, the offset of the
@@ -624,15 +702,10 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
         const auto& rule = ref_.face_rules[f.face];
         const auto& ffk = ref_.face_functions[f.face];
         double work = 0;
-        Affine jac;
-        Vector6 offset;
         for (std::size_t q = 0; q < rule.points.size(); ++q) {
           State qk = State::Zero();
           for (int l = 0; l < nf; ++l) qk += rule.face_basis(l, q) * c.template segment<5>(5 * ffk[l]);
-          facet_affine(f, point_on(g, f, rule.points[q]), jac, offset);
-          Vector8 x = Vector8::Zero();
-          x << traction(qk, f.frame.n), velocity(qk), Eigen::Vector4d::Zero();
-          const Vector6 y = jac * x + offset;
+          const Vector6 y = boundary_targets(f, point_on(g, f, rule.points[q]), qk);
           work += rule.weights[q] * f.area * y.template segment<2>(0).dot(y.template segment<2>(2));
         }
         ledger->boundary_work[f.edge] += work;

@@ -78,6 +78,10 @@ struct Numerics {
   OuterBoundary outer_boundary = OuterBoundary::absorbing;
   double wall_time_limit = 0.0;   ///< [s] of wall time; 0 = none
   bool energy_audit = false;      ///< keep the scheme's energy audit (RealisationResult::energy_audit)
+  /// Load the wellbore wall as the circle it stands for (BoundaryCondition::true_normal,
+  /// docs/formulation.md "Curved wall"); false: the inscribed polygon's chords carry -p n
+  /// (the old treatment, whose wall stress creeps onto a wrong state under a held load).
+  bool curved_wall = true;
 };
 
 struct Output {

@@ -25,6 +25,13 @@ struct BoundaryCondition {
   std::function<Eigen::Vector2d(const mesh::Point& x, double t, const Eigen::Vector2d& n)> traction;
   /// absorbing: the exterior state at (x, t). Empty: at rest and stress-free.
   std::function<State(const mesh::Point& x, double t)> exterior;
+  /// traction on a straight-sided boundary that stands in for a curved one
+  /// (the wellbore's inscribed polygon for its circle): the outward unit
+  /// normal c(x) of the true boundary at a facet point. The load traction(x,
+  /// t, c) then acts on c, and the facet's target is sigma* n with sigma* the
+  /// interior stress whose traction on c is replaced by the load
+  /// (riemann.hpp's curved_boundary_traction). Empty: the facet is the boundary.
+  std::function<Eigen::Vector2d(const mesh::Point& x)> true_normal;
 
   static BoundaryCondition traction_free() { return {}; }
   /// Pressure p(t) on the face: S = -p(t) n.

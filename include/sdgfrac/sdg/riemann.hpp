@@ -33,6 +33,23 @@ RiemannTarget separation_target(const RiemannSide& plus, const RiemannSide& minu
 /// prescribed traction S (eq. (4) for one side), and a bonded contact with a
 /// given exterior state (absorbing far field: the exterior is the in-situ state).
 RiemannTarget boundary_traction_target(const RiemannSide& interior, const Eigen::Vector2d& prescribed_traction);
+
+/// The traction on a straight facet (outward normal n) that stands in for a
+/// curved boundary with outward normal c carrying the load S (docs/formulation.md,
+/// "Curved wall"): sigma* n, where sigma* is the interior stress sigma with
+/// its traction on c replaced by S, d = sigma c - S:
+///     sigma* = sigma - d (x) c - c (x) d + (d . c) c (x) c,   so sigma* c = S,
+/// and the stress along the true wall (t . sigma t, t perpendicular to c) is
+/// the interior's. At a corner of the polygon both facets then take their
+/// traction from one stress tensor (a straight facet under S = -p n instead
+/// forces sigma = -p I at every corner). Returned as the affine map
+/// s* = stress_map (sxx, syy, sxy) + offset; for c = n it is s* = S.
+struct CurvedBoundaryTraction {
+  Eigen::Matrix<double, 2, 3> stress_map;
+  Eigen::Vector2d offset;
+};
+CurvedBoundaryTraction curved_boundary_traction(const Eigen::Vector2d& n, const Eigen::Vector2d& c,
+                                                const Eigen::Vector2d& load);
 RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior);
 
 /// Energy dissipated per unit edge length and time by the facet terms of the

@@ -86,7 +86,7 @@ RealisationPlan plan_realisation(const CampaignSpec& spec, const DesignPoint& po
   plan.spec.seeds.mesh = plan.seeds.mesh;
   if (spec.perturb_mesh) plan.spec.mesh.perturbation_seed = plan.seeds.mesh;
   if (spec.wall_time_limit > 0) plan.spec.numerics.wall_time_limit = spec.wall_time_limit;
-  if (spec.bulk == BulkPolicy::fields) plan.spec.output.fields = true;
+  plan.spec.output.fields = spec.bulk == BulkPolicy::fields;  // the store's bulk policy decides (docs/campaigns.md)
   return plan;
 }
 

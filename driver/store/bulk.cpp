@@ -5,6 +5,7 @@
 
 #include "sdgfrac/io/hdf5_file.hpp"
 #include "sdgfrac/io/xdmf.hpp"
+#include "sdgfrac/store/bulk_fields.hpp"
 
 namespace sdgfrac::store {
 
@@ -33,6 +34,7 @@ void check_sizes(const BulkData& b) {
                   b.energy_kinetic.size() == b.energy_time.size() && b.energy_strain.size() == b.energy_time.size() &&
                   b.energy_dissipated.size() == b.energy_time.size() && growth_sizes_agree(b);
   if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
+  check_field_sizes(b);
 }
 
 }  // namespace
@@ -55,7 +57,7 @@ std::string xdmf_text(const std::string& h5, const BulkData& b) {
     if (b.crack_damaged_at.size() == k) cracks.attributes.push_back({"damaged_at", "Cell", "/cracks/damaged_at", {k}, false});
     grids.push_back(cracks);
   }
-  return io::xdmf_text(h5, grids);
+  return io::xdmf_text(h5, grids, "fields", field_time_steps(b));
 }
 
 std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,
@@ -94,6 +96,7 @@ std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, i
     f.write("/growth/crack_angle", std::span<const double>(b.growth_crack_angle), {g});
     f.write("/growth/misalignment", std::span<const double>(b.growth_misalignment), {g});
     f.write("/growth/effective_stress", std::span<const double>(b.growth_effective_stress), {g});
+    write_fields(f, b);
     f.write_attribute("/", "realisation_id", static_cast<double>(realisation_id));
     f.write_attribute("/", "design_point_id", static_cast<double>(design_point_id));
   }

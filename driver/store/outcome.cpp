@@ -50,6 +50,7 @@ BulkData bulk_from_result(const RealisationResult& result) {
     b.growth_misalignment.push_back(g.misalignment);
     b.growth_effective_stress.push_back(g.effective_stress);
   }
+  b.fields = result.field_snapshots;
   return b;
 }
 
@@ -72,6 +73,19 @@ class Writer {
     put<std::uint64_t>(v.size());
     const char* p = reinterpret_cast<const char*>(v.data());
     bytes.insert(bytes.end(), p, p + v.size() * sizeof(T));
+  }
+  void put(const sdg::PointFields& f) {
+    for (const auto* v : {&f.velocity, &f.strain, &f.stress, &f.strain_energy_density, &f.kinetic_energy_density})
+      put(*v);
+  }
+  void put(const FieldSnapshot& s) {
+    put(s.time);
+    put(s.fields.cell);
+    put(s.fields.corner);
+    put(s.fields.vertex);
+    put(s.crack_edges);
+    put(s.crack_damage);
+    put(s.crack_opening);
   }
   std::vector<char> bytes;
 };
@@ -104,6 +118,23 @@ class Reader {
     if (n) std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return v;
+  }
+  sdg::PointFields get_point_fields() {
+    sdg::PointFields f;
+    for (auto* v : {&f.velocity, &f.strain, &f.stress, &f.strain_energy_density, &f.kinetic_energy_density})
+      *v = get_vector<double>();
+    return f;
+  }
+  FieldSnapshot get_field_snapshot() {
+    FieldSnapshot s;
+    s.time = get<double>();
+    s.fields.cell = get_point_fields();
+    s.fields.corner = get_point_fields();
+    s.fields.vertex = get_point_fields();
+    s.crack_edges = get_vector<std::array<int, 2>>();
+    s.crack_damage = get_vector<double>();
+    s.crack_opening = get_vector<double>();
+    return s;
   }
   bool at_end() const { return pos_ == bytes_.size(); }
 
@@ -164,6 +195,8 @@ std::vector<char> encode(const Outcome& o) {
     for (const auto* v : {&b.growth_edge, &b.growth_vertex, &b.growth_from_vertex, &b.growth_at_tip}) w.put(*v);
     for (const auto* v : {&b.growth_time, &b.growth_crack_angle, &b.growth_misalignment, &b.growth_effective_stress})
       w.put(*v);
+    w.put<std::uint64_t>(b.fields.size());
+    for (const FieldSnapshot& f : b.fields) w.put(f);
   }
   return std::move(w.bytes);
 }
@@ -218,6 +251,9 @@ Outcome decode(std::span<const char> bytes) {
       *v = r.get_vector<std::int32_t>();
     for (auto* v : {&b.growth_time, &b.growth_crack_angle, &b.growth_misalignment, &b.growth_effective_stress})
       *v = r.get_vector<double>();
+    const auto ns = r.get<std::uint64_t>();
+    if (ns > bytes.size()) throw std::runtime_error("outcome message: bad snapshot count");
+    for (std::uint64_t i = 0; i < ns; ++i) b.fields.push_back(r.get_field_snapshot());
     o.bulk = std::move(b);
   }
   if (!r.at_end()) throw std::runtime_error("outcome message: trailing bytes");

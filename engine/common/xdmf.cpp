@@ -1,5 +1,6 @@
 #include "sdgfrac/io/xdmf.hpp"
 
+#include <charconv>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,7 +11,10 @@ namespace {
 
 std::string dims_text(const std::vector<std::size_t>& dims) {
   std::string s;
-  for (std::size_t d : dims) s += (s.empty() ? "" : " ") + std::to_string(d);
+  for (std::size_t d : dims) {
+    if (!s.empty()) s += ' ';
+    s += std::to_string(d);
+  }
   return s;
 }
 
@@ -22,10 +26,17 @@ std::string data_item(const std::string& file, const std::string& dataset, const
   return s.str();
 }
 
-void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, const std::string& indent) {
+std::string exact_number(double x) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, x).ptr;
+  return std::string(buffer, end);
+}
+
+void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, const std::string& indent,
+                bool with_time = true) {
   const std::size_t nodes = g.topology == "Triangle" ? 3 : 2;
   out << indent << "<Grid Name=\"" << g.name << "\" GridType=\"Uniform\">\n";
-  if (g.time >= 0) out << indent << "  <Time Value=\"" << g.time << "\"/>\n";
+  if (with_time && g.time >= 0) out << indent << "  <Time Value=\"" << g.time << "\"/>\n";
   out << indent << "  <Topology TopologyType=\"" << g.topology << "\" NumberOfElements=\"" << g.elements << "\"";
   if (g.topology == "Polyline") out << " NodesPerElement=\"2\"";
   out << ">\n" << indent << "    " << data_item(file, g.topology_dataset, {g.elements, nodes}, true) << "\n";
@@ -47,6 +58,11 @@ void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, c
 }  // namespace
 
 std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grids) {
+  return xdmf_text(file, grids, "", {});
+}
+
+std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grids, const std::string& series_name,
+                      const std::vector<XdmfTimeStep>& steps) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
   bool any_time = false;
@@ -61,6 +77,16 @@ std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grid
     out << "    <Grid Name=\"series\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const XdmfGrid& g : grids)
       if (g.time >= 0) write_grid(out, file, g, "      ");
+    out << "    </Grid>\n";
+  }
+  if (!steps.empty()) {
+    out << "    <Grid Name=\"" << series_name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      out << "      <Grid Name=\"" << series_name << "_" << k << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+          << "        <Time Value=\"" << exact_number(steps[k].time) << "\"/>\n";
+      for (const XdmfGrid& g : steps[k].grids) write_grid(out, file, g, "        ", false);
+      out << "      </Grid>\n";
+    }
     out << "    </Grid>\n";
   }
   out << "  </Domain>\n</Xdmf>\n";

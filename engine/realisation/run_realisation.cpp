@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sdgfrac/engine/field_recorder.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
@@ -33,6 +34,7 @@ struct EnergyWatch : sdg::FlatFrontObserver {
   const fracture::CrackInterface* cracks = nullptr;
   double initial_strain = 0;
   std::vector<EnergySample> history;
+  sdg::FlatFrontObserver* next = nullptr;  ///< also told of every flat front (field snapshots)
 
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     sdg::FrontEnergy e = run.energy();
@@ -40,6 +42,7 @@ struct EnergyWatch : sdg::FlatFrontObserver {
       throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
     history.push_back({t, run.boundary_work() + cracks->fluid_work(), e.kinetic, e.strain - initial_strain,
                        cracks->dissipated_energy()});
+    if (next) next->flat_front(run, t);
   }
 };
 
@@ -108,6 +111,13 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
   std::sort(flat_times.begin(), flat_times.end());
   flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
+  std::vector<double> snapshot_times = spec.output.snapshot_times;
+  snapshot_times.push_back(spec.numerics.end_time);
+  FieldRecorder fields(cracks, snapshot_times);  // output.fields (field_recorder.hpp)
+  if (spec.output.fields) {
+    fields.record(run, 0.0);
+    watch.next = &fields;
+  }
   const sdg::PitchStatistics stats = run.run(spec.numerics.end_time, flat_times, &watch);
   if (run.stopped()) {
     if (over_time) throw RunAborted("wall-time limit of " + std::to_string(limit) + " s reached");
@@ -138,6 +148,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   }
 
   result.energy_history = std::move(watch.history);
+  result.field_snapshots = fields.take();
 
   result.growth_events = growth.events();
   result.deferred_growth = growth.deferred();

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "sdgfrac/engine/field_snapshot.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 
@@ -110,6 +111,9 @@ struct RealisationResult {
   /// Requests at crack vertices held back by the tip-speed limit (checks, not distinct cracks).
   std::int64_t deferred_growth = 0;
   EnergyAudit energy_audit;
+  /// With output.fields: the flat fronts t = 0, output.snapshot_times and the
+  /// end time, in order (field_recorder.hpp); empty otherwise.
+  std::vector<FieldSnapshot> field_snapshots;
 };
 
 /// Receives progress and may stop a run (wall-time limits, cancellation).

@@ -32,6 +32,8 @@ struct BulkData {
   // Crack-edge creation events (RealisationResult::growth_events), G each.
   std::vector<std::int32_t> growth_edge, growth_vertex, growth_from_vertex, growth_at_tip;
   std::vector<double> growth_time, growth_crack_angle, growth_misalignment, growth_effective_stress;
+  /// Field snapshots (RealisationResult::field_snapshots; /fields in the HDF5), empty without output.fields.
+  std::vector<FieldSnapshot> fields;
 };
 
 /// The bulk arrays of an engine result.

@@ -16,6 +16,12 @@ packages=(
 if [ "${SDGFRAC_WITH_BROWSER:-0}" = 1 ]; then
   packages+=(chromium)
 fi
+# ParaView's pvpython, for the test that opens field snapshots with its XDMF
+# readers (tests/cli/simulate_fields.sh): about 130 packages, 0.5 GB, one
+# minute to install (December 2026).
+if [ "${SDGFRAC_WITH_PARAVIEW:-0}" = 1 ]; then
+  packages+=(paraview python3-paraview)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -2,6 +2,7 @@
 # Install what is missing, build, and run the whole test suite.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export SDGFRAC_WITH_PARAVIEW="${SDGFRAC_WITH_PARAVIEW:-1}"  # tests/cli/simulate_fields.sh then requires pvpython
 SDGFRAC_WITH_BROWSER="${SDGFRAC_WITH_BROWSER:-1}" bash scripts/setup.sh
 bash scripts/build.sh
 jobs=$(nproc 2>/dev/null || echo 2)

@@ -57,7 +57,7 @@ std::string xdmf_text(const std::string& h5, const BulkData& b) {
     if (b.crack_damaged_at.size() == k) cracks.attributes.push_back({"damaged_at", "Cell", "/cracks/damaged_at", {k}, false});
     grids.push_back(cracks);
   }
-  return io::xdmf_text(h5, grids, "fields", field_time_steps(b));
+  return io::xdmf_text(h5, grids, field_series(b));
 }
 
 std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,

@@ -93,27 +93,26 @@ void write_fields(io::Hdf5File& f, const BulkData& b) {
   f.write("/fields/time", std::span<const double>(times), {times.size()});
 }
 
-std::vector<io::XdmfTimeStep> field_time_steps(const BulkData& b) {
+std::vector<io::XdmfSeries> field_series(const BulkData& b) {
   const std::size_t n = b.vertices.size() / 2, m = b.triangles.size() / 3;
-  std::vector<io::XdmfTimeStep> steps;
+  io::XdmfSeries front{"front", {}}, corners{"corners", {}}, cracks{"front_cracks", {}};
   for (std::size_t k = 0; k < b.fields.size(); ++k) {
     const FieldSnapshot& s = b.fields[k];
-    io::XdmfTimeStep step;
-    step.time = s.time;
-    io::XdmfGrid front{"front", "Triangle", "/mesh/triangles", m, "/mesh/vertices", n, {}};
-    add_attributes(front, k, "cell", "Cell", m);
-    add_attributes(front, k, "vertex", "Node", n);
-    step.grids.push_back(front);
-    io::XdmfGrid corners{"corners", "Triangle", "/mesh/corner_triangles", m, "/mesh/corner_vertices", 3 * m, {}};
-    add_attributes(corners, k, "corner", "Node", 3 * m);
-    step.grids.push_back(corners);
-    if (const std::size_t cracks = s.crack_edges.size(); cracks > 0)
-      step.grids.push_back({"cracks", "Polyline", group(k) + "/cracks/edges", cracks, "/mesh/vertices", n,
-                            {{"damage", "Cell", group(k) + "/cracks/damage", {cracks}, false},
-                             {"opening", "Cell", group(k) + "/cracks/opening", {cracks}, false}}});
-    steps.push_back(step);
+    const std::string name = std::string("_").append(std::to_string(k));
+    io::XdmfGrid f{"front" + name, "Triangle", "/mesh/triangles", m, "/mesh/vertices", n, {}, s.time};
+    add_attributes(f, k, "cell", "Cell", m);
+    add_attributes(f, k, "vertex", "Node", n);
+    front.steps.push_back(f);
+    io::XdmfGrid c{"corners" + name, "Triangle", "/mesh/corner_triangles", m, "/mesh/corner_vertices", 3 * m, {}, s.time};
+    add_attributes(c, k, "corner", "Node", 3 * m);
+    corners.steps.push_back(c);
+    if (const std::size_t edges = s.crack_edges.size(); edges > 0)
+      cracks.steps.push_back({"front_cracks" + name, "Polyline", group(k) + "/cracks/edges", edges, "/mesh/vertices", n,
+                              {{"damage", "Cell", group(k) + "/cracks/damage", {edges}, false},
+                               {"opening", "Cell", group(k) + "/cracks/opening", {edges}, false}},
+                              s.time});
   }
-  return steps;
+  return {front, corners, cracks};
 }
 
 }  // namespace sdgfrac::store

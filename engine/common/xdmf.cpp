@@ -32,11 +32,10 @@ std::string exact_number(double x) {
   return std::string(buffer, end);
 }
 
-void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, const std::string& indent,
-                bool with_time = true) {
+void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, const std::string& indent) {
   const std::size_t nodes = g.topology == "Triangle" ? 3 : 2;
   out << indent << "<Grid Name=\"" << g.name << "\" GridType=\"Uniform\">\n";
-  if (with_time && g.time >= 0) out << indent << "  <Time Value=\"" << g.time << "\"/>\n";
+  if (g.time >= 0) out << indent << "  <Time Value=\"" << exact_number(g.time) << "\"/>\n";
   out << indent << "  <Topology TopologyType=\"" << g.topology << "\" NumberOfElements=\"" << g.elements << "\"";
   if (g.topology == "Polyline") out << " NodesPerElement=\"2\"";
   out << ">\n" << indent << "    " << data_item(file, g.topology_dataset, {g.elements, nodes}, true) << "\n";
@@ -58,11 +57,11 @@ void write_grid(std::ostream& out, const std::string& file, const XdmfGrid& g, c
 }  // namespace
 
 std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grids) {
-  return xdmf_text(file, grids, "", {});
+  return xdmf_text(file, grids, std::vector<XdmfSeries>{});
 }
 
-std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grids, const std::string& series_name,
-                      const std::vector<XdmfTimeStep>& steps) {
+std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grids,
+                      const std::vector<XdmfSeries>& series) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
   bool any_time = false;
@@ -79,14 +78,10 @@ std::string xdmf_text(const std::string& file, const std::vector<XdmfGrid>& grid
       if (g.time >= 0) write_grid(out, file, g, "      ");
     out << "    </Grid>\n";
   }
-  if (!steps.empty()) {
-    out << "    <Grid Name=\"" << series_name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (std::size_t k = 0; k < steps.size(); ++k) {
-      out << "      <Grid Name=\"" << series_name << "_" << k << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-          << "        <Time Value=\"" << exact_number(steps[k].time) << "\"/>\n";
-      for (const XdmfGrid& g : steps[k].grids) write_grid(out, file, g, "        ", false);
-      out << "      </Grid>\n";
-    }
+  for (const XdmfSeries& ts : series) {
+    if (ts.steps.empty()) continue;
+    out << "    <Grid Name=\"" << ts.name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const XdmfGrid& g : ts.steps) write_grid(out, file, g, "      ");
     out << "    </Grid>\n";
   }
   out << "  </Domain>\n</Xdmf>\n";

@@ -3,9 +3,10 @@
 usage: check_field_snapshots.py BULK.h5 E NU RHO TIME [TIME ...]
 
 - the XDMF beside the file: every DataItem names a dataset of the .h5 with
-  the XDMF's dimensions and number type; one temporal collection "fields"
-  whose steps are spatial collections with the times of /fields/time and
-  the grids front, corners (and cracks when there are crack edges);
+  the XDMF's dimensions and number type; the temporal collections front,
+  corners and front_cracks have one grid per snapshot (front_cracks: per
+  snapshot with crack edges) with the times of /fields/time, each pointing
+  at that snapshot's datasets;
 - /fields/time is the expected list (t = 0, the snapshot times, the end);
 - the values hang together as the formulas say, recomputed here from the
   material constants: strain = plane-strain compliance of the stress,
@@ -134,24 +135,24 @@ with h5py.File(path, "r") as f:
             fail(f"{dataset}: XDMF type {item.get('NumberType')}/{item.get('Precision')}, HDF5 {f[dataset].dtype}")
         items += 1
     domain = root.find("Domain")
-    series = [g for g in domain.findall("Grid") if g.get("CollectionType") == "Temporal"]
-    if len(series) != 1 or series[0].get("Name") != "fields" or series[0].get("GridType") != "Collection":
-        fail(f"expected one temporal collection 'fields', found {[g.get('Name') for g in series]}")
-    steps = series[0].findall("Grid")
-    if len(steps) != len(times):
-        fail(f"{len(steps)} time steps in the XDMF, {len(times)} snapshots")
-    for k, step in enumerate(steps):
-        if step.get("GridType") != "Collection" or step.get("CollectionType") != "Spatial":
-            fail(f"step {k} is not a spatial collection")
-        if float(step.find("Time").get("Value")) != times[k]:
-            fail(f"step {k}: Time {step.find('Time').get('Value')} != {times[k]}")
-        names = [g.get("Name") for g in step.findall("Grid")]
-        want = ["front", "corners"] + (["cracks"] if len(f[f"/fields/{k}/cracks/edges"]) else [])
-        if names != want:
-            fail(f"step {k}: grids {names}, expected {want}")
-        for grid in step.findall("Grid"):
+    series = {g.get("Name"): g for g in domain.findall("Grid") if g.get("CollectionType") == "Temporal"}
+    with_cracks = [k for k in range(len(times)) if len(f[f"/fields/{k}/cracks/edges"])]
+    want = {"front": range(len(times)), "corners": range(len(times)), "front_cracks": with_cracks}
+    if sorted(series) != sorted(name for name, steps in want.items() if len(steps)):
+        fail(f"temporal collections {sorted(series)}, expected front, corners, front_cracks")
+    for name, steps in want.items():
+        if not len(steps):
+            continue
+        grids = series[name].findall("Grid")
+        if series[name].get("GridType") != "Collection" or len(grids) != len(steps):
+            fail(f"{name}: {len(grids)} time steps, expected {len(steps)}")
+        for k, grid in zip(steps, grids):
+            if grid.get("GridType") != "Uniform" or float(grid.find("Time").get("Value")) != times[k]:
+                fail(f"{name} step {k}: Time {grid.find('Time').get('Value')} != {times[k]}")
             for a in grid.findall("Attribute"):
                 ds = a.find("DataItem").text.strip().split(":")[1]
                 if not ds.startswith(f"/fields/{k}/"):
-                    fail(f"step {k} attribute {a.get('Name')} points at {ds}")
+                    fail(f"{name} step {k}: attribute {a.get('Name')} points at {ds}")
+            if name == "front_cracks" and not grid.find("Topology/DataItem").text.strip().endswith(f"/fields/{k}/cracks/edges"):
+                fail(f"{name} step {k}: topology is not that time's crack edges")
 print(f"ok   {path}: {len(times)} snapshots {times.tolist()}, {items} XDMF DataItems match, {checked_cracks} crack-edge rows")

@@ -4,9 +4,9 @@ usage: pvpython check_fields_paraview.py BULK.xdmf TIME [TIME ...]
 
 ParaView's XDMF Reader (and the Xdmf3 reader) must see the snapshot times as
 its time steps and the cell, vertex and corner arrays; at each time step the
-block "fields" must hold that step's front, corners and cracks, with the
-values of the HDF5 file (compared with h5py when ParaView's Python has it,
-else against the corner count and the finite range).
+blocks "front", "corners" and "front_cracks" must hold that step's fields
+and cracks, with the values of the HDF5 file (compared with h5py when
+ParaView's Python has it, else only the sizes).
 """
 import sys
 
@@ -45,14 +45,10 @@ for k, t in enumerate(times):
     reader.UpdatePipeline(t)
     data = sm.Fetch(reader)
     blocks = {data.GetMetaData(i).Get(data.NAME()): data.GetBlock(i) for i in range(data.GetNumberOfBlocks())}
-    if "fields" not in blocks:
-        fail(f"t={t}: blocks {sorted(blocks)} lack 'fields'")
-    series = blocks["fields"]
-    grids = {series.GetMetaData(i).Get(series.NAME()).split("[")[0]: series.GetBlock(i) for i in range(series.GetNumberOfBlocks())}
-    for name in ("front", "corners"):
-        if name not in grids:
-            fail(f"t={t}: 'fields' holds {sorted(grids)}, no {name}")
-    front, corners = grids["front"], grids["corners"]
+    for name in ("mesh", "front", "corners"):
+        if name not in blocks:
+            fail(f"t={t}: blocks {sorted(blocks)}, no {name}")
+    front, corners = blocks["front"], blocks["corners"]
     if corners.GetNumberOfPoints() != 3 * front.GetNumberOfCells():
         fail(f"t={t}: corner mesh has {corners.GetNumberOfPoints()} points for {front.GetNumberOfCells()} triangles")
     sed = vtk_to_numpy(front.GetCellData().GetArray("cell_strain_energy_density"))
@@ -67,10 +63,10 @@ for k, t in enumerate(times):
                                 (stress, g["vertex/stress"][:], "vertex_stress")):
             if got.shape != want.shape or (got != want).any():
                 fail(f"t={t}: ParaView's {what} differs from the HDF5 file")
-        if len(g["cracks/edges"]) and grids.get("cracks") is None:
-            fail(f"t={t}: no cracks block")
-        if "cracks" in grids and grids["cracks"].GetNumberOfCells() != len(g["cracks/edges"]):
-            fail(f"t={t}: {grids['cracks'].GetNumberOfCells()} crack cells, {len(g['cracks/edges'])} in the HDF5 file")
+        if len(g["cracks/edges"]) and blocks.get("front_cracks") is None:
+            fail(f"t={t}: no front_cracks block")
+        if "front_cracks" in blocks and blocks["front_cracks"].GetNumberOfCells() != len(g["cracks/edges"]):
+            fail(f"t={t}: {blocks['front_cracks'].GetNumberOfCells()} crack cells, {len(g['cracks/edges'])} in the HDF5 file")
 
 reader3 = Xdmf3ReaderS(FileName=path)
 if list(reader3.TimestepValues) != times:

@@ -189,15 +189,18 @@ TEST(FieldSnapshots, BulkFileHoldsTheFrontPolynomialsAtEachSnapshotTime) {
     EXPECT_EQ(file.read_int32(g + "/cracks/edges", &dims).size(), 0u);  // no crack on this mesh
   }
 
-  // The XDMF: one temporal collection of the snapshots, times that read back exactly.
+  // The XDMF: temporal collections of the snapshots, times that read back exactly.
   std::ifstream x(dir / "bulk/realisation_3.xdmf");
   const std::string text((std::istreambuf_iterator<char>(x)), {});
-  EXPECT_NE(text.find("<Grid Name=\"fields\" GridType=\"Collection\" CollectionType=\"Temporal\">"), std::string::npos);
+  EXPECT_NE(text.find("<Grid Name=\"front\" GridType=\"Collection\" CollectionType=\"Temporal\">"), std::string::npos);
+  EXPECT_NE(text.find("<Grid Name=\"corners\" GridType=\"Collection\" CollectionType=\"Temporal\">"), std::string::npos);
+  EXPECT_EQ(text.find("front_cracks"), std::string::npos);  // no crack edges at any time
   const std::regex time_value("<Time Value=\"([^\"]+)\"/>");
   std::vector<double> times;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), time_value); it != std::sregex_iterator(); ++it)
     times.push_back(std::strtod((*it)[1].str().c_str(), nullptr));
-  EXPECT_EQ(times, snapshot_times);
+  ASSERT_EQ(times.size(), 2 * snapshot_times.size());  // front and corners
+  for (std::size_t k = 0; k < times.size(); ++k) EXPECT_EQ(times[k], snapshot_times[k % snapshot_times.size()]);
   for (const char* name : {"cell_strain_energy_density", "vertex_kinetic_energy_density", "corner_stress"})
     EXPECT_NE(text.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;
   EXPECT_NE(text.find("realisation_3.h5:/fields/1/corner/stress"), std::string::npos);

@@ -26,23 +26,22 @@ struct XdmfGrid {
   double time = -1.0;                 ///< >= 0: part of a temporal collection
 };
 
-/// One time of a temporal collection: its grids, shown together (a spatial
-/// collection inside the temporal one).
-struct XdmfTimeStep {
-  double time = 0;
-  std::vector<XdmfGrid> grids;  ///< their own `time` is ignored
+/// A temporal collection of its own: one grid per time (each grid's `time`).
+struct XdmfSeries {
+  std::string name;
+  std::vector<XdmfGrid> steps;
 };
 
 /// The XDMF text of the grids, referencing `hdf5_file_name` (a name relative
 /// to the XDMF file).
 std::string xdmf_text(const std::string& hdf5_file_name, const std::vector<XdmfGrid>& grids);
 
-/// The same, followed by the temporal collection `series_name` of `steps`
-/// (GridType="Collection" CollectionType="Temporal", each step a spatial
-/// collection with its <Time>, the shortest text that reads back as the same double). No
-/// collection when `steps` is empty.
+/// The same, followed by one temporal collection (GridType="Collection"
+/// CollectionType="Temporal") per series with steps, each step's <Time> the
+/// shortest text that reads back as the same double. ParaView shows each
+/// series as one block under the series' name, the same at every time.
 std::string xdmf_text(const std::string& hdf5_file_name, const std::vector<XdmfGrid>& grids,
-                      const std::string& series_name, const std::vector<XdmfTimeStep>& steps);
+                      const std::vector<XdmfSeries>& series);
 
 /// Writes `xdmf_path` with the grids, referencing `hdf5_file` by its file name
 /// (the two files live side by side). Grids with time >= 0 form one temporal

@@ -2,7 +2,7 @@
 // The field snapshots of a realisation's bulk file (docs/store.md, "Field
 // snapshots"): /fields/time, /fields/<k>/{cell,corner,vertex}/<field>,
 // /fields/<k>/cracks/..., the corner mesh /mesh/corner_vertices and
-// /mesh/corner_triangles, and their XDMF temporal collection "fields".
+// /mesh/corner_triangles, and their XDMF temporal collections.
 #include <vector>
 
 #include "sdgfrac/io/hdf5_file.hpp"
@@ -17,9 +17,10 @@ void check_field_sizes(const BulkData& bulk);
 /// Writes the snapshots of `bulk` into `file` (nothing when it has none).
 void write_fields(io::Hdf5File& file, const BulkData& bulk);
 
-/// One XDMF time step per snapshot: the grids "front" (triangles: cell_* and
-/// vertex_* fields), "corners" (the corner mesh: corner_* fields) and
-/// "cracks" (that time's crack edges: damage, opening; when there are any).
-std::vector<io::XdmfTimeStep> field_time_steps(const BulkData& bulk);
+/// Three XDMF temporal collections, one grid per snapshot: "front" (the
+/// triangles with the cell_* and vertex_* fields), "corners" (the corner
+/// mesh with the corner_* fields) and "front_cracks" (that time's crack
+/// edges with damage and opening; times without crack edges left out).
+std::vector<io::XdmfSeries> field_series(const BulkData& bulk);
 
 }  // namespace sdgfrac::store

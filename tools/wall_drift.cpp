@@ -9,14 +9,16 @@
 //
 // Prints one line per flat front: time, max and RMS wall-vertex hoop error
 // relative to p, mean wall hoop stress / p, RMS error of the first ring of
-// cells / p, max |v|. Reference: Kirsch + Lame on the infinite plate (the
-// a^2/R^2 = 1 % finite-domain offset is below what this program looks for).
+// cells / p, max |v|. Reference: the static state at p(t) of the square with
+// the hole (engine/static_reference.hpp: Kirsch + p (Lame + a P2 correction)).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <string>
 
+#include "sdgfrac/engine/static_reference.hpp"
+#include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
@@ -45,22 +47,12 @@ double number(const std::map<std::string, std::string>& kv, const std::string& k
   return it == kv.end() ? fallback : std::stod(it->second);
 }
 
-/// Vertex value of the front: the front polynomial of each triangle of the
-/// star evaluated at the vertex, area-weighted (what nucleation compares).
-State vertex_value(const ElastodynamicsRun& run, int v) {
-  const mesh::Mesh& m = run.mesh();
-  State sum = State::Zero();
-  double area = 0;
-  for (int k = m.vertex_triangle_offset[v]; k < m.vertex_triangle_offset[v + 1]; ++k) {
-    const int t = m.vertex_triangles[k];
-    Eigen::Vector3d bary = Eigen::Vector3d::Zero();
-    for (int i = 0; i < 3; ++i)
-      if (m.triangles[t][i] == v) bary[i] = 1;
-    const double w = triangle_area(m, t);
-    sum += w * run.evaluate(t, bary);
-    area += w;
-  }
-  return sum / area;
+/// Polar stress of the vertex stress nucleation uses (fracture::vertex_stress).
+Eigen::Vector3d vertex_polar(const ElastodynamicsRun& run, int v, const mesh::Point& x) {
+  const Eigen::Matrix2d s = fracture::vertex_stress(run.mesh(), run.front(), v);
+  State q = State::Zero();
+  q.head<3>() << s(0, 0), s(1, 1), s(0, 1);
+  return polar_stress(q, x);
 }
 
 struct Drift : FlatFrontObserver {
@@ -68,9 +60,12 @@ struct Drift : FlatFrontObserver {
   double a = 0.1, p = 0, ramp = 0;
   std::function<double(double)> pressure;
   bool profile = false;
+  const UnperforatedWellboreStatics* statics = nullptr;
+  /// The static state at p(t) (static_reference.hpp), at the circle point x stands for when |x| < a.
   State exact(const mesh::Point& x, double t) const {
-    // Kirsch (unloaded wall) + Lame under p(t); uniform -p I when p = sigma_h = sigma_H.
-    return kirsch_state(in_situ, a, x) + lame_pressure_state(pressure(t), a, x);
+    State q = State::Zero();
+    q.head<3>() = statics->stress(in_situ, pressure(t), x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
+    return q;
   }
   void flat_front(const ElastodynamicsRun& run, double t) override {
     const mesh::Mesh& m = run.mesh();
@@ -79,10 +74,11 @@ struct Drift : FlatFrontObserver {
     for (std::size_t v = 0; v < m.vertex_count(); ++v) {
       if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
       const mesh::Point& x = m.vertices[v];
-      const double err = (polar_stress(vertex_value(run, static_cast<int>(v)), x)[1] - polar_stress(exact(x, t), x)[1]) / p;
+      const double h = vertex_polar(run, static_cast<int>(v), x)[1];
+      const double err = (h - polar_stress(exact(x, t), x)[1]) / p;
       emax = std::max(emax, std::abs(err));
       esq += err * err;
-      hoop += polar_stress(vertex_value(run, static_cast<int>(v)), x)[1] / p;
+      hoop += h / p;
       ++nw;
     }
     double ring = 0, vmax = 0;
@@ -161,7 +157,9 @@ int main(int argc, char** argv) {
     setup.boundary.wellbore = BoundaryCondition::traction_of([kirsch](const mesh::Point& x, double) { return kirsch(x); });
   std::printf("# wall_drift: %zu vertices, %zu triangles, p = %d, ramp %g s, p_max %g Pa, in-situ %g Pa (r_s %g)\n",
               mesh.vertex_count(), mesh.triangle_count(), setup.order, ramp, p_max, in_situ.sigma_h, in_situ.anisotropy);
+  const UnperforatedWellboreStatics statics(g, setup.material);
   Drift obs;
+  obs.statics = &statics;
   obs.in_situ = in_situ;
   obs.a = a;
   obs.p = p_max;
@@ -183,7 +181,7 @@ int main(int argc, char** argv) {
         if (e.tag == mesh::EdgeTag::wellbore_wall)
           chords.push_back((mesh.vertices[e.vertices[0]] - mesh.vertices[e.vertices[1]]).norm());
       }
-      const double err = (polar_stress(vertex_value(run, static_cast<int>(v)), x)[1] - polar_stress(obs.exact(x, end), x)[1]) / p_max;
+      const double err = (vertex_polar(run, static_cast<int>(v), x)[1] - polar_stress(obs.exact(x, end), x)[1]) / p_max;
       std::printf("# vertex %5zu  angle %7.2f deg  chords %.4f %.4f  star %d  hoop error/p %8.4f\n", v,
                   std::atan2(x.y(), x.x()) * 180 / M_PI, chords.size() > 0 ? chords[0] : 0.0, chords.size() > 1 ? chords[1] : 0.0,
                   mesh.vertex_triangle_offset[v + 1] - mesh.vertex_triangle_offset[v], err);

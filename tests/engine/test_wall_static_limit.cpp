@@ -1,0 +1,221 @@
+// Static limit of the wellbore problem (issue: wall stress drift): the wall
+// pressure ramped to p and held, no perforations, no fracture, absorbing far
+// field against the Kirsch state (r_s = 1.5). Once the waves have left, the
+// SDG state must be the static one and stay there: the hoop and radial stress
+// at every wall vertex and in the annuli r = 2a, 3a against an independent
+// static solution: Kirsch (exact for the hole in the square carrying the Kirsch
+// traction) + p x the unit-pressure field of a P2 finite-element solve on a
+// much finer mesh of the same domain (statics/, docs/statics.md; its own mesh
+// convergence is checked here too). docs/verification-sdg.md, "Wall stress
+// under a held pressure".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+
+#include "sdgfrac/engine/static_reference.hpp"
+#include "sdgfrac/engine/wellbore_boundary.hpp"
+#include "sdgfrac/fracture/crack_growth.hpp"
+#include "sdgfrac/mesh/wellbore_mesh.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+#include "sdgfrac/sdg/kirsch.hpp"
+#include "sdgfrac/statics/static_elasticity.hpp"
+
+using namespace sdgfrac;
+
+namespace {
+
+constexpr double pressure = 10e6;  // p [Pa]
+
+RealisationSpec wall_spec(double h_min, double h_max, int order, bool curved_wall) {
+  RealisationSpec spec;
+  spec.geometry.perforation_count = 0;
+  spec.mesh.h_min = h_min;
+  spec.mesh.h_max = h_max;
+  spec.in_situ = {2.425e6, 1.5};
+  spec.numerics.order = order;
+  spec.numerics.curved_wall = curved_wall;
+  spec.loading.peak_pressure = pressure;
+  const double transit = spec.geometry.wellbore_radius / sdg::ElasticMedium::from(spec.material).dilatational_speed();
+  spec.loading.ramp_time = 20 * transit;  // a / c_p = 33.5 us: ramped over 0.67 ms, then held
+  return spec;
+}
+
+double transit_time(const RealisationSpec& spec) {
+  return spec.geometry.wellbore_radius / sdg::ElasticMedium::from(spec.material).dilatational_speed();
+}
+
+/// The static state: Kirsch + p (Lame + the square's P2 correction), static_reference.hpp.
+const UnperforatedWellboreStatics& reference(double h_min) {
+  static std::map<double, std::unique_ptr<UnperforatedWellboreStatics>> cache;
+  auto& slot = cache[h_min];
+  if (!slot) slot = std::make_unique<UnperforatedWellboreStatics>(mesh::WellboreGeometry{}, Material{}, h_min);
+  return *slot;
+}
+
+/// Static (sigma_rr, sigma_tt) at x.
+Eigen::Vector2d static_polar(const RealisationSpec& spec, const mesh::Point& x, double h_min_reference = 0.006) {
+  sdg::State q = sdg::State::Zero();
+  q.head<3>() = reference(h_min_reference).stress(spec.in_situ, pressure, x);
+  return sdg::polar_stress(q, x).head<2>();
+}
+
+/// Polar (sigma_rr, sigma_tt) of the vertex stress nucleation uses (fracture::vertex_stress).
+Eigen::Vector2d vertex_polar(const sdg::ElastodynamicsRun& run, int v, const mesh::Point& x) {
+  const Eigen::Matrix2d s = fracture::vertex_stress(run.mesh(), run.front(), v);
+  sdg::State q = sdg::State::Zero();
+  q.head<3>() << s(0, 0), s(1, 1), s(0, 1);
+  return sdg::polar_stress(q, x).head<2>();
+}
+
+struct Errors {
+  double wall_hoop = 0, wall_radial = 0, annulus = 0;  ///< largest |error| / p
+};
+
+struct StaticLimit : sdg::FlatFrontObserver {
+  RealisationSpec spec;
+  std::vector<double> times;
+  std::vector<Errors> errors;
+  void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
+    const mesh::Mesh& m = run.mesh();
+    const double a = spec.geometry.wellbore_radius;
+    Errors e;
+    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+      if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
+      // The point of the circle the vertex stands for (Steiner points of the
+      // mesher sit on the chords, inside the circle).
+      const mesh::Point x = m.vertices[v].normalized() * a * (1 + 1e-9);
+      const Eigen::Vector2d h = vertex_polar(run, static_cast<int>(v), x);
+      const Eigen::Vector2d s = static_polar(spec, x);
+      if (std::getenv("WALL_STATIC_VERBOSE"))
+        std::printf("    vertex %zu at %.1f deg: hoop %.4f p (static %.4f p), radial %.4f p (static %.4f p)\n", v,
+                    std::atan2(x.y(), x.x()) * 180 / M_PI, h[1] / pressure, s[1] / pressure, h[0] / pressure, s[0] / pressure);
+      e.wall_radial = std::max(e.wall_radial, std::abs(h[0] - s[0]) / pressure);
+      e.wall_hoop = std::max(e.wall_hoop, std::abs(h[1] - s[1]) / pressure);
+    }
+    for (std::size_t k = 0; k < m.triangle_count(); ++k) {
+      const auto& tri = m.triangles[k];
+      const mesh::Point c = (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]) / 3.0;
+      const double r = c.norm() / a;
+      if (std::abs(r - 2) > 0.1 && std::abs(r - 3) > 0.1) continue;
+      const Eigen::Vector2d h =
+          sdg::polar_stress(run.evaluate(static_cast<int>(k), Eigen::Vector3d::Constant(1.0 / 3)), c).head<2>();
+      e.annulus = std::max(e.annulus, (h - static_polar(spec, c)).cwiseAbs().maxCoeff() / pressure);
+    }
+    times.push_back(t);
+    errors.push_back(e);
+    std::printf("  t = %7.1f a/c_p: wall hoop %.4f, wall radial %.4f, annuli 2a/3a %.4f (max |error| / p)\n",
+                t / transit_time(spec), e.wall_hoop, e.wall_radial, e.annulus);
+  }
+};
+
+/// Runs to each of `transits` (in a / c_p) and returns the errors there.
+StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_wall, std::vector<double> transits) {
+  StaticLimit obs;
+  obs.spec = wall_spec(h_min, h_max, order, curved_wall);
+  const mesh::Mesh mesh = mesh::make_wellbore_mesh(obs.spec.geometry, obs.spec.mesh);
+  sdg::ElastodynamicsRun run(wellbore_run_setup(obs.spec, mesh));
+  std::vector<double> flats;
+  for (std::size_t i = 0; i + 1 < transits.size(); ++i) flats.push_back(transits[i] * transit_time(obs.spec));
+  run.run(transits.back() * transit_time(obs.spec), flats, &obs);
+  return obs;
+}
+
+}  // namespace
+
+TEST(WallStaticLimit, ReferenceIsMeshConverged) {
+  // The P2 correction at h_min = 6 mm against one at 3 mm, at the wall and at 2a.
+  RealisationSpec spec = wall_spec(0.025, 0.2, 1, true);
+  double worst = 0;
+  for (double angle = 0; angle < 2 * M_PI; angle += 0.1)
+    for (double r : {0.1 * (1 + 1e-9), 0.2}) {
+      const mesh::Point x = r * mesh::Point(std::cos(angle), std::sin(angle));
+      worst = std::max(worst, (static_polar(spec, x, 0.006) - static_polar(spec, x, 0.003)).cwiseAbs().maxCoeff() / pressure);
+    }
+  std::printf("  largest difference 6 mm vs 3 mm reference: %.2e p\n", worst);
+  EXPECT_LT(worst, 1e-3);
+  // And the square's effect is there: the mean wall hoop stress of the
+  // pressure part is above Lame's p (about 1.018 p; a ring of outer radius
+  // 1 m would give (b^2 + a^2) / (b^2 - a^2) = 1.020 p).
+  double mean = 0;
+  int n = 0;
+  for (double angle = 0; angle < 2 * M_PI; angle += 0.05, ++n) {
+    const mesh::Point x = 0.1 * (1 + 1e-9) * mesh::Point(std::cos(angle), std::sin(angle));
+    mean += (static_polar(spec, x)[1] - sdg::polar_stress(sdg::kirsch_state(spec.in_situ, 0.1, x), x)[1]) / pressure;
+  }
+  EXPECT_NEAR(mean / n, 1.018, 0.004);
+}
+
+namespace {
+
+/// Largest wall-vertex hoop error / p of a static P2 finite-element solve on
+/// the SDG run's own mesh (stress of degree 1, like the SDG front at p = 1;
+/// pressure along the circle's normal): what a linear stress field on these
+/// wall elements can do at a vertex.
+double static_fe_wall_error(double h_min, double h_max) {
+  const RealisationSpec spec = wall_spec(h_min, h_max, 1, true);
+  const mesh::Mesh m = mesh::make_wellbore_mesh(spec.geometry, spec.mesh);
+  const statics::StaticProblem problem(m, spec.material, 2);
+  statics::StaticLoad load = statics::StaticLoad::unit_wellbore_pressure();
+  load.wall = [](const mesh::Point& x, const Eigen::Vector2d&) -> Eigen::Vector2d { return x.normalized(); };
+  const statics::StaticField field = problem.solve(load);
+  double worst = 0;
+  for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+    if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
+    const mesh::Point x = m.vertices[v].normalized() * spec.geometry.wellbore_radius * (1 + 1e-9);
+    sdg::State q = sdg::kirsch_state(spec.in_situ, spec.geometry.wellbore_radius, x);
+    q.head<3>() += pressure * field.vertex_stress(static_cast<int>(v));
+    worst = std::max(worst, std::abs(sdg::polar_stress(q, x)[1] - static_polar(spec, x)[1]) / pressure);
+  }
+  std::printf("  static P2 finite elements on the same mesh: wall hoop %.4f (max |error| / p)\n", worst);
+  return worst;
+}
+
+void expect_static(const StaticLimit& obs, double wall_tolerance, double annulus_tolerance) {
+  ASSERT_FALSE(obs.errors.empty());
+  for (std::size_t i = 0; i < obs.errors.size(); ++i) {
+    EXPECT_LT(obs.errors[i].wall_hoop, wall_tolerance) << "t = " << obs.times[i];
+    EXPECT_LT(obs.errors[i].wall_radial, wall_tolerance) << "t = " << obs.times[i];
+    EXPECT_LT(obs.errors[i].annulus, annulus_tolerance) << "t = " << obs.times[i];
+  }
+}
+
+}  // namespace
+
+// At p = 1 the front's stress is linear on each triangle: on the coarse mesh
+// (25 mm wall elements, a = 0.1 m) no linear field reaches 2 % at the wall
+// vertices: the static P2 finite-element solution on the same mesh misses by
+// 8 % (and by 4.7 % on the default mesh). There the SDG static limit must be
+// as good as that solve (10 % slack) and 2 % everywhere else.
+TEST(WallStaticLimit, CoarseMeshOrder1StaysStaticTo1000Transits) {
+  const double fe = static_fe_wall_error(0.025, 0.2);
+  const StaticLimit obs = run_static_limit(0.025, 0.2, 1, true, {100, 1000});
+  expect_static(obs, std::max(0.02, 1.1 * fe), 0.02);
+  // And it stays put: no growth between 100 and 1000 a/c_p (3.4 ms to 33.5 ms).
+  EXPECT_LT(obs.errors.back().wall_hoop, obs.errors.front().wall_hoop + 0.005);
+  EXPECT_LT(obs.errors.back().annulus, obs.errors.front().annulus + 0.005);
+}
+
+TEST(WallStaticLimit, CoarseMeshOrder2IsStaticAt100Transits) {
+  expect_static(run_static_limit(0.025, 0.2, 2, true, {100}), 0.02, 0.02);
+}
+
+TEST(WallStaticLimit, DefaultMeshOrder1IsStaticAt100Transits) {
+  const double fe = static_fe_wall_error(0.0125, 0.1);
+  expect_static(run_static_limit(0.0125, 0.1, 1, true, {100}), std::max(0.02, 1.1 * fe), 0.02);
+}
+
+// About 5 minutes of one core: not in CI; figures in docs/verification-sdg.md (run with
+// --gtest_also_run_disabled_tests --gtest_filter=WallStaticLimit.DISABLED_DefaultMeshOrder2*).
+TEST(WallStaticLimit, DISABLED_DefaultMeshOrder2IsStaticAt100Transits) {
+  expect_static(run_static_limit(0.0125, 0.1, 2, true, {100}), 0.02, 0.02);
+}
+
+TEST(WallStaticLimit, ChordLoadedWallLeavesTheStaticState) {
+  // The check can fail: the old treatment (-p n on every chord) is far off by 100 a/c_p.
+  const StaticLimit obs = run_static_limit(0.025, 0.2, 1, false, {100});
+  EXPECT_GT(obs.errors.back().wall_hoop, 0.2);
+}

@@ -102,7 +102,7 @@ void BM_NucleationCheckPerVertex(benchmark::State& state) {
   }
   std::size_t i = 0, requests = 0;
   for (auto _ : state) {
-    const auto found = crack_requests(stresses[i % stresses.size()], 1.0, 2.9e6, samples);
+    const auto found = crack_requests(stresses[i % stresses.size()], ShearCriterion::paper(1.0), 2.9e6, samples);
     for (const auto& r : found) {
       const auto edge = best_aligned_edge(m, vertex, r.crack_angle, cracked);
       benchmark::DoNotOptimize(edge);
@@ -120,7 +120,7 @@ BENCHMARK(BM_NucleationCheckPerVertex)->Arg(90)->Arg(360);
 void BM_NucleationCheckBelowStrength(benchmark::State& state) {
   Eigen::Matrix2d s;
   s << -2.4e6, 0.3e6, 0.3e6, 1.0e6;
-  for (auto _ : state) benchmark::DoNotOptimize(crack_requests(s, 1.0, 2.9e6));
+  for (auto _ : state) benchmark::DoNotOptimize(crack_requests(s, ShearCriterion::paper(1.0), 2.9e6));
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_NucleationCheckBelowStrength);

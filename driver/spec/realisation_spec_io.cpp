@@ -95,6 +95,11 @@ std::vector<Entry> make_entries() {
       number("damage.relaxation_time", D::time, FIELD(damage.relaxation_time), "tau_r, eq. (6)"),
       number("damage.h_decay", D::dimensionless, FIELD(damage.h_decay), "a in H(x) = exp(-a x), eq. (6)"),
       number("damage.beta_s", D::dimensionless, FIELD(damage.beta_s), "shear stress factor, eq. (8)"),
+      choice<ShearDrive>("damage.shear_drive", {{"paper", ShearDrive::paper}, {"frictional", ShearDrive::frictional}},
+                         FIELD(damage.shear_drive),
+                         "shear term of (8): paper = beta_s |s_t|, frictional = beta_s <|s_t| - mu_s <-s_n>_+>_+"),
+      number("damage.mu_s", D::dimensionless, FIELD(damage.shear_friction),
+             "friction coefficient of the frictional shear drive, eq. (8)"),
       number("damage.beta_delta", D::dimensionless, FIELD(damage.beta_delta), "displacement mode mixity, eq. (9)"),
       number("damage.s_lo", D::stress, FIELD(damage.s_lo), "onset effective stress, eq. (10a)"),
       number("damage.delta_lo", D::length, FIELD(damage.delta_lo), "onset effective jump, eq. (10b)"),
@@ -386,6 +391,7 @@ void validate(const RealisationSpec& s, const std::string& source) {
   positive("damage.relaxation_time", s.damage.relaxation_time);
   positive("damage.h_decay", s.damage.h_decay);
   non_negative("damage.beta_s", s.damage.beta_s);
+  non_negative("damage.mu_s", s.damage.shear_friction);
   non_negative("damage.beta_delta", s.damage.beta_delta);
   non_negative("damage.s_lo", s.damage.s_lo);
   non_negative("damage.delta_lo", s.damage.delta_lo);

@@ -94,7 +94,7 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   if (!options_.requests_on_outer_boundary && (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
     return made;
   const double strength = cracks_->vertex_strength()[vertex];
-  const auto requests = crack_requests(stress, cracks_->model().beta_s, strength, options_.samples);
+  const auto requests = crack_requests(stress, shear_criterion(cracks_->model()), strength, options_.samples);
   if (requests.empty()) return made;
   const CrackArrival here = arrival_[static_cast<std::size_t>(vertex)];
   const bool on_crack = std::isfinite(here.time);

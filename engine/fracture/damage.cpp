@@ -19,6 +19,23 @@ double effective_stress(const Eigen::Vector2d& bonded_traction, double beta_s) {
   return std::sqrt(normal * normal + shear * shear);  // stresses never overflow a square: no hypot needed
 }
 
+ShearCriterion shear_criterion(const DamageModel& model) {
+  return {model.beta_s, model.shear_drive, model.shear_friction};
+}
+
+double shear_drive(double normal_traction, double tangential_traction, const ShearCriterion& criterion) {
+  const double shear = std::abs(tangential_traction);
+  if (criterion.drive == ShearDrive::paper) return shear;  // |s_t|, eq. (8) as printed (sign: docs/fracture.md)
+  // Coulomb excess <|s_t| - mu_s <-s_n>_+>_+: friction of the compressed plane resists the shear.
+  return positive_part(shear - criterion.mu_s * positive_part(-normal_traction));
+}
+
+double effective_stress(const Eigen::Vector2d& bonded_traction, const ShearCriterion& criterion) {
+  const double normal = positive_part(bonded_traction[0]);  // <s_n>_+, eq. (8)
+  const double shear = criterion.beta_s * shear_drive(bonded_traction[0], bonded_traction[1], criterion);
+  return std::sqrt(normal * normal + shear * shear);
+}
+
 double effective_jump(const Eigen::Vector2d& jump, double beta_delta) {
   const double opening = positive_part(jump[0]);  // <delta_1>_+, eq. (9): no damage by interpenetration
   const double sliding = beta_delta * jump[1];
@@ -45,7 +62,7 @@ double combine_target_damage(double traction_damage, double jump_damage) {
 
 double target_damage(const Eigen::Vector2d& bonded_traction, const Eigen::Vector2d& jump,
                      const DamageModel& model, double strength) {
-  const double ds = traction_target_damage(effective_stress(bonded_traction, model.beta_s), model.s_lo, strength);
+  const double ds = traction_target_damage(effective_stress(bonded_traction, shear_criterion(model)), model.s_lo, strength);
   const double dd = jump_target_damage(effective_jump(jump, model.beta_delta), model.delta_lo, model.delta_bar);
   return combine_target_damage(ds, dd);
 }
@@ -80,6 +97,8 @@ void validate(const DamageModel& m) {
   if (!(m.relaxation_time > 0)) throw InputError(src, "damage.relaxation_time", str(m.relaxation_time), "must be > 0");
   if (!(m.h_decay > 0)) throw InputError(src, "damage.h_decay", str(m.h_decay), "must be > 0");
   if (!(m.beta_s >= 0)) throw InputError(src, "damage.beta_s", str(m.beta_s), "must be >= 0");
+  if (!(m.shear_friction >= 0))
+    throw InputError(src, "damage.mu_s", str(m.shear_friction), "must be >= 0");
   if (!(m.beta_delta >= 0)) throw InputError(src, "damage.beta_delta", str(m.beta_delta), "must be >= 0");
   if (!(m.s_lo >= 0)) throw InputError(src, "damage.s_lo", str(m.s_lo), "must be >= 0");
   if (!(m.delta_lo >= 0)) throw InputError(src, "damage.delta_lo", str(m.delta_lo), "must be >= 0");

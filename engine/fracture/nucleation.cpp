@@ -40,8 +40,12 @@ double golden_max(F f, double a, double b) {
 // d(s^2)/dtheta = 4 s_t ((1 - beta^2) s_n + beta^2 m) on the tensile branch
 // and 4 beta^2 s_t (m - s_n) on the compressive one (s_n = m + R cos(2theta - phi),
 // s_t = -R sin(2theta - phi)): principal planes (s_t = 0), maximum-shear planes
-// (s_n = m), s_n = beta^2 m / (beta^2 - 1), and the kinks s_n = 0.
-std::vector<double> candidate_planes(double m, double r, double sxy, double beta_s) {
+// (s_n = m), s_n = beta^2 m / (beta^2 - 1), and the kinks s_n = 0. The
+// frictional drive beta (R |sin psi| + mu (m + R cos psi)) on the compressive
+// branch (psi = 2theta - phi) is stationary at tan psi = +-1/mu: the Coulomb
+// planes, added when the criterion is frictional.
+std::vector<double> candidate_planes(double m, double r, double sxy, const ShearCriterion& criterion) {
+  const double beta_s = criterion.beta_s;
   std::vector<double> out;
   const double R = std::hypot(r, sxy);
   if (!(R > 0)) return out;
@@ -55,6 +59,10 @@ std::vector<double> candidate_planes(double m, double r, double sxy, double beta
   level(0.0);
   const double b2 = beta_s * beta_s;
   if (std::abs(b2 - 1) > 1e-12) level(b2 * m / (b2 - 1));
+  if (criterion.drive == ShearDrive::frictional) {
+    const double coulomb = std::atan2(1.0, criterion.mu_s);  // tan psi = 1/mu
+    add(phi + coulomb), add(phi - coulomb);
+  }
   return out;
 }
 
@@ -68,12 +76,12 @@ Eigen::Vector2d plane_traction(const Eigen::Matrix2d& stress, double theta) {
   return {n.dot(s), t.dot(s)};
 }
 
-double plane_effective_stress(const Eigen::Matrix2d& stress, double theta, double beta_s) {
-  return effective_stress(plane_traction(stress, theta), beta_s);  // eq. (8)
+double plane_effective_stress(const Eigen::Matrix2d& stress, double theta, const ShearCriterion& criterion) {
+  return effective_stress(plane_traction(stress, theta), criterion);  // eq. (8)
 }
 
-std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress, double beta_s,
-                                                            int samples) {
+std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress,
+                                                            const ShearCriterion& criterion, int samples) {
   if (samples < 8) throw std::invalid_argument("effective_stress_maxima: needs at least 8 samples");
   const int n = samples;
   const double h = pi / n;
@@ -86,7 +94,7 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
   std::vector<double> f(n);
   double c2 = 1.0, s2 = 0.0;
   for (int k = 0; k < n; ++k) {
-    f[k] = effective_stress({m + r * c2 + sxy * s2, -r * s2 + sxy * c2}, beta_s);
+    f[k] = effective_stress({m + r * c2 + sxy * s2, -r * s2 + sxy * c2}, criterion);
     const double c = c2 * cr - s2 * sr;
     s2 = s2 * cr + c2 * sr, c2 = c;
   }
@@ -98,7 +106,7 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
   const double tol = 1e-9 * fmax;
   auto make = [&](double theta, double width) {
     theta = wrap_pi(theta);
-    return EffectiveStressMaximum{theta, wrap_pi(theta + pi / 2), plane_effective_stress(stress, theta, beta_s), width};
+    return EffectiveStressMaximum{theta, wrap_pi(theta + pi / 2), plane_effective_stress(stress, theta, criterion), width};
   };
   if (fmax - fmin <= tol) {
     maxima.push_back(make(0.0, pi));
@@ -119,13 +127,13 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
     if (runs.empty() || std::abs(at(k) - at(k - 1)) > tol) runs.push_back({k, k});
     else runs.back().last = k;
   }
-  const std::vector<double> candidates = candidate_planes(m, r, sxy, beta_s);
+  const std::vector<double> candidates = candidate_planes(m, r, sxy, criterion);
   for (const Run& r : runs) {
     const bool rises_in = at(r.first) > at(r.first - 1);
     const bool falls_out = at(r.last) > at(r.last + 1);
     if (!rises_in || !falls_out) continue;
     if (r.first == r.last) {  // isolated maximum: refine between the sampled neighbours
-      auto s_of = [&](double th) { return plane_effective_stress(stress, th, beta_s); };
+      auto s_of = [&](double th) { return plane_effective_stress(stress, th, criterion); };
       const double lo = (r.first - 1) * h, hi = (r.first + 1) * h;
       double theta = golden_max(s_of, lo, hi);
       // Golden section finds a smooth maximum only to ~sqrt(eps); an analytic
@@ -149,7 +157,8 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
   return maxima;
 }
 
-double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s) {
+double effective_stress_bound(const Eigen::Matrix2d& stress, const ShearCriterion& criterion) {
+  const double beta_s = criterion.beta_s;  // the frictional drive is <= |s_t|: the paper's bounds hold
   // Two bounds of s(theta)^2 = <s_n>_+^2 + beta^2 s_t^2, eq. (8), on the Mohr
   // circle s_n = m + R cos psi, s_t = R sin psi:
   //  (a) <= max(1, beta^2) |sigma n|^2 <= max(1, beta^2) max |lambda_i|^2 (tight in uniaxial tension);
@@ -164,11 +173,11 @@ double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s) {
   return std::min(by_principal, by_branches);
 }
 
-std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, double beta_s, double strength,
-                                                   int samples) {
+std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, const ShearCriterion& criterion,
+                                                   double strength, int samples) {
   std::vector<EffectiveStressMaximum> requests;
-  if (effective_stress_bound(stress, beta_s) <= strength) return requests;  // no plane can exceed s_bar
-  for (const auto& m : effective_stress_maxima(stress, beta_s, samples))
+  if (effective_stress_bound(stress, criterion) <= strength) return requests;  // no plane can exceed s_bar
+  for (const auto& m : effective_stress_maxima(stress, criterion, samples))
     if (m.effective_stress > strength) requests.push_back(m);  // s(theta) exceeds s_bar(V): active crack tip
   return requests;
 }

@@ -74,6 +74,22 @@ TEST(RealisationSpec, MaxTipSpeedIsASpeedAndZeroMeansRayleigh) {
   EXPECT_NO_THROW(spec::load_realisation_spec({}, {"nucleation.max_tip_speed=0"}));
 }
 
+// The shear drive of (8) is a choice, its friction coefficient a
+// non-negative number; both are in the canonical TOML.
+TEST(RealisationSpec, ShearDriveIsAChoiceAndItsFrictionMustNotBeNegative) {
+  RealisationSpec s;
+  spec::set_key(s, "damage.shear_drive", "frictional", "test");
+  EXPECT_EQ(s.damage.shear_drive, ShearDrive::frictional);
+  spec::set_key(s, "damage.mu_s", "0.45", "test");
+  EXPECT_DOUBLE_EQ(s.damage.shear_friction, 0.45);
+  auto bad = expect_input_error([&] { spec::set_key(s, "damage.shear_drive", "coulomb", "test"); });
+  EXPECT_EQ(bad.key(), "damage.shear_drive");
+  EXPECT_NE(std::string(bad.what()).find("frictional"), std::string::npos);
+  EXPECT_EQ(expect_input_error([] { spec::load_realisation_spec({}, {"damage.mu_s=-0.1"}); }).key(), "damage.mu_s");
+  EXPECT_NE(spec::to_toml(s).find("shear_drive = \"frictional\""), std::string::npos);
+  EXPECT_NE(spec::to_toml(s).find("mu_s = 0.45"), std::string::npos);
+}
+
 TEST(RealisationSpec, RefusesWrongUnitsUnknownKeysAndBadChoices) {
   RealisationSpec s;
   auto e1 = expect_input_error([&] { spec::set_key(s, "loading.ramp_time", "10MPa", "test"); });

@@ -131,6 +131,34 @@ TEST(TargetDamage, EffectiveStressIgnoresCompressionAndWeighsShear) {
   EXPECT_DOUBLE_EQ(effective_stress({-1e6, 0.0}, 1.0), 0.0);
 }
 
+// Frictional shear drive: beta_s <|s_t| - mu_s <-s_n>_+>_+. Hand values
+// with mu_s = 0.6: s_n = -3 MPa takes 1.8 MPa off the shear.
+TEST(TargetDamage, FrictionalShearDriveEqualsThePapersInTensionAndLosesMuTimesPressureInCompression) {
+  const auto f = ShearCriterion::frictional(1.0, 0.6);
+  EXPECT_DOUBLE_EQ(effective_stress({3e6, 4e6}, f), 5e6);  // s_n >= 0: (8) as printed
+  EXPECT_DOUBLE_EQ(effective_stress({3e6, 4e6}, f), effective_stress({3e6, 4e6}, 1.0));
+  EXPECT_DOUBLE_EQ(effective_stress({0.0, -4e6}, f), 4e6);  // no friction without contact pressure
+  EXPECT_NEAR(effective_stress({-3e6, 4e6}, f), 2.2e6, 1e-6);  // 4 - 0.6 * 3
+  EXPECT_NEAR(effective_stress({-3e6, -4e6}, ShearCriterion::frictional(0.5, 0.6)), 1.1e6, 1e-6);
+  EXPECT_DOUBLE_EQ(effective_stress({-10e6, 4e6}, f), 0.0);  // friction 6 MPa holds 4 MPa of shear
+  EXPECT_DOUBLE_EQ(effective_stress({-3e6, 4e6}, ShearCriterion::paper(1.0)), 4e6);  // paper: no friction
+  EXPECT_DOUBLE_EQ(shear_drive(-3e6, -4e6, ShearCriterion::paper(0.5)), 4e6);  // drive is before beta_s
+}
+
+// The damage model's keys reach the target damage (10a): 2.2 MPa of
+// frictional drive against a strength of 4.4 MPa is D_t = 1/2.
+TEST(TargetDamage, TargetDamageUsesTheModelsShearDrive) {
+  DamageModel model;
+  model.beta_s = 1.0;
+  model.shear_drive = ShearDrive::frictional;
+  model.shear_friction = 0.6;
+  EXPECT_NEAR(target_damage({-3e6, 4e6}, {0.0, 0.0}, model, 4.4e6), 0.5, 1e-12);
+  model.shear_drive = ShearDrive::paper;
+  EXPECT_NEAR(target_damage({-3e6, 4e6}, {0.0, 0.0}, model, 4.4e6), 4.0 / 4.4, 1e-12);
+  model.shear_friction = -0.1;
+  EXPECT_THROW(validate(model), InputError);
+}
+
 TEST(TargetDamage, EffectiveJumpIgnoresInterpenetration) {
   EXPECT_DOUBLE_EQ(effective_jump({3e-6, 4e-6}, 1.0), 5e-6);
   EXPECT_DOUBLE_EQ(effective_jump({-3e-6, 4e-6}, 1.0), 4e-6);

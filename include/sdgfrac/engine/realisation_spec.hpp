@@ -41,11 +41,19 @@ struct Loading {
   double pressure(double t) const { return peak_pressure * std::min(t / ramp_time, 1.0); }
 };
 
+/// Shear drive of the effective stress (8) (docs/fracture.md, "Effective stress"):
+/// `paper`: beta_s |s_t| whatever the normal traction, as (8) is printed;
+/// `frictional`: beta_s <|s_t| - mu_s <-s_n>_+>_+, compression resists shear
+/// (Mohr-Coulomb with cohesion s_bar / beta_s); identical to `paper` for s_n >= 0.
+enum class ShearDrive { paper, frictional };
+
 /// Interfacial damage model, eqs. (6)-(11) (DESIGN §4 defaults).
 struct DamageModel {
   double relaxation_time = 30e-6;  ///< tau_r [s], eq. (6) (paper prints 30 ms, see DESIGN §4)
   double h_decay = 10.0;           ///< a in H(x) = exp(-a x), eq. (6)
   double beta_s = 1.0;             ///< shear stress factor, eq. (8)
+  ShearDrive shear_drive = ShearDrive::paper;  ///< form of the shear term of (8)
+  double shear_friction = 0.6;     ///< mu_s of the frictional shear drive (not the contact friction)
   double beta_delta = 1.0;         ///< displacement mode mixity, eq. (9)
   double s_lo = 0.0;               ///< onset effective stress, eq. (10a) [Pa]
   double delta_lo = 0.0;           ///< onset effective jump, eq. (10b) [m]

@@ -13,6 +13,31 @@ namespace sdgfrac::fracture {
 /// Positive part <x>_+.
 inline double positive_part(double x) { return x > 0.0 ? x : 0.0; }
 
+/// The effective-stress criterion of (8): beta_s and the form of the shear
+/// drive (docs/fracture.md, "Effective stress"). `paper` is (8) as printed;
+/// `frictional` lets compression resist shear with coefficient mu_s.
+struct ShearCriterion {
+  double beta_s = 1.0;
+  ShearDrive drive = ShearDrive::paper;
+  double mu_s = 0.0;  ///< used by `frictional` only
+
+  static ShearCriterion paper(double beta_s) { return {beta_s, ShearDrive::paper, 0.0}; }
+  static ShearCriterion frictional(double beta_s, double mu_s) { return {beta_s, ShearDrive::frictional, mu_s}; }
+};
+
+/// The criterion a damage model uses.
+ShearCriterion shear_criterion(const DamageModel& model);
+
+/// Shear drive of (8) for normal traction s_n and tangential traction s_t:
+/// paper |s_t|; frictional <|s_t| - mu_s <-s_n>_+>_+ (the Coulomb excess of
+/// the shear over the friction of the compressed plane; equal to |s_t| when
+/// s_n >= 0). Not yet multiplied by beta_s.
+double shear_drive(double normal_traction, double tangential_traction, const ShearCriterion& criterion);
+
+/// Effective stress of (8) with the criterion's shear drive:
+/// sqrt(<s_n>_+^2 + beta_s^2 drive(s_n, s_t)^2).
+double effective_stress(const Eigen::Vector2d& bonded_traction, const ShearCriterion& criterion);
+
 /// Effective stress s, eq. (8), of the bonded traction s_B (local frame):
 /// sqrt(<s_B^1>_+^2 + beta_s^2 <s_B^2>_+^2). In 2D there is one tangential
 /// component; the printed (8) applies <.>_+ to it too, so a negative shear

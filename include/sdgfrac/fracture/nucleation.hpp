@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "sdgfrac/fracture/damage.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 
 namespace sdgfrac::fracture {
@@ -23,7 +24,7 @@ Eigen::Vector2d plane_normal(double theta);
 Eigen::Vector2d plane_traction(const Eigen::Matrix2d& stress, double theta);
 
 /// Effective stress s(theta), eq. (8), on the plane of normal angle theta.
-double plane_effective_stress(const Eigen::Matrix2d& stress, double theta, double beta_s);
+double plane_effective_stress(const Eigen::Matrix2d& stress, double theta, const ShearCriterion& criterion);
 
 /// One local maximum of s(theta) over plane orientations.
 struct EffectiveStressMaximum {
@@ -39,19 +40,22 @@ struct EffectiveStressMaximum {
 /// golden-section search between their sampled neighbours. Returns nothing
 /// when s vanishes everywhere; one maximum at theta = 0 with plateau_width pi
 /// when s is the same on every plane (isotropic tension).
-std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress, double beta_s,
+std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress,
+                                                            const ShearCriterion& criterion,
                                                             int samples = 360);
 
 /// An upper bound of s(theta) over all planes: the smaller of max(1, beta_s)
 /// max |principal stress| (|sigma n| <= max |lambda_i|) and
 /// sqrt(max(lambda_1, 0)^2 + beta_s^2 R^2) (R: Mohr-circle radius). Below
-/// s_bar no plane can nucleate.
-double effective_stress_bound(const Eigen::Matrix2d& stress, double beta_s);
+/// s_bar no plane can nucleate. The frictional drive is never above the
+/// paper's, so the bound holds for both.
+double effective_stress_bound(const Eigen::Matrix2d& stress, const ShearCriterion& criterion);
 
 /// The crack requests at a vertex: the local maxima that exceed the vertex
 /// strength s_bar (V is then an active crack tip); several give branching.
 /// Returns at once when effective_stress_bound is below s_bar.
-std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, double beta_s, double strength,
+std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, const ShearCriterion& criterion,
+                                                   double strength,
                                                    int samples = 360);
 
 /// Angle between two undirected lines of angles a and b, in [0, pi/2].

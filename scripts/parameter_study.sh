@@ -22,7 +22,9 @@ python=/usr/bin/python3
 [ -x "$sdgfrac" ] || { echo "no sdgfrac binary at $sdgfrac (build it or set SDGFRAC)" >&2; exit 2; }
 mkdir -p "$out"
 
-base="loading.ramp_time=100us numerics.end_time=1ms seeds.strength=1"
+# The study's model is the design's first one, the paper's (8) with beta_s = 1 and
+# p_max = 40 MPa (the defaults before 2026-12-15), pinned so that it reproduces.
+base="damage.shear_drive=paper damage.beta_s=1 loading.peak_pressure=40MPa loading.ramp_time=100us numerics.end_time=1ms seeds.strength=1"
 # name | what varies | --set overrides on top of the baseline (later keys win)
 cases=(
   "baseline|baseline: t_r = 100 us, p_max = 40 MPa, beta_s = 1, Weibull, 12.5 mm / 0.1 m, seed 1|"

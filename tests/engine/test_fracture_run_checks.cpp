@@ -181,9 +181,19 @@ std::vector<TipStep> tip_steps(const FinishedRun& r, const std::vector<int>& edg
 }
 
 /// The paper's problem on a coarse mesh, overdriven: p_max = 40 MPa reached
-/// in 10 us, Weibull strengths (seed 7), 120 us simulated.
-RealisationSpec fracturing_spec() {
+/// in 10 us, Weibull strengths (seed 7), 120 us simulated; (8) as printed
+/// with beta_s = 1 (the model these checks and their figures in
+/// docs/fracture.md were made with, pinned since the defaults changed).
+RealisationSpec paper_model_spec() {
   RealisationSpec spec;
+  spec.damage.shear_drive = ShearDrive::paper;
+  spec.damage.beta_s = 1.0;
+  spec.loading.peak_pressure = 40e6;
+  return spec;
+}
+
+RealisationSpec fracturing_spec() {
+  RealisationSpec spec = paper_model_spec();
   spec.mesh.h_min = 0.04;
   spec.mesh.h_max = 0.3;
   spec.numerics.end_time = 120e-6;
@@ -202,7 +212,7 @@ RealisationSpec fracturing_spec() {
 /// perforation's network (the hole separates cracks that touch it), which
 /// is what the checks below look at.
 RealisationSpec single_perforation_spec() {
-  RealisationSpec spec;
+  RealisationSpec spec = paper_model_spec();
   spec.geometry.domain_size = 1.0;
   spec.geometry.perforation_count = 1;
   spec.geometry.perforation_length = 0.25;

@@ -98,7 +98,10 @@ TEST(CrackGrowth, TipGrowsOnlyForwardAlongAnObliqueRequest) {
 
 TEST(CrackGrowth, ConjugateShearRequestsBranchIntoTwoEdges) {
   auto g = grid::make_grid_cracks(12, 0, 0);
-  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  DamageModel paper;  // (8) as printed with beta_s = 1: shear counts under compression
+  paper.shear_drive = ShearDrive::paper;
+  paper.beta_s = 1.0;
+  CrackInterface cracks(g.mesh, paper, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
   CrackGrowth growth(cracks);
   const int V = g.id(6, 6);  // even vertex: both diagonals
   // Uniaxial compression 10 MPa along y: maxima C/2 = 5 MPa on planes at 45 and 135 deg.

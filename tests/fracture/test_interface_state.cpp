@@ -63,6 +63,8 @@ TEST(SweptInterval, LengthIsOneMinusSTimesTentHeightAndVanishesAtFarEnd) {
 
 TEST(InterfacePointUpdate, ConstantTargetsGiveExactJumpDamageAndDissipation) {
   DamageModel model;
+  model.shear_drive = ShearDrive::paper;  // the hand values are (8) as printed, beta_s = 1
+  model.beta_s = 1.0;
   const double strength = 3e6;
   // Opening interface: tensile traces, some damage: separation part, w > 0.
   const auto plus = side({2e6, 0.5e6}, {0.0, 0.0}), minus = side({2e6, 0.5e6}, {0.0, 0.0});
@@ -90,6 +92,8 @@ TEST(InterfacePointUpdate, ConstantTargetsGiveExactJumpDamageAndDissipation) {
 TEST(InterfacePointUpdate, TrapezoidalRuleAveragesStartAndEndTargetDamage) {
   DamageModel model;
   model.delta_bar = 1.0;  // jump damage negligible here
+  model.shear_drive = ShearDrive::paper;  // shear counts whatever the compression
+  model.beta_s = 1.0;
   const auto p0 = side({-5e6, 0.6e6}, {0, 0}), p1 = side({-5e6, 1.8e6}, {0, 0});  // stick contact: w = 0
   const InterfaceTargets a = interface_targets(p0, p0, 0.0, Vector2d::Zero(), 0.6);
   const InterfaceTargets b = interface_targets(p1, p1, 0.0, Vector2d::Zero(), 0.6);
@@ -120,6 +124,8 @@ TEST(CrackInterfaceState, FacetsFromBothEndsCoverTheEdgeHistoryExactly) {
   // ends at the closed form over the total time, whatever the tent sizes.
   auto g = grid::make_grid_cracks(4, 0, 0);
   DamageModel model;
+  model.shear_drive = ShearDrive::paper;  // D_t = beta_s |s_t| / s_bar = 0.5 under compression: (8) as printed
+  model.beta_s = 1.0;
   Loading loading;
   CrackInterface cracks(g.mesh, model, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
   const int e = g.edge(2, 2, 3, 2);
@@ -153,7 +159,8 @@ TEST(CrackInterfaceState, FacetsFromBothEndsCoverTheEdgeHistoryExactly) {
 
 TEST(Perforations, AreFullyDebondedAndCarryTheWellborePressure) {
   auto g = grid::make_grid_cracks(8, 4, 2);
-  Loading loading;  // 40 MPa over 100 us
+  Loading loading;
+  loading.peak_pressure = 40e6;  // 40 MPa over 100 us
   CrackInterface cracks(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
   ASSERT_EQ(cracks.crack_count(), 8u);
   const int e = g.edge(4, 4, 5, 4);
@@ -195,6 +202,7 @@ TEST(Perforations, AreFullyDebondedAndCarryTheWellborePressure) {
 TEST(Perforations, PressureEntersNewCracksOnlyWhenConnectedAndEnabled) {
   auto g = grid::make_grid_cracks(8, 1, 2);
   Loading loading;
+  loading.peak_pressure = 40e6;
   const std::vector<double> strength(g.mesh.vertex_count(), 3e6);
   const int grown = g.edge(6, 4, 7, 4);      // continues perforation 0 from its tip
   const int isolated = g.edge(2, 7, 3, 7);   // a microcrack

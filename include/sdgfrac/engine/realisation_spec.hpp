@@ -35,7 +35,7 @@ struct InSituStress {
 
 /// Wellbore pressure p(t) = p_max min(t / t_r, 1) on the wall and perforation faces.
 struct Loading {
-  double peak_pressure = 40e6;   ///< p_max [Pa] (not given by the paper)
+  double peak_pressure = 80e6;   ///< p_max [Pa] (not given by the paper; docs/fracture.md, "Defaults")
   double ramp_time = 100e-6;     ///< t_r [s]
   bool pressure_in_new_cracks = false;  ///< pressure also in new cracks connected to the wellbore
   double pressure(double t) const { return peak_pressure * std::min(t / ramp_time, 1.0); }
@@ -51,8 +51,8 @@ enum class ShearDrive { paper, frictional };
 struct DamageModel {
   double relaxation_time = 30e-6;  ///< tau_r [s], eq. (6) (paper prints 30 ms, see DESIGN §4)
   double h_decay = 10.0;           ///< a in H(x) = exp(-a x), eq. (6)
-  double beta_s = 1.0;             ///< shear stress factor, eq. (8)
-  ShearDrive shear_drive = ShearDrive::paper;  ///< form of the shear term of (8)
+  double beta_s = 0.5;             ///< shear stress factor, eq. (8): T / cohesion (docs/fracture.md, "Defaults")
+  ShearDrive shear_drive = ShearDrive::frictional;  ///< form of the shear term of (8)
   double shear_friction = 0.6;     ///< mu_s of the frictional shear drive (not the contact friction)
   double beta_delta = 1.0;         ///< displacement mode mixity, eq. (9)
   double s_lo = 0.0;               ///< onset effective stress, eq. (10a) [Pa]

@@ -143,6 +143,8 @@ std::vector<Entry> make_entries() {
       integer("seeds.mesh", FIELD(seeds.mesh), "seed of the mesh perturbation (0 = none)"),
       number("metrics.activation_length", D::length, FIELD(activation_length),
              "L_act: growth that makes a perforation active"),
+      number("metrics.process_zone_length", D::length, FIELD(process_zone_length),
+             "l_pz: a crack starting this close ahead of a perforation tip is that perforation's (0 = 2 h_min)"),
   };
 }
 
@@ -427,6 +429,7 @@ void validate(const RealisationSpec& s, const std::string& source) {
   }
   non_negative("output.energy_interval", s.output.energy_interval);
   positive("metrics.activation_length", s.activation_length);
+  non_negative("metrics.process_zone_length", s.process_zone_length);
 }
 
 std::string to_toml(const RealisationSpec& spec) {

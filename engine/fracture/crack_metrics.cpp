@@ -32,7 +32,7 @@ struct CrackGraph {
   std::vector<bool> in_graph;    // perforation, or new with D >= crack_damage
   std::vector<bool> perforation; // pre-existing
   std::vector<int> component;    // per network edge (of the graph), -1 if not in the graph
-  std::vector<int> component_perforation;  // lowest perforation index per component root, -1 if none
+  std::vector<std::vector<int>> perforations_of;  // per component root: its perforations, ascending
   std::vector<int> degree;       // per mesh vertex
   std::vector<std::vector<int>> incident;  // per mesh vertex: graph edges (network indices)
 };
@@ -61,14 +61,35 @@ CrackGraph build_graph(const mesh::Mesh& mesh, const CrackNetwork& net, const Ne
     for (std::size_t k = 1; k < inc.size(); ++k) uf.unite(inc[0], inc[k]);
   }
   g.component.assign(n, -1);
-  g.component_perforation.assign(n, -1);
+  g.perforations_of.assign(n, {});
+  auto attach = [&](int component, int k) {
+    auto& list = g.perforations_of[component];
+    if (std::find(list.begin(), list.end(), k) == list.end()) list.insert(std::upper_bound(list.begin(), list.end(), k), k);
+  };
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.in_graph[i]) continue;
     g.component[i] = uf.find(static_cast<int>(i));
-    if (g.perforation[i]) {
-      const int k = mesh.edges[g.mesh_edge[i]].perforation;
-      int& cp = g.component_perforation[g.component[i]];
-      if (cp < 0 || k < cp) cp = k;
+    if (g.perforation[i]) attach(g.component[i], mesh.edges[g.mesh_edge[i]].perforation);
+  }
+  // The near-tip process zone: a crack with a vertex (off the wall) within
+  // process_zone_length of a perforation tip, inside the cone of half-angle
+  // process_zone_half_angle about the perforation's direction, started at
+  // that tip (docs/fracture.md, "Crack-network metrics").
+  if (opt.process_zone_length > 0) {
+    const double cos_half = std::cos(opt.process_zone_half_angle);
+    for (std::size_t k = 0; k < mesh.perforation_tips.size(); ++k) {
+      const Eigen::Vector2d tip = mesh.vertices[mesh.perforation_tips[k]];
+      const Eigen::Vector2d root =
+          k < mesh.perforation_roots.size() ? mesh.vertices[mesh.perforation_roots[k]] : opt.wellbore_centre;
+      const Eigen::Vector2d along = (tip - root).normalized();
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+        if (g.incident[v].empty() || on_wall(mesh, static_cast<int>(v))) continue;
+        const Eigen::Vector2d r = mesh.vertices[v] - tip;
+        const double distance = r.norm();
+        if (!(distance > 0 && distance <= opt.process_zone_length && r.dot(along) >= distance * cos_half)) continue;
+        for (int i : g.incident[v])
+          if (!g.perforation[i]) attach(g.component[i], static_cast<int>(k));
+      }
     }
   }
   return g;
@@ -108,16 +129,9 @@ std::vector<double> perforation_growth(const mesh::Mesh& mesh, const CrackNetwor
   const CrackGraph g = build_graph(mesh, net, opt);
   std::vector<double> growth(perforation_count(mesh), 0.0);
   // A component joining several perforations grows each of them.
-  std::vector<std::vector<int>> perfs_of(net.edges.size());
-  for (std::size_t i = 0; i < net.edges.size(); ++i)
-    if (g.perforation[i]) {
-      auto& list = perfs_of[g.component[i]];
-      const int k = mesh.edges[g.mesh_edge[i]].perforation;
-      if (std::find(list.begin(), list.end(), k) == list.end()) list.push_back(k);
-    }
   for (std::size_t i = 0; i < net.edges.size(); ++i)
     if (g.in_graph[i] && !g.perforation[i])
-      for (int k : perfs_of[g.component[i]]) growth[k] += edge_length(mesh, net.edges[i]);
+      for (int k : g.perforations_of[g.component[i]]) growth[k] += edge_length(mesh, net.edges[i]);
   return growth;
 }
 
@@ -126,14 +140,16 @@ void assign_perforations(const mesh::Mesh& mesh, CrackNetwork& net, const Networ
   net.perforation.assign(net.edges.size(), -1);
   for (std::size_t i = 0; i < net.edges.size(); ++i) {
     if (g.in_graph[i]) {
-      net.perforation[i] = g.component_perforation[g.component[i]];
+      const auto& list = g.perforations_of[g.component[i]];
+      net.perforation[i] = list.empty() ? -1 : list.front();
       continue;
     }
     // A partly damaged edge touching a perforation network (off the wall) belongs to it.
     for (int v : net.edges[i]) {
       if (on_wall(mesh, v)) continue;
       for (int j : g.incident[v]) {
-        const int k = g.component_perforation[g.component[j]];
+        const auto& list = g.perforations_of[g.component[j]];
+        const int k = list.empty() ? -1 : list.front();
         if (k >= 0 && (net.perforation[i] < 0 || k < net.perforation[i])) net.perforation[i] = k;
       }
     }
@@ -146,14 +162,7 @@ void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& net, const Netw
   const int P = perforation_count(mesh);
   const std::vector<double> growth = perforation_growth(mesh, net, opt);
 
-  // Perforations of each component (a component can join several).
-  std::vector<std::vector<int>> perfs_of(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (g.perforation[i]) {
-      auto& list = perfs_of[g.component[i]];
-      const int k = mesh.edges[g.mesh_edge[i]].perforation;
-      if (std::find(list.begin(), list.end(), k) == list.end()) list.push_back(k);
-    }
+  const auto& perfs_of = g.perforations_of;  // per component (a component can join several)
 
   m.perforations.resize(P);
   for (int k = 0; k < P; ++k) {

@@ -96,6 +96,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   fracture::NetworkOptions network;  // DESIGN §6
   network.activation_length = spec.activation_length;
   network.wellbore_radius = spec.geometry.wellbore_radius;
+  network.process_zone_length = spec.near_tip_process_zone();
   result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
   for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
     result.metrics.perforations[k].index = static_cast<int>(k);

@@ -181,3 +181,98 @@ TEST(CrackMetrics, NetworkEdgeThatIsNoMeshEdgeIsRejected) {
   Metrics m;
   EXPECT_THROW(network_metrics(b.g.mesh, b.net, options(), m), std::invalid_argument);
 }
+
+// The near-tip process zone (docs/fracture.md, "Crack-network metrics"): a
+// crack that starts within l_pz of a perforation tip, inside the 30-degree
+// cone about the perforation's direction, started at that tip. Here
+// l_pz = 2 h (2 h_min of the grid) and L_act = 0.25 m (1.5 h).
+namespace {
+NetworkOptions with_process_zone() {
+  NetworkOptions o = options();
+  o.activation_length = 0.25;
+  o.process_zone_length = 2 * h;
+  return o;
+}
+}  // namespace
+
+TEST(CrackMetrics, ProcessZoneConnectedCrackCountsAsBefore) {
+  Builder b;
+  b.path(8, 6, 1, 0, 2);  // perforation 0 (+x, tip (8,6)) grows 2 cells from its tip
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, with_process_zone(), m);
+  EXPECT_TRUE(m.perforations[0].active);
+  EXPECT_EQ(m.active_perforations, 1);
+  EXPECT_EQ(m.microcracks, 0);
+  EXPECT_NEAR(perforation_growth(b.g.mesh, b.net, with_process_zone())[0], 2 * h, 1e-12);
+}
+
+TEST(CrackMetrics, CrackStartingOneElementAheadOfTheTipActivatesThePerforation) {
+  Builder b;
+  b.path(9, 6, 1, 0, 2);  // (9,6) -> (11,6): the edge (8,6)-(9,6) at the tip is not cracked
+  NetworkOptions o = with_process_zone();
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, o, m);
+  EXPECT_TRUE(m.perforations[0].active);  // its nearest vertex is h ahead, on the axis
+  EXPECT_EQ(m.microcracks, 0);
+  EXPECT_NEAR(m.perforations[0].fracture_length, 2 * h, 1e-12);
+  EXPECT_NEAR(m.perforations[0].radial_reach, 5 * h, 1e-12);  // (11,6)
+  assign_perforations(b.g.mesh, b.net, o);
+  EXPECT_EQ(b.net.perforation.back(), 0);
+  // Without the zone (connected cracks only, the rule before 2026-12-15) it is a microcrack.
+  o.process_zone_length = 0;
+  network_metrics(b.g.mesh, b.net, o, m);
+  EXPECT_FALSE(m.perforations[0].active);
+  EXPECT_EQ(m.microcracks, 1);
+  // Three cells ahead (3 h > l_pz) is too far.
+  Builder far;
+  far.path(11, 6, 1, 0, 1);
+  far.path(11, 6, 0, 1, 1);
+  network_metrics(far.g.mesh, far.net, with_process_zone(), m);
+  EXPECT_FALSE(m.perforations[0].active);
+  EXPECT_EQ(m.microcracks, 1);
+}
+
+TEST(CrackMetrics, OffAxisMicrocrackNextToTheTipDoesNotCount) {
+  Builder b;
+  // (8,7) -> (9,7) -> (10,7) -> (10,8), seen from the tip (8,6): (8,7) h away at 90 deg to the
+  // axis, (9,7) 1.41 h at 45 deg, (10,8) 2.83 h at 45 deg, (10,7) at 26.6 deg but 2.24 h > l_pz
+  // away: no vertex in the zone, although the crack is longer than L_act and next to the tip.
+  b.path(8, 7, 1, 0, 2);
+  b.path(10, 7, 0, 1, 1);
+  Metrics m;
+  network_metrics(b.g.mesh, b.net, with_process_zone(), m);
+  EXPECT_FALSE(m.perforations[0].active);
+  EXPECT_EQ(m.active_perforations, 0);
+  EXPECT_EQ(m.microcracks, 1);
+  EXPECT_EQ(perforation_growth(b.g.mesh, b.net, with_process_zone())[0], 0.0);
+}
+
+TEST(CrackMetrics, BranchJoiningTwoPerforationsGrowsBoth) {
+  Builder b;
+  // From perforation 0's tip (8,6) up to (8,8) and across to perforation 1's tip (6,8): 4 cells.
+  b.path(8, 6, 0, 1, 2);
+  b.path(8, 8, -1, 0, 2);
+  Metrics m;
+  NetworkOptions o = with_process_zone();
+  o.activation_length = 0.5;  // 3 h: reached only by counting the whole 4 h branch for each
+  network_metrics(b.g.mesh, b.net, o, m);
+  EXPECT_TRUE(m.perforations[0].active);
+  EXPECT_TRUE(m.perforations[1].active);
+  EXPECT_FALSE(m.perforations[2].active);
+  EXPECT_EQ(m.microcracks, 0);
+  const auto growth = perforation_growth(b.g.mesh, b.net, o);
+  EXPECT_NEAR(growth[0], 4 * h, 1e-12);
+  EXPECT_NEAR(growth[1], 4 * h, 1e-12);
+}
+
+TEST(CrackMetrics, ActivationTimeOfACrackStartedAheadOfTheTip) {
+  Builder b;
+  b.net.damaged_at.assign(b.net.edges.size(), 0.0);
+  b.path(9, 6, 1, 0, 1), b.net.damaged_at.push_back(2e-4);  // one element ahead of tip 0
+  b.path(10, 6, 1, 0, 1), b.net.damaged_at.push_back(3e-4);
+  Metrics m;
+  activation_from_damage_times(b.g.mesh, b.net, with_process_zone(), [](double t) { return 1e11 * t; }, m);
+  EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 3e-4);  // growth h at 2e-4, 2 h >= 1.5 h at 3e-4
+  EXPECT_DOUBLE_EQ(m.breakdown_pressure, 30e6);
+  EXPECT_TRUE(std::isnan(m.perforations[1].activation_time));
+}

@@ -112,6 +112,10 @@ struct RealisationSpec {
   Output output;
   Seeds seeds;
   double activation_length = 0.05;  ///< L_act: growth that makes a perforation active [m] (DESIGN §6)
+  double process_zone_length = 0.0;  ///< l_pz of the near-tip process zone [m]; 0 = 2 mesh.h_min
+
+  /// l_pz in use: the key, or 2 h_min when it is 0 (docs/fracture.md, "Crack-network metrics").
+  double near_tip_process_zone() const { return process_zone_length > 0 ? process_zone_length : 2 * mesh.h_min; }
 };
 
 }  // namespace sdgfrac

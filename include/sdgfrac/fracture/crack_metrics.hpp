@@ -6,9 +6,12 @@
 // - crack graph: the perforation edges plus the new crack edges with
 //   D >= crack_damage; two crack edges are connected when they share a vertex
 //   that is not on the wellbore wall (the hole separates cracks that touch it).
-// - perforation k's network: the connected component holding its edges; its
-//   growth is the length of the new crack edges in it; k is active when the
-//   growth reaches L_act.
+// - perforation k's network: the connected components holding its edges,
+//   and those with a vertex in its near-tip process zone (within
+//   process_zone_length of the tip, inside a cone of process_zone_half_angle
+//   about the perforation's direction, root to tip: a crack that starts just
+//   ahead of the tip); its growth is the length of the new crack edges in
+//   them; k is active when the growth reaches L_act.
 // - cracks: branches of new crack edges between special vertices (tips,
 //   branch points, wall vertices, perforation tips: every vertex whose
 //   crack-graph degree is not 2 or where a perforation meets a new edge); a
@@ -37,6 +40,8 @@ struct NetworkOptions {
   double crack_damage = fully_damaged;  ///< D from which a new crack edge belongs to the crack graph (CrackNetwork::damaged_at's threshold)
   Eigen::Vector2d wellbore_centre = Eigen::Vector2d::Zero();
   double wellbore_radius = 0.1;     ///< R [m]
+  double process_zone_length = 0.0;  ///< l_pz [m] of the near-tip process zone (0: connected cracks only)
+  double process_zone_half_angle = 0.5235987755982988;  ///< half-angle of its cone about the perforation [rad] (30 deg)
 };
 
 /// Mesh edge index of each network edge (vertex pair); throws std::invalid_argument if one is not a mesh edge.

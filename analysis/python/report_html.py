@@ -108,7 +108,22 @@ def activation(data):
             cells.append(prob_cell(r[0] if r else None))
         rows.append(cells)
     part2 = table(["dp", "label"] + [f"P(perforation {j} active)" for j in range(P)], rows)
-    return part1 + "\n<p>Each perforation's activation probability:</p>\n" + part2
+    return (part1 + "\n<p>Each perforation's activation probability:</p>\n" + part2 +
+            "\n<p>By perforation direction (sigma_H along x; the stress-anisotropy effect): P(a perforation "
+            "of the group active), pooled over the group's perforations (the interval treats them as "
+            "independent draws), and P(every / no perforation of the group active) over realisations:</p>\n" +
+            direction_table(data))
+
+
+def direction_table(data):
+    rows = []
+    for p in data.points:
+        for r in data.rows("perforation_direction", design_point_id=p["id"]):
+            sub = lambda prefix: {k: r[prefix + k] for k in ("successes", "trials", "estimate", "lower", "upper")}
+            rows.append([str(p["id"]), e(p["label"]), e(r["direction"]), e(r["perforations"]), prob_cell(r),
+                         prob_cell(sub("all_")), prob_cell(sub("none_"))])
+    return table(["dp", "label", "direction", "perforations", "P(perforation active)", "P(all active)",
+                  "P(none active)"], rows)
 
 
 def _metric_cell(m):

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <map>
 #include <memory>
@@ -217,6 +218,11 @@ const Requirement* DesignPointTable::binding_proportion_requirement() const {
   return best;
 }
 
+bool perforation_along_sigma_H(int j, int perforations, double theta_0) {
+  const double theta = theta_0 + 2.0 * std::numbers::pi * j / perforations;
+  return std::abs(std::cos(theta)) > std::abs(std::sin(theta)) + 1e-12;  // sigma_H is along x
+}
+
 FactorRoles recognise_factors(const std::vector<std::string>& names) {
   FactorRoles roles;
   for (const auto& n : names) {
@@ -304,6 +310,36 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
             active += p.active ? 1 : 0;
           }
       point.perforation_active.push_back(estimate_proportion(active, trials, options.confidence, options.method));
+    }
+
+    // Activation by perforation direction: along sigma_H (x) vs across.
+    {
+      const auto angle = record.factors.find("geometry.perforation_angle");
+      const double theta_0 =
+          angle != record.factors.end() && std::isfinite(angle->second.value) ? angle->second.value : 0.0;
+      for (bool along : {true, false}) {
+        DirectionActivation group;
+        group.direction = along ? "along sigma_H" : "across sigma_H";
+        for (int j = 0; j < P; ++j)
+          if (perforation_along_sigma_H(j, P, theta_0) == along) group.perforations.push_back(j);
+        if (group.perforations.empty()) continue;
+        std::int64_t pairs = 0, active_pairs = 0, realisations = 0, all = 0, none = 0;
+        for (const auto* r : done) {
+          int seen = 0, active = 0;
+          for (const auto& p : r->perforations)
+            if (std::find(group.perforations.begin(), group.perforations.end(), p.perforation) !=
+                group.perforations.end())
+              ++seen, active += p.active ? 1 : 0;
+          if (seen != static_cast<int>(group.perforations.size())) continue;  // rows missing: left out
+          ++realisations, pairs += seen, active_pairs += active;
+          all += active == seen ? 1 : 0;
+          none += active == 0 ? 1 : 0;
+        }
+        group.pooled = estimate_proportion(active_pairs, pairs, options.confidence, options.method);
+        group.all_active = estimate_proportion(all, realisations, options.confidence, options.method);
+        group.none_active = estimate_proportion(none, realisations, options.confidence, options.method);
+        point.direction_activation.push_back(group);
+      }
     }
 
     for (const auto& name : tables.summarised_metrics) {

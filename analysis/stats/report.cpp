@@ -92,6 +92,23 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
   }
   out << "more n: further realisations for every proportion's interval half-width <= "
       << tables.options.half_width << "\n";
+  // Activation by perforation direction (sigma_H along x): the anisotropy effect at a glance.
+  out << "activation by perforation direction (P(a perforation of the group active) [" << percent
+      << "% interval]; P(all of the group active); P(none active)):\n";
+  for (std::size_t i = 0; i < tables.points.size(); ++i) {
+    const auto& p = tables.points[i];
+    char head[32];
+    std::snprintf(head, sizeof head, "%4d ", p.id);
+    out << head << padded(labels[i], width);
+    for (const auto& g : p.direction_activation) {
+      char cell[160];
+      std::snprintf(cell, sizeof cell, "  %s: %.2f [%.2f, %.2f] all %.2f none %.2f", g.direction.c_str(),
+                    g.pooled.estimate, g.pooled.interval.lower, g.pooled.interval.upper, g.all_active.estimate,
+                    g.none_active.estimate);
+      out << cell;
+    }
+    out << "\n";
+  }
   if (!tables.notes.empty()) {
     out << "missing or unusual:\n";
     for (const auto& n : tables.notes) out << "  - " << n << "\n";

@@ -124,6 +124,23 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
     csv.close();
   }
   {
+    CsvFile csv(dir / "perforation_direction.csv",
+                {"design_point_id", "label", "direction", "perforations", "successes", "trials", "estimate", "lower",
+                 "upper", "all_successes", "all_trials", "all_estimate", "all_lower", "all_upper", "none_successes",
+                 "none_trials", "none_estimate", "none_lower", "none_upper", "method"});
+    for (const auto& p : tables.points)
+      for (const auto& g : p.direction_activation) {
+        std::string list;
+        for (int j : g.perforations) list += (list.empty() ? "" : " ") + std::to_string(j);
+        csv.row(concat(concat(concat(concat({std::to_string(p.id), p.label, g.direction, list},
+                                            proportion_fields(g.pooled)),
+                                     proportion_fields(g.all_active)),
+                              proportion_fields(g.none_active)),
+                       {method}));
+      }
+    csv.close();
+  }
+  {
     CsvFile csv(dir / "metric_summary.csv",
                 {"design_point_id", "label", "metric", "count", "missing", "mean", "standard_deviation",
                  "standard_error", "mean_lower", "mean_upper", "min", "q05", "q25", "median", "q75", "q95", "max"});
@@ -248,6 +265,7 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
   json << "\n  ],\n  \"notes\": " << string_list(tables.notes) << ",\n";
   json << "  \"tables\": {\"design_points\": \"tables/design_points.csv\", \"active_count\": "
           "\"tables/active_count.csv\", \"perforation_activation\": \"tables/perforation_activation.csv\", "
+          "\"perforation_direction\": \"tables/perforation_direction.csv\", "
           "\"metric_summary\": \"tables/metric_summary.csv\", \"convergence\": \"tables/convergence.csv\", "
           "\"required_realisations\": \"tables/required_realisations.csv\", \"comparisons\": "
           "\"tables/comparisons.csv\", \"realisations\": \"tables/realisations.csv\"}\n}\n";

@@ -197,3 +197,39 @@ TEST_F(SqlStore, IdenticalRepeatsOfADesignPointAreNoted) {
     return n.find("design point 0 (deterministic): all 2 finished realisations have identical") != std::string::npos;
   }));
 }
+
+// Activation by direction (sigma_H along x): perforations 0 and 2 (+x, -x)
+// are along sigma_H, 1 and 3 across. Weibull point, realisations 4-7:
+// along 1+2+0+1 = 4 of 8 pairs, all active in 1 of 4 (r5), none in 1 (r6);
+// across 0+0+2+1 = 3 of 8, all in 1 (r6), none in 2 (r4, r5). Wilson 95 %
+// for 4 of 8: 0.5 -+ 1.96 sqrt(1/32 + 1.96^2/256) / (1 + 1.96^2/8) = [0.2152, 0.7848].
+TEST_F(SqlStore, ActivationByDirectionGroupsPerforationsAlongAndAcrossSigmaH) {
+  const auto& groups = tables_.points[1].direction_activation;
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].direction, "along sigma_H");
+  EXPECT_EQ(groups[0].perforations, (std::vector<int>{0, 2}));
+  EXPECT_EQ(groups[0].pooled.successes, 4);
+  EXPECT_EQ(groups[0].pooled.trials, 8);
+  EXPECT_NEAR(groups[0].pooled.interval.lower, 0.2152, 1e-3);
+  EXPECT_NEAR(groups[0].pooled.interval.upper, 0.7848, 1e-3);
+  EXPECT_EQ(groups[0].all_active.successes, 1);
+  EXPECT_EQ(groups[0].all_active.trials, 4);
+  EXPECT_EQ(groups[0].none_active.successes, 1);
+  EXPECT_EQ(groups[1].direction, "across sigma_H");
+  EXPECT_EQ(groups[1].perforations, (std::vector<int>{1, 3}));
+  EXPECT_EQ(groups[1].pooled.successes, 3);
+  EXPECT_EQ(groups[1].all_active.successes, 1);
+  EXPECT_EQ(groups[1].none_active.successes, 2);
+  // Deterministic point: all four active in both realisations.
+  EXPECT_EQ(tables_.points[0].direction_activation[0].all_active.successes, 2);
+  EXPECT_EQ(tables_.points[0].direction_activation[1].none_active.successes, 0);
+}
+
+TEST(ActivationByDirection, PerforationDirectionFollowsThePhasingAndTheFirstAngle) {
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_EQ(sa::perforation_along_sigma_H(j, 4, 0.0), j % 2 == 0) << j;
+    EXPECT_EQ(sa::perforation_along_sigma_H(j, 4, M_PI / 2), j % 2 == 1) << j;
+  }
+  EXPECT_TRUE(sa::perforation_along_sigma_H(0, 1, 0.3));   // 17 deg off x
+  EXPECT_FALSE(sa::perforation_along_sigma_H(0, 1, 1.0));  // 57 deg off x
+}

@@ -52,6 +52,22 @@ struct ConvergencePoint {
   Proportion estimate;
 };
 
+/// Activation of the perforations of one direction group at a design point
+/// (docs/reports.md, "Activation by direction"): perforation j points at
+/// theta_j = theta_0 + 2 pi j / P (theta_0: the design point's
+/// geometry.perforation_angle factor, else 0), along sigma_H (the x axis)
+/// when |cos theta_j| > |sin theta_j|, across it otherwise.
+struct DirectionActivation {
+  std::string direction;          ///< "along sigma_H" or "across sigma_H"
+  std::vector<int> perforations;  ///< indices in the group
+  Proportion pooled;              ///< active (realisation, perforation) pairs / all pairs of the group
+  Proportion all_active;          ///< realisations in which every perforation of the group is active
+  Proportion none_active;         ///< realisations in which none is
+};
+
+/// The direction group of perforation j of P with the first at theta_0 [rad]: true = along sigma_H (x).
+bool perforation_along_sigma_H(int j, int perforations, double theta_0);
+
 struct DesignPointTable {
   int id = 0;
   std::string label;
@@ -59,6 +75,7 @@ struct DesignPointTable {
   std::int64_t count_missing = 0;                 ///< done but active_perforations NULL / absent
   std::vector<Proportion> active_count;           ///< P(K = k), k = 0 .. perforations
   std::vector<Proportion> perforation_active;     ///< P(perforation j active)
+  std::vector<DirectionActivation> direction_activation;  ///< along sigma_H, then across (groups present only)
   Proportion any_active;                          ///< P(K >= 1)
   std::vector<MetricSummary> metrics;
   std::vector<Requirement> requirements;

@@ -35,17 +35,25 @@ struct InSituStress {
 
 /// Wellbore pressure p(t) = p_max min(t / t_r, 1) on the wall and perforation faces.
 struct Loading {
-  double peak_pressure = 40e6;   ///< p_max [Pa] (not given by the paper)
+  double peak_pressure = 80e6;   ///< p_max [Pa] (not given by the paper; docs/fracture.md, "Defaults")
   double ramp_time = 100e-6;     ///< t_r [s]
   bool pressure_in_new_cracks = false;  ///< pressure also in new cracks connected to the wellbore
   double pressure(double t) const { return peak_pressure * std::min(t / ramp_time, 1.0); }
 };
 
+/// Shear drive of the effective stress (8) (docs/fracture.md, "Effective stress"):
+/// `paper`: beta_s |s_t| whatever the normal traction, as (8) is printed;
+/// `frictional`: beta_s <|s_t| - mu_s <-s_n>_+>_+, compression resists shear
+/// (Mohr-Coulomb with cohesion s_bar / beta_s); identical to `paper` for s_n >= 0.
+enum class ShearDrive { paper, frictional };
+
 /// Interfacial damage model, eqs. (6)-(11) (DESIGN §4 defaults).
 struct DamageModel {
   double relaxation_time = 30e-6;  ///< tau_r [s], eq. (6) (paper prints 30 ms, see DESIGN §4)
   double h_decay = 10.0;           ///< a in H(x) = exp(-a x), eq. (6)
-  double beta_s = 1.0;             ///< shear stress factor, eq. (8)
+  double beta_s = 0.5;             ///< shear stress factor, eq. (8): T / cohesion (docs/fracture.md, "Defaults")
+  ShearDrive shear_drive = ShearDrive::frictional;  ///< form of the shear term of (8)
+  double shear_friction = 0.6;     ///< mu_s of the frictional shear drive (not the contact friction)
   double beta_delta = 1.0;         ///< displacement mode mixity, eq. (9)
   double s_lo = 0.0;               ///< onset effective stress, eq. (10a) [Pa]
   double delta_lo = 0.0;           ///< onset effective jump, eq. (10b) [m]
@@ -108,6 +116,10 @@ struct RealisationSpec {
   Output output;
   Seeds seeds;
   double activation_length = 0.05;  ///< L_act: growth that makes a perforation active [m] (DESIGN §6)
+  double process_zone_length = 0.0;  ///< l_pz of the near-tip process zone [m]; 0 = 2 mesh.h_min
+
+  /// l_pz in use: the key, or 2 h_min when it is 0 (docs/fracture.md, "Crack-network metrics").
+  double near_tip_process_zone() const { return process_zone_length > 0 ? process_zone_length : 2 * mesh.h_min; }
 };
 
 }  // namespace sdgfrac

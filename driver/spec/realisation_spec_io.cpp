@@ -4,7 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
+#include <optional>
+#include <type_traits>
 #include <numbers>
 #include <sstream>
 #include <variant>
@@ -17,11 +20,30 @@ namespace {
 
 using Value = std::variant<double, long long, bool, std::string, std::vector<double>>;
 
+/// Accepted values of an integer key (both ends included).
+struct IntegerRange {
+  long long min, max;
+};
+
 struct Entry {
   KeyInfo info;
   std::function<void(RealisationSpec&, const Value&)> set;
   std::function<Value(const RealisationSpec&)> get;
+  /// Integer keys: checked before the value is stored, so that it never
+  /// wraps in the field's type. Defaults to the range of that type.
+  std::optional<IntegerRange> range = std::nullopt;
 };
+
+/// The values a field of type T holds exactly, as long long.
+template <class T>
+IntegerRange range_of_type() {
+  const long long lo = std::is_signed_v<T> ? static_cast<long long>(std::numeric_limits<T>::min()) : 0;
+  const long long hi = std::numeric_limits<T>::max() > static_cast<std::make_unsigned_t<long long>>(
+                                                           std::numeric_limits<long long>::max())
+                           ? std::numeric_limits<long long>::max()
+                           : static_cast<long long>(std::numeric_limits<T>::max());
+  return {lo, hi};
+}
 
 template <class Member>
 Entry number(std::string key, Dimension d, Member member, std::string help) {
@@ -30,15 +52,23 @@ Entry number(std::string key, Dimension d, Member member, std::string help) {
           [member](const RealisationSpec& s) { return Value(member(const_cast<RealisationSpec&>(s))); }};
 }
 
+/// An integer key; `range` (default: the field type's range) is checked when
+/// the key is set, before the value is converted to the field's type.
 template <class Member>
-Entry integer(std::string key, Member member, std::string help) {
+Entry integer(std::string key, Member member, std::string help, std::optional<IntegerRange> range = std::nullopt) {
+  using Field = std::remove_reference_t<decltype(member(std::declval<RealisationSpec&>()))>;
+  const IntegerRange type_range = range_of_type<Field>();
+  IntegerRange r = range.value_or(type_range);
+  r.min = std::max(r.min, type_range.min);
+  r.max = std::min(r.max, type_range.max);
   return {{std::move(key), ValueKind::integer, Dimension::dimensionless, {}, std::move(help)},
           [member](RealisationSpec& s, const Value& v) {
             member(s) = static_cast<std::remove_reference_t<decltype(member(s))>>(std::get<long long>(v));
           },
           [member](const RealisationSpec& s) {
             return Value(static_cast<long long>(member(const_cast<RealisationSpec&>(s))));
-          }};
+          },
+          r};
 }
 
 template <class Member>
@@ -71,7 +101,8 @@ std::vector<Entry> make_entries() {
   return {
       number("geometry.domain_size", D::length, FIELD(geometry.domain_size), "side of the square domain"),
       number("geometry.wellbore_radius", D::length, FIELD(geometry.wellbore_radius), "wellbore radius a"),
-      integer("geometry.perforation_count", FIELD(geometry.perforation_count), "perforations at equal phasing"),
+      integer("geometry.perforation_count", FIELD(geometry.perforation_count), "perforations at equal phasing",
+              IntegerRange{0, 64}),
       number("geometry.perforation_length", D::length, FIELD(geometry.perforation_length),
              "perforation length from the wall"),
       number("geometry.perforation_angle", D::angle, FIELD(geometry.perforation_angle),
@@ -116,11 +147,12 @@ std::vector<Entry> make_entries() {
              "largest angle between a requested crack and the mesh edge that takes it"),
       number("nucleation.max_tip_speed", D::speed, FIELD(nucleation.max_tip_speed),
              "c_lim: fastest crack-tip advance (0 = the Rayleigh speed c_R of the material)"),
-      integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis"),
+      integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis", IntegerRange{1, 3}),
       number("numerics.end_time", D::time, FIELD(numerics.end_time), "simulated time"),
       number("numerics.causality_safety", D::dimensionless, FIELD(numerics.causality_safety),
              "|grad tau| <= safety / c_d"),
-      integer("numerics.threads", FIELD(numerics.threads), "threads for the tent solves of one realisation"),
+      integer("numerics.threads", FIELD(numerics.threads), "threads for the tent solves of one realisation",
+              IntegerRange{1, 256}),
       choice<OuterBoundary>("numerics.outer_boundary",
                             {{"absorbing", OuterBoundary::absorbing}, {"traction", OuterBoundary::traction}},
                             FIELD(numerics.outer_boundary), "outer boundary condition"),
@@ -183,6 +215,8 @@ Value parse_value(const KeyInfo& info, const std::string& raw, const std::string
     case ValueKind::integer: {
       long long v = 0;
       auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
+        throw InputError(source, info.key, text, "outside the 64-bit integer range");
       if (ec != std::errc{} || end != text.data() + text.size() || text.empty())
         throw InputError(source, info.key, text, "expected an integer");
       return v;
@@ -263,6 +297,13 @@ void apply_table(RealisationSpec& spec, const toml::table& table, const std::str
   }
 }
 
+/// Refuses an integer outside the entry's range, before it is stored.
+void check_range(const Entry& e, long long value, const std::string& text, const std::string& source) {
+  if (!e.range || (value >= e.range->min && value <= e.range->max)) return;
+  throw InputError(source, e.info.key, text,
+                   "must be between " + std::to_string(e.range->min) + " and " + std::to_string(e.range->max));
+}
+
 [[noreturn]] void refuse(const std::string& source, const std::string& key, double value, const std::string& why) {
   throw InputError(source, key, format_number(value), why);
 }
@@ -286,7 +327,9 @@ const KeyInfo* find_key(std::string_view dotted) {
 
 void set_key(RealisationSpec& spec, const std::string& key, const std::string& text, const std::string& source) {
   const Entry& e = entry(key, text, source);
-  e.set(spec, parse_value(e.info, text, source));
+  const Value v = parse_value(e.info, text, source);
+  if (auto i = std::get_if<long long>(&v)) check_range(e, *i, trim(text), source);
+  e.set(spec, v);
 }
 
 void set_number(RealisationSpec& spec, const std::string& key, double value_in_si, const std::string& source) {
@@ -296,7 +339,13 @@ void set_number(RealisationSpec& spec, const std::string& key, double value_in_s
     e.set(spec, value_in_si);
   } else if (e.info.kind == ValueKind::integer) {
     if (value_in_si != std::floor(value_in_si)) throw InputError(source, key, format_number(value_in_si), "expected an integer");
-    e.set(spec, static_cast<long long>(value_in_si));
+    // Compared as doubles first: the conversion to long long is undefined outside its range.
+    if (!(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
+      check_range(e, value_in_si < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max(),
+                  format_number(value_in_si), source);
+    const auto i = static_cast<long long>(value_in_si);
+    check_range(e, i, format_number(value_in_si), source);
+    e.set(spec, i);
   } else {
     throw InputError(source, key, format_number(value_in_si), "is not a numeric key");
   }

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -115,6 +116,17 @@ struct Entry {
   const toml::node* node;
   toml::source_region where;  // of the key
 };
+
+/// A key written twice ("a.b" quoted and a.b dotted, or [sample."a.b"] and
+/// [sample.a.b]) is refused, naming both lines: TOML sees two different keys.
+void refuse_repeated(const std::string& file, const std::vector<Entry>& entries, const std::string& prefix) {
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (entries[i].key == entries[j].key)
+        throw InputError(at(file, entries[i].where), prefix + entries[i].key,
+                         entries[i].node->is_table() ? std::string() : value_text(*entries[i].node),
+                         "written twice (also at " + at(file, entries[j].where) + "); give it once");
+}
 
 /// [grid] with quoted ("loading.ramp_time" = [...]) or dotted (loading.ramp_time = [...]) keys.
 void collect_grid(const toml::table& t, const std::string& prefix, std::vector<Entry>& out) {
@@ -235,28 +247,37 @@ void parse_grid_table(const std::string& file, const toml::table& t, CampaignSpe
   std::vector<Entry> entries;
   collect_grid(t, "", entries);
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return before(a.where, b.where); });
+  refuse_repeated(file, entries, "grid.");
   for (const auto& e : entries) {
     const std::string gk = "grid." + e.key;
     const spec::KeyInfo* info = spec::find_key(e.key);
     if (!info) throw InputError(at(file, e.where), gk, value_text(*e.node), "unknown realisation key");
+    if (e.key.rfind("seeds.", 0) == 0)
+      throw InputError(at(file, e.where), gk, value_text(*e.node),
+                       "a campaign derives the seeds from campaign.master_seed; seed keys cannot be grid factors");
     auto arr = e.node->as_array();
     if (!arr) refuse(file, *e.node, gk, std::string("expected an array of levels, got ") + type_name(*e.node));
     if (arr->empty()) refuse(file, *e.node, gk, "empty grid: give at least one level");
     GridFactor f;
     f.key = e.key;
-    std::set<std::string> seen;
+    // Levels are compared by the value they set ("10us" and 1e-5 are one level).
+    std::map<std::string, std::string> seen;  // canonical value -> level as written
     for (const auto& level : *arr) {
       FactorLevel l;
       l.text = value_text(level);
       l.source = at(file, level.source().begin.line ? level.source() : e.node->source());
-      if (!seen.insert(l.text).second) throw InputError(l.source, gk, l.text, "level given twice");
       // The realisation schema checks the level (kind, units, choices).
       RealisationSpec probe = c.fixed;
       spec::set_key(probe, e.key, l.text, l.source);
+      const std::string canonical = spec::get_key(probe, e.key);
+      if (auto [it, fresh] = seen.emplace(canonical, l.text); !fresh)
+        throw InputError(l.source, gk, l.text,
+                         it->second == l.text ? "level given twice"
+                                              : "level given twice (equal to '" + it->second + "')");
       if (info->kind == spec::ValueKind::number || info->kind == spec::ValueKind::integer)
-        l.value = std::stod(spec::get_key(probe, e.key));
+        l.value = std::strtod(canonical.c_str(), nullptr);
       else if (info->kind == spec::ValueKind::boolean)
-        l.value = spec::get_key(probe, e.key) == "true" ? 1.0 : 0.0;
+        l.value = canonical == "true" ? 1.0 : 0.0;
       try {
         spec::validate(probe, l.source);
       } catch (const InputError& err) {
@@ -274,9 +295,13 @@ void parse_sample_tables(const std::string& file, const toml::table& t, Campaign
   std::vector<Entry> entries;
   collect_samples(file, t, "", entries);
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return before(a.where, b.where); });
+  refuse_repeated(file, entries, "sample.");
   for (const auto& e : entries) {
     const spec::KeyInfo* info = spec::find_key(e.key);
     if (!info) throw InputError(at(file, e.where), "sample." + e.key, "", "unknown realisation key");
+    if (e.key.rfind("seeds.", 0) == 0)
+      throw InputError(at(file, e.where), "sample." + e.key, "",
+                       "a campaign derives the seeds from campaign.master_seed; seed keys cannot be sampled");
     if (info->kind != spec::ValueKind::number)
       throw InputError(at(file, e.where), "sample." + e.key, "", "only number keys can be sampled");
     for (const auto& g : c.grid)

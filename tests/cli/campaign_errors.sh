@@ -78,6 +78,22 @@ expect sampled_nu 12 sample.material.poisson_ratio ''
 printf '%s[store]\nbulk = "everything"\n' "$base" >"$WORK/bulk.toml"
 expect bulk 13 store.bulk everything
 
+# A key written twice (quoted and dotted) is refused naming both lines.
+printf '%s[grid]\n"loading.ramp_time" = ["10us"]\nloading.ramp_time = ["20us"]\n' "$base" >"$WORK/grid_twice.toml"
+expect grid_twice 14 "grid_twice.toml:13); give it once" ''
+printf '%s[sample."loading.peak_pressure"]\ndistribution = "uniform"\nlow = "30MPa"\nhigh = "40MPa"\n[sample.loading.peak_pressure]\ndistribution = "uniform"\nlow = "30MPa"\nhigh = "50MPa"\n' "$base" >"$WORK/sample_twice.toml"
+expect sample_twice 16 "sample_twice.toml:12); give it once" ''
+
+# Seed keys are derived: refused as grid factors as in fixed tables.
+printf '%s[grid]\n"seeds.strength" = [1, 2]\n' "$base" >"$WORK/grid_seed.toml"
+expect grid_seed 13 grid.seeds.strength ''
+
+# Levels equal in value but written differently are one level given twice.
+printf '%s[grid]\n"loading.ramp_time" = ["10us", "0.00001"]\n' "$base" >"$WORK/equal_levels.toml"
+expect equal_levels 13 "equal to '10us'" 0.00001
+printf '%s[grid]\n"numerics.order" = [1, 2, 1]\n' "$base" >"$WORK/repeated_level.toml"
+expect repeated_level 13 "level given twice" 1
+
 # A changed spec against an existing store is refused (exit 2) unless --new,
 # and --new moves the old store aside instead of deleting it.
 printf '%s' "$base" >"$WORK/first.toml"

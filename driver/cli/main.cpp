@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     std::cerr << "sdgfrac: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "sdgfrac: failed: " << e.what() << "\n";
+    std::cerr << "sdgfrac: failed: " << sdgfrac::one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace sdgfrac {
 
@@ -61,23 +62,68 @@ const char* dimension_name(Dimension d) {
   return "?";
 }
 
-std::optional<double> parse_quantity(std::string_view text, Dimension d) {
+bool is_normal_or_zero(double x) { return x == 0 || std::isnormal(x); }
+
+namespace {
+
+/// The parse of parse_quantity with the reason of a refusal.
+std::optional<double> parse(std::string_view text, Dimension d, std::string& problem) {
   text = trim(text);
-  if (text.empty()) return std::nullopt;
+  if (text.empty()) {
+    problem = "empty";
+    return std::nullopt;
+  }
   double number = 0.0;
   const char* first = text.data();
   const char* last = text.data() + text.size();
   if (*first == '+' && last - first > 1 && first[1] != '-') ++first;
   auto [end, ec] = std::from_chars(first, last, number);
-  if (ec != std::errc{} || !std::isfinite(number)) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) {
+    problem = "the number is outside the range of normal doubles (about 2.2e-308 to 1.8e308)";
+    return std::nullopt;
+  }
+  if (ec != std::errc{} || !std::isfinite(number)) {
+    problem = "not a number";
+    return std::nullopt;
+  }
   std::string_view suffix = trim(std::string_view(end, static_cast<size_t>(last - end)));
-  if (suffix.empty()) return number;
-  for (const Unit& u : units)
-    if (u.symbol == suffix) {
-      if (u.dimension != d) return std::nullopt;
-      return number * u.multiplier / u.divisor;
+  double value = number;
+  if (!suffix.empty()) {
+    const Unit* unit = nullptr;
+    for (const Unit& u : units)
+      if (u.symbol == suffix) unit = &u;
+    if (!unit) {
+      problem = "unknown unit '" + std::string(suffix) + "'";
+      return std::nullopt;
     }
-  return std::nullopt;
+    if (unit->dimension != d) {
+      problem = "'" + std::string(suffix) + "' is a unit of " + dimension_name(unit->dimension) + ", not of " +
+                dimension_name(d);
+      return std::nullopt;
+    }
+    value = number * unit->multiplier / unit->divisor;
+  }
+  if (!std::isfinite(value)) {
+    problem = "overflows to infinity in SI units";
+    return std::nullopt;
+  }
+  if (!is_normal_or_zero(value)) {
+    problem = "below the smallest normal double (about 2.2e-308) in SI units";
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace
+
+std::optional<double> parse_quantity(std::string_view text, Dimension d) {
+  std::string problem;
+  return parse(text, d, problem);
+}
+
+std::string quantity_problem(std::string_view text, Dimension d) {
+  std::string problem;
+  return parse(text, d, problem) ? std::string() : problem;
 }
 
 std::string accepted_units(Dimension d) {

@@ -4,6 +4,7 @@
 
 #include <numbers>
 
+#include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/common/units.hpp"
 
 using sdgfrac::Dimension;
@@ -33,4 +34,22 @@ TEST(Units, RejectsOtherDimensionsUnknownUnitsAndNonNumbers) {
   EXPECT_FALSE(parse_quantity("", Dimension::length));
   EXPECT_FALSE(parse_quantity("nan", Dimension::length));
   EXPECT_FALSE(parse_quantity("+-1", Dimension::length));
+}
+
+TEST(Units, RejectsResultsThatOverflowOrAreSubnormalInSI) {
+  EXPECT_FALSE(parse_quantity("1e308h", Dimension::time));    // 3.6e311 s
+  EXPECT_FALSE(parse_quantity("1e-310s", Dimension::time));   // subnormal
+  EXPECT_FALSE(parse_quantity("1e-300ns", Dimension::time));  // 1e-309 s, subnormal after the unit
+  EXPECT_FALSE(parse_quantity("1e400", Dimension::length));
+  EXPECT_EQ(*parse_quantity("0s", Dimension::time), 0.0);
+  EXPECT_EQ(*parse_quantity("1e-300", Dimension::time), 1e-300);
+  EXPECT_NE(sdgfrac::quantity_problem("1e308h", Dimension::time).find("infinity"), std::string::npos);
+  EXPECT_NE(sdgfrac::quantity_problem("1e-310s", Dimension::time).find("normal"), std::string::npos);
+  EXPECT_EQ(sdgfrac::quantity_problem("10us", Dimension::time), "");
+}
+
+TEST(Errors, MessagesAreOneLineWithControlCharactersEscaped) {
+  EXPECT_EQ(sdgfrac::one_line(std::string("a\nb\tc\0d\x7f", 8)), "a\\nb\\tc\\x00d\\x7f");
+  const sdgfrac::InputError e("f.toml:3", "loading.ramp_time", "10\nus", "bad\r\n");
+  EXPECT_EQ(std::string(e.what()), "f.toml:3: loading.ramp_time = '10\\nus': bad\\r\\n");
 }

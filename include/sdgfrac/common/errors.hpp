@@ -6,6 +6,11 @@
 
 namespace sdgfrac {
 
+/// `text` on one line: control characters (newline, tab, NUL ...) and DEL
+/// written as \n, \t, \x00 ..., backslashes kept. Every echoed value goes
+/// through it, so that an error message is always exactly one line.
+std::string one_line(const std::string& text);
+
 /// Invalid user input: names where it came from (file and line, or option),
 /// the offending key and value, and what is wrong with it.
 class InputError : public std::runtime_error {

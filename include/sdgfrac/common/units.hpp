@@ -17,6 +17,16 @@ const char* dimension_name(Dimension d);
 /// unit is of another dimension. A bare number is taken as already SI.
 std::optional<double> parse_quantity(std::string_view text, Dimension d);
 
+/// Why `text` is no quantity of dimension `d` ("not a number", "unit km is
+/// not a time", "1e400 is too large for a double", "1e308h is too large in
+/// SI (overflows)", "1e-310s is below the smallest normal double"), or ""
+/// when parse_quantity accepts it. Subnormal results are refused: they lose
+/// precision and make downstream quotients overflow.
+std::string quantity_problem(std::string_view text, Dimension d);
+
+/// True for 0 and for finite doubles of normal magnitude.
+bool is_normal_or_zero(double x);
+
 /// The units accepted for a dimension, for error messages ("s, ms, us, ns").
 std::string accepted_units(Dimension d);
 

@@ -196,7 +196,8 @@ std::vector<Point> perturbation_points(const WellboreGeometry& g, const MeshOpti
 
 }  // namespace
 
-Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options) {
+Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options,
+                        const std::function<bool()>& keep_going) {
   validate(geometry, options);
   std::vector<Point> tips, roots;
   const std::vector<Constraint> constraints = input_constraints(geometry, options, tips, roots);
@@ -211,7 +212,15 @@ Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& opt
   CGAL::Delaunay_mesher_2<CDT, GradedCriteria> mesher(cdt, criteria);
   const std::list<CgalPoint> seeds{CgalPoint(0, 0)};  // inside the hole: not meshed
   mesher.set_seeds(seeds.begin(), seeds.end(), /*mark=*/false);
-  mesher.refine_mesh();
+  if (!keep_going) {
+    mesher.refine_mesh();
+  } else {
+    // The same refinement, one Steiner point at a time, asking the caller
+    // every 256 points (a wall-time limit covers meshing too).
+    mesher.init();
+    for (long step = 0; mesher.step_by_step_refine_mesh(); ++step)
+      if (step % 256 == 0 && !keep_going()) throw MeshingStopped("meshing stopped by the caller");
+  }
 
   Mesh mesh;
   std::map<CDT::Vertex_handle, int> index;

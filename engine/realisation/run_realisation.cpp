@@ -51,7 +51,22 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
 
   mesh::MeshOptions mesh_options = spec.mesh;
   mesh_options.perturbation_seed = spec.seeds.mesh;
-  result.mesh = mesh::make_wellbore_mesh(spec.geometry, mesh_options);
+  const double limit = spec.numerics.wall_time_limit;
+  bool over_time = false;
+  // The wall-time limit and the caller's stop cover meshing as well as the solve.
+  auto keep_going = [observer, limit, start, &over_time] {
+    if (limit > 0 && seconds_since(start) > limit) {
+      over_time = true;
+      return false;
+    }
+    return observer ? observer->keep_going() : true;
+  };
+  try {
+    result.mesh = mesh::make_wellbore_mesh(spec.geometry, mesh_options, keep_going);
+  } catch (const mesh::MeshingStopped&) {
+    if (over_time) throw RunAborted("wall-time limit of " + std::to_string(limit) + " s reached while meshing");
+    throw RunAborted("stopped by the caller while meshing");
+  }
   const mesh::Mesh& mesh = result.mesh;
 
   result.vertex_strength = fracture::sample_strength_field(mesh, spec.nucleation, spec.seeds.strength);
@@ -77,15 +92,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   setup.edge_model = &crack_model;
   setup.edge_model_advance = &crack_model;
   setup.predictor_corrector = spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
-  const double limit = spec.numerics.wall_time_limit;
-  bool over_time = false;
-  setup.keep_going = [observer, limit, start, &over_time] {
-    if (limit > 0 && seconds_since(start) > limit) {
-      over_time = true;
-      return false;
-    }
-    return observer ? observer->keep_going() : true;
-  };
+  setup.keep_going = keep_going;
 
   sdg::ElastodynamicsRun run(setup);
   const sdg::FrontEnergy initial = run.energy();

@@ -4,6 +4,8 @@
 // Delaunay mesher and graded from h_min near the wellbore and perforation tips
 // to h_max at the outer boundary.
 #include <cstdint>
+#include <functional>
+#include <stdexcept>
 
 #include "sdgfrac/mesh/mesh.hpp"
 
@@ -27,15 +29,37 @@ struct MeshOptions {
 };
 
 /// Checks the geometry and options; throws InputError naming the option
-/// ("mesh.h_min", "geometry.wellbore_radius", ...) and value.
+/// ("mesh.h_min", "geometry.wellbore_radius", ...) and value. Besides the
+/// shape checks, lengths must lie in [min_length, max_length] and the
+/// estimated triangle count must not exceed max_triangles, so that the
+/// mesher's work and memory are bounded before it starts.
 void validate(const WellboreGeometry& geometry, const MeshOptions& options);
+
+inline constexpr double min_length = 1e-6;        ///< [m], smallest accepted geometry / mesh length
+inline constexpr double max_length = 1e3;         ///< [m], largest accepted geometry / mesh length
+inline constexpr double max_triangles = 4e6;      ///< largest accepted estimated_triangle_count
+
+/// Triangles of the mesh of (geometry, options), estimated by integrating
+/// 1/h(x)^2 (an equilateral triangle of side h covers sqrt(3)/4 h^2) over
+/// rings around the wall and discs around the tips, without building it.
+/// Calibrated on meshes the mesher built (tests/mesh/test_mesh_limits.cpp):
+/// within a factor 2 of them.
+double estimated_triangle_count(const WellboreGeometry& geometry, const MeshOptions& options);
+
+/// Thrown by make_wellbore_mesh when its keep_going callback says stop.
+struct MeshingStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Target edge length h(x) at a point: h_min at the wall and tips, linear
 /// growth with distance, h_max far away.
 double target_edge_length(const WellboreGeometry& geometry, const MeshOptions& options, const Point& x);
 
 /// Meshes the domain. Deterministic: identical inputs give identical meshes.
-Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options);
+/// `keep_going`, when given, is asked between refinement steps of the mesher
+/// (every few hundred insertions); false stops meshing with MeshingStopped.
+Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options,
+                        const std::function<bool()>& keep_going = {});
 
 /// Direction (unit vector) of perforation k.
 Point perforation_direction(const WellboreGeometry& geometry, int k);

@@ -37,9 +37,12 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 std::vector<DesignPoint> design_points(const CampaignSpec& spec) {
-  const int n = spec.design_point_count();
+  const std::int64_t count = spec.design_point_count();
+  // parse_campaign_spec refused bigger campaigns; a spec built otherwise is a program error.
+  if (count > max_realisations) throw std::length_error("design_points: too many design points");
+  const int n = static_cast<int>(count);
   std::vector<DesignPoint> points;
-  points.reserve(n);
+  points.reserve(static_cast<std::size_t>(n));
   for (int id = 0; id < n; ++id) {
     DesignPoint p;
     p.id = id;

@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -79,12 +80,17 @@ std::int64_t integer_value(const std::string& file, const toml::node& node, cons
 
 /// A number with an optional unit: 1e-5, "10us". SI result.
 double quantity_value(const std::string& file, const toml::node& node, const std::string& key, Dimension d) {
-  if (auto f = node.as_floating_point()) return f->get();
+  if (auto f = node.as_floating_point()) {
+    if (!std::isfinite(f->get())) refuse(file, node, key, "must be finite");
+    if (!is_normal_or_zero(f->get())) refuse(file, node, key, "below the smallest normal double (about 2.2e-308)");
+    return f->get();
+  }
   if (auto i = node.as_integer()) return static_cast<double>(i->get());
   if (auto s = node.as_string()) {
     if (auto v = parse_quantity(s->get(), d)) return *v;
     refuse(file, node, key,
-           std::string("not a ") + dimension_name(d) + " (accepted units: " + accepted_units(d) + ")");
+           std::string("not a ") + dimension_name(d) + " (" + quantity_problem(s->get(), d) +
+               "; accepted units: " + accepted_units(d) + ")");
   }
   refuse(file, node, key, std::string("expected a number or a quantity with units, got ") + type_name(node));
 }
@@ -212,7 +218,8 @@ void parse_campaign_table(const std::string& file, const toml::table& t, Campaig
   const toml::node* r = t.get("realisations_per_point");
   if (!r) throw InputError(at(file, t.source()), "campaign.realisations_per_point", "", "missing (an integer >= 1)");
   const auto rv = integer_value(file, *r, "campaign.realisations_per_point", 1);
-  if (rv > 100000000) refuse(file, *r, "campaign.realisations_per_point", "too large");
+  if (rv > max_realisations)
+    refuse(file, *r, "campaign.realisations_per_point", "at most " + std::to_string(max_realisations));
   c.realisations_per_point = static_cast<int>(rv);
   if (auto w = t.get("workers")) {
     const auto wv = integer_value(file, *w, "campaign.workers", 0);
@@ -333,10 +340,21 @@ const char* bulk_policy_name(BulkPolicy p) {
   return "?";
 }
 
-int CampaignSpec::design_point_count() const {
-  int n = 1;
-  for (const auto& f : grid) n *= static_cast<int>(f.levels.size());
+namespace {
+std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
+  std::int64_t p = 0;
+  return __builtin_mul_overflow(a, b, &p) ? std::numeric_limits<std::int64_t>::max() : p;
+}
+}  // namespace
+
+std::int64_t CampaignSpec::design_point_count() const {
+  std::int64_t n = 1;
+  for (const auto& f : grid) n = saturating_product(n, static_cast<std::int64_t>(f.levels.size()));
   return n;
+}
+
+std::int64_t CampaignSpec::realisation_count() const {
+  return saturating_product(design_point_count(), realisations_per_point);
 }
 
 CampaignSpec parse_campaign_spec(const std::string& text, const std::string& source) {
@@ -364,9 +382,15 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& sou
   if (auto st = doc.get("store")) parse_store_table(source, table_of(source, *st, "store"), c);
   if (auto gt = doc.get("grid")) parse_grid_table(source, table_of(source, *gt, "grid"), c);
   if (auto sa = doc.get("sample")) parse_sample_tables(source, table_of(source, *sa, "sample"), c);
-  if (c.realisation_count() > 100000000)
+  if (c.realisation_count() > max_realisations) {
+    auto count = [](std::int64_t n) {
+      return n == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9.2e18") : std::to_string(n);
+    };
     throw InputError(source, "campaign.realisations_per_point", std::to_string(c.realisations_per_point),
-                     "the campaign would have more than 1e8 realisations");
+                     count(c.design_point_count()) + " design points x realisations_per_point = " +
+                         count(c.realisation_count()) + " realisations; at most " + std::to_string(max_realisations) +
+                         " (docs/campaigns.md, Limits)");
+  }
   c.hash = digest(canonical_text(c));
   validate_all_realisations(c);
   return c;

@@ -199,12 +199,46 @@ std::string trim(std::string s) {
   return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
 }
 
+/// Largest accepted magnitude of a number key, by its dimension (SI): far
+/// above any physical value, low enough that products of a few of them
+/// stay finite. docs/campaigns.md lists them.
+double largest_magnitude(Dimension d) {
+  switch (d) {
+    case Dimension::length: return 1e3;             // m (the geometry has its own bounds, mesh::validate)
+    case Dimension::time: return 1e7;               // s (about 116 days)
+    case Dimension::stress: return 1e13;            // Pa (10 TPa)
+    case Dimension::density: return 1e6;            // kg/m^3
+    case Dimension::area: return 1e6;               // m^2
+    case Dimension::energy_per_area: return 1e12;   // J/m^2
+    case Dimension::angle: return 2 * std::numbers::pi;  // rad (360 deg)
+    case Dimension::speed: return 1e8;              // m/s
+    case Dimension::dimensionless: return 1e12;
+  }
+  return 1e12;
+}
+
+/// Refuses a number key's value beyond largest_magnitude of its dimension.
+void check_magnitude(const KeyInfo& info, double value, const std::string& text, const std::string& source) {
+  const double limit = largest_magnitude(info.dimension);
+  if (std::abs(value) <= limit) return;
+  std::ostringstream shown;
+  shown << limit;
+  throw InputError(source, info.key, text,
+                   std::string("magnitude above the accepted ") + shown.str() + " (SI " +
+                       dimension_name(info.dimension) + "; docs/campaigns.md)");
+}
+
 double parse_number(const KeyInfo& info, const std::string& text, const std::string& source) {
   auto value = parse_quantity(text, info.dimension);
-  if (!value)
+  if (!value) {
+    const std::string problem = quantity_problem(text, info.dimension);
+    if (problem.find("double") != std::string::npos || problem.find("infinity") != std::string::npos)
+      throw InputError(source, info.key, text, problem);
     throw InputError(source, info.key, text,
                      std::string("expected a ") + dimension_name(info.dimension) + " in " +
                          accepted_units(info.dimension));
+  }
+  check_magnitude(info, *value, text, source);
   return *value;
 }
 
@@ -327,6 +361,9 @@ const KeyInfo* find_key(std::string_view dotted) {
 
 void set_key(RealisationSpec& spec, const std::string& key, const std::string& text, const std::string& source) {
   const Entry& e = entry(key, text, source);
+  for (char ch : text)
+    if (static_cast<unsigned char>(ch) < 0x20 && ch != ' ' && ch != '\t')
+      throw InputError(source, key, text, "contains a control character");
   const Value v = parse_value(e.info, text, source);
   if (auto i = std::get_if<long long>(&v)) check_range(e, *i, trim(text), source);
   e.set(spec, v);
@@ -335,7 +372,10 @@ void set_key(RealisationSpec& spec, const std::string& key, const std::string& t
 void set_number(RealisationSpec& spec, const std::string& key, double value_in_si, const std::string& source) {
   const Entry& e = entry(key, format_number(value_in_si), source);
   if (!std::isfinite(value_in_si)) throw InputError(source, key, format_number(value_in_si), "must be finite");
+  if (!is_normal_or_zero(value_in_si))
+    throw InputError(source, key, format_number(value_in_si), "below the smallest normal double (about 2.2e-308)");
   if (e.info.kind == ValueKind::number) {
+    check_magnitude(e.info, value_in_si, format_number(value_in_si), source);
     e.set(spec, value_in_si);
   } else if (e.info.kind == ValueKind::integer) {
     if (value_in_si != std::floor(value_in_si)) throw InputError(source, key, format_number(value_in_si), "expected an integer");
@@ -428,6 +468,12 @@ void validate(const RealisationSpec& s, const std::string& source) {
   positive("material.density", s.material.density);
   if (!(s.material.poisson_ratio > -1 && s.material.poisson_ratio < 0.5))
     refuse(source, "material.poisson_ratio", s.material.poisson_ratio, "must be in (-1, 0.5)");
+  // Derived sizes, bounded before anything is allocated (docs/campaigns.md, "Limits").
+  const double c_d = s.material.dilatational_speed();
+  if (!(c_d > 0 && c_d <= largest_magnitude(Dimension::speed)))
+    refuse(source, "material.youngs_modulus", s.material.youngs_modulus,
+           "gives a wave speed c_d = " + format_number(c_d) + " m/s with material.density = " +
+               format_number(s.material.density) + " (must be positive and at most 1e8 m/s)");
   non_negative("in_situ.sigma_h", s.in_situ.sigma_h);
   positive("in_situ.anisotropy", s.in_situ.anisotropy);
   non_negative("loading.peak_pressure", s.loading.peak_pressure);
@@ -469,6 +515,19 @@ void validate(const RealisationSpec& s, const std::string& source) {
     previous = t;
   }
   non_negative("output.energy_interval", s.output.energy_interval);
+  if (s.output.snapshot_times.size() > max_snapshots)
+    refuse(source, "output.snapshot_times", static_cast<double>(s.output.snapshot_times.size()),
+           "more than " + std::to_string(max_snapshots) + " snapshot times");
+  if (s.output.energy_interval > 0 && !(s.numerics.end_time / s.output.energy_interval <= max_flat_fronts))
+    refuse(source, "output.energy_interval", s.output.energy_interval,
+           "would sample the energy at more than " + format_number(max_flat_fronts) +
+               " flat fronts (numerics.end_time / output.energy_interval)");
+  // Tent layers at the wall: end_time c_d / h_min; a bound on the work per vertex.
+  const double layers = s.numerics.end_time * c_d / s.mesh.h_min;
+  if (!(layers <= max_tent_layers))
+    refuse(source, "numerics.end_time", s.numerics.end_time,
+           "the run would pitch about " + format_number(std::round(layers)) + " tent layers at the wall (end_time c_d / "
+           "mesh.h_min; at most " + format_number(max_tent_layers) + ")");
   positive("metrics.activation_length", s.activation_length);
 }
 

@@ -59,9 +59,16 @@ struct CampaignSpec {
   std::string text;    ///< the file's text, stored with the campaign
   std::string hash;    ///< of canonical_text()
 
-  int design_point_count() const;
-  std::int64_t realisation_count() const { return std::int64_t(design_point_count()) * realisations_per_point; }
+  /// Product of the grid's level counts, in 64 bits, saturating at INT64_MAX.
+  std::int64_t design_point_count() const;
+  /// design_point_count() x realisations_per_point, saturating at INT64_MAX.
+  std::int64_t realisation_count() const;
 };
+
+/// The largest campaign accepted: parse_campaign_spec refuses more
+/// realisations (design points x realisations_per_point) than this, before
+/// anything is allocated (docs/campaigns.md, "Limits").
+inline constexpr std::int64_t max_realisations = 1000000;
 
 /// Parses campaign text; `source` names it in messages. Throws InputError
 /// ("file:line: key = 'value': problem") for unknown keys, wrong types and

@@ -53,6 +53,11 @@ void apply_override(RealisationSpec& spec, const std::string& assignment);
 RealisationSpec load_realisation_spec(const std::filesystem::path& file,
                                       const std::vector<std::string>& overrides);
 
+/// Bounds on derived sizes, checked by validate() before anything is allocated.
+inline constexpr std::size_t max_snapshots = 1000;       ///< output.snapshot_times entries
+inline constexpr double max_flat_fronts = 1e6;            ///< end_time / energy_interval
+inline constexpr double max_tent_layers = 1e7;            ///< end_time c_d / h_min
+
 /// Physical and numerical consistency (nu < 0.5, positive times, mesh
 /// geometry ...). Throws InputError naming `source` and the key.
 void validate(const RealisationSpec& spec, const std::string& source);

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <ostream>
 
+#include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/store/bulk.hpp"
 #include "sdgfrac/version.hpp"
@@ -51,6 +52,28 @@ bool has_entries(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (!stays(e.path())) return true;
   return false;
+}
+
+/// Realisations that killed the process with a signal (crash_record.hpp)
+/// are failed with that reason instead of being redone (and crashing) again.
+int fail_crashed(store::Store& store) {
+  int n = 0;
+  for (const auto& [id, signal] : take_crash_records(store.dir())) {
+    const auto rec = store.realisation(id);
+    // Still queued when the main thread had not yet recorded its start.
+    if (!rec || (rec->status != store::Status::running && rec->status != store::Status::queued)) continue;
+    store::Outcome o;
+    o.realisation_id = id;
+    o.host = rec->host;
+    o.rank = rec->rank.value_or(0);
+    o.started_at = rec->started_at;
+    o.finished_at = store::utc_now();
+    o.wall_time = std::nan("");
+    o.failure_reason = "the process died with " + signal + " while running this realisation";
+    store.record(o, "");
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace
@@ -124,6 +147,7 @@ PreparedStore prepare_store(const CampaignSpec& spec, const fs::path& spec_path,
     if (c.spec_hash == spec.hash && !start_new) {
       out.store = std::move(existing);
       out.resumed = true;
+      out.crashed = fail_crashed(*out.store);
       out.requeued = out.store->requeue_running();
       if (retry_failed) out.requeued += out.store->requeue_failed();
       return out;

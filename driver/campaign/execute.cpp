@@ -3,9 +3,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 
+#include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/store/store.hpp"
 
@@ -20,6 +23,13 @@ std::string seconds_text(double s) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.3g s", s);
   return buf;
+}
+
+/// Fault injection for tests/cli/campaign_crash.sh: SDGFRAC_TRAP_REALISATION=<id>
+/// raises SIGFPE in realisation <id>, as an arithmetic trap in the engine would.
+void inject_trap(std::int64_t id) {
+  static const char* wanted = std::getenv("SDGFRAC_TRAP_REALISATION");
+  if (wanted && std::to_string(id) == wanted) std::raise(SIGFPE);
 }
 
 template <class V>
@@ -66,7 +76,9 @@ store::Outcome execute_realisation(const RealisationPlan& plan, BulkPolicy bulk,
   o.started_at = store::utc_now();
   const double limit = plan.spec.numerics.wall_time_limit;
   WallClockObserver observer(limit, cancel);
+  const RunningRealisation running(plan.id);  // a trap in this thread is recorded for it (crash_record.hpp)
   try {
+    inject_trap(plan.id);
     RealisationResult result = run_realisation(plan.spec, &observer);
     o.wall_time = observer.elapsed();
     if (limit > 0 && o.wall_time > limit) {

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "sdgfrac/campaign/campaign_run.hpp"
+#include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/campaign/execute.hpp"
 #include "sdgfrac/campaign/scheduler.hpp"
 #include "sdgfrac/common/errors.hpp"
@@ -75,6 +76,7 @@ int run_campaign(const CampaignArguments& args) {
   mpi.broadcast(true, message);
 
   store::Store& store = *prepared->store;
+  const campaign::CrashRecord crash_record(args.store);
   const int workers = default_workers(spec, args, use_mpi);
   if (workers == 0 && !use_mpi) throw InputError("--workers", "N", "0", "needs >= 1 without mpirun");
   const auto points = campaign::design_points(spec);
@@ -86,6 +88,8 @@ int run_campaign(const CampaignArguments& args) {
             << " realisations = " << total << "; " << (prepared->resumed ? "resuming, " : "") << jobs.size()
             << " to run";
   if (prepared->requeued) std::cerr << " (" << prepared->requeued << " interrupted or failed, redone)";
+  if (prepared->crashed)
+    std::cerr << " (" << prepared->crashed << " failed: killed the last run with a signal, sdgfrac status)";
   std::cerr << "; " << workers << " worker thread(s)" << (use_mpi ? " on rank 0 + " + std::to_string(mpi.size() - 1) + " MPI ranks" : "")
             << "; store " << args.store << "\n";
 

@@ -35,6 +35,7 @@ struct PreparedStore {
   std::optional<store::Store> store;
   bool resumed = false;         ///< the store already held this campaign
   int requeued = 0;             ///< 'running' (and with retry_failed 'failed') realisations queued again
+  int crashed = 0;              ///< 'running' realisations that killed the last run with a signal, now failed
   std::string moved_aside;      ///< with start_new: where the old contents went ("" if nothing moved)
 };
 

@@ -1,6 +1,8 @@
 // `sdgfrac report`: tables, terminal summary, then the figure / HTML generator.
 #include "sdgfrac/analysis/report.hpp"
 
+#include <pthread.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -99,22 +101,56 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
   return out.str();
 }
 
+/// The child run_program waits for, and the termination signal it forwarded.
+volatile sig_atomic_t running_child = 0;
+volatile sig_atomic_t forwarded_signal = 0;
+
+/// SIGTERM / SIGINT / SIGHUP while the child runs: passed on to the child, so
+/// that killing `sdgfrac report` does not leave it writing into the report.
+void forward_to_child(int sig) {
+  forwarded_signal = sig;
+  if (running_child > 0) ::kill(static_cast<pid_t>(running_child), sig);
+}
+
 int run_program(const std::vector<std::string>& argv) {
   if (argv.empty()) return 127;
+  constexpr int forwarded[] = {SIGTERM, SIGINT, SIGHUP};
+  struct sigaction previous[3];
+  struct sigaction action {};
+  action.sa_handler = forward_to_child;
+  sigemptyset(&action.sa_mask);
+  for (int k = 0; k < 3; ++k) sigaction(forwarded[k], &action, &previous[k]);
+  // Held while spawning, so that a signal cannot arrive between the spawn and
+  // the record of the child's pid; the child itself starts unblocked.
+  sigset_t block, old_mask;
+  sigemptyset(&block);
+  for (int sig : forwarded) sigaddset(&block, sig);
+  pthread_sigmask(SIG_BLOCK, &block, &old_mask);
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);  // child's stdout -> our stderr
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setsigmask(&attributes, &old_mask);  // same process group (the default), signals as before
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int rc = posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return 127;
+  posix_spawnattr_destroy(&attributes);
+  if (rc == 0) running_child = pid;
+  pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return 127;
-  }
+  bool waited = rc == 0;
+  while (waited && waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) waited = false;
+  running_child = 0;
+  for (int k = 0; k < 3; ++k) sigaction(forwarded[k], &previous[k], nullptr);
+  // Terminated ourselves: now that the child is gone, die of the same signal.
+  if (forwarded_signal) ::raise(forwarded_signal);
+  if (!waited) return 127;
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }

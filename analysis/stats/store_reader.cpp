@@ -114,10 +114,32 @@ StoreSnapshot read_store(const std::filesystem::path& directory) {
   if (!fs::is_regular_file(file)) throw StoreError("no campaign.sqlite in " + directory.string());
 
   Database db;
-  if (sqlite3_open_v2(file.c_str(), &db.handle, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK)
-    throw StoreError("cannot open " + file.string() + ": " +
-                     (db.handle ? sqlite3_errmsg(db.handle) : "out of memory"));
-  sqlite3_busy_timeout(db.handle, 10000);
+  // Read only. A WAL database on a read-only file system without its -wal /
+  // -shm files (a cleanly closed store) only opens immutable, which is exact
+  // then: there is no WAL content and nothing can write.
+  for (bool immutable : {false, true}) {
+    if (db.handle) sqlite3_close(db.handle);
+    db.handle = nullptr;
+    const std::string name = immutable ? "file:" + file.string() + "?immutable=1" : file.string();
+    if (sqlite3_open_v2(name.c_str(), &db.handle, SQLITE_OPEN_READONLY | (immutable ? SQLITE_OPEN_URI : 0), nullptr) !=
+        SQLITE_OK)
+      throw StoreError("cannot open " + file.string() + ": " +
+                       (db.handle ? sqlite3_errmsg(db.handle) : "out of memory"));
+    sqlite3_busy_timeout(db.handle, 10000);
+    if (sqlite3_exec(db.handle, "SELECT COUNT(*) FROM sqlite_master", nullptr, nullptr, nullptr) == SQLITE_OK) break;
+    const int code = sqlite3_errcode(db.handle) & 0xff;
+    if (immutable || (code != SQLITE_CANTOPEN && code != SQLITE_READONLY))
+      throw StoreError(file.string() + " cannot be read (" + sqlite3_errmsg(db.handle) +
+                       "): damaged or not a campaign database");
+  }
+  // The structure of the file, before anything is read from it.
+  {
+    Statement check(db.handle, "PRAGMA quick_check(3)");
+    std::string problems;
+    while (check.step())
+      if (check.text(0) != "ok") problems += (problems.empty() ? "" : "; ") + check.text(0);
+    if (!problems.empty()) throw StoreError(file.string() + " is damaged (quick_check: " + problems + ")");
+  }
   // One read transaction: a consistent snapshot while a campaign still writes.
   execute(db.handle, "BEGIN");
 

@@ -34,6 +34,15 @@ bool is_previous(const fs::path& p) { return p.filename().string().rfind("previo
 /// Entries a store directory keeps when its contents are moved aside.
 bool stays(const fs::path& p) { return is_previous(p) || p.filename() == lock_file_name; }
 
+/// What an interrupted creation of a store in DIR leaves: the database being
+/// built, an empty bulk/, the crash record. The same command cleans it up.
+bool half_made(const fs::path& p) {
+  const std::string name = p.filename().string();
+  if (name.rfind(store::creating_name, 0) == 0 || name == crash_file_name) return true;
+  std::error_code ec;
+  return name == "bulk" && fs::is_directory(p, ec) && fs::is_empty(p, ec);
+}
+
 /// Moves every entry of dir (except earlier previous-* folders) into dir/previous-<timestamp>.
 std::string move_aside(const fs::path& dir) {
   fs::path target = dir / ("previous-" + timestamp_for_dir());
@@ -50,7 +59,7 @@ std::string move_aside(const fs::path& dir) {
 bool has_entries(const fs::path& dir) {
   if (!fs::exists(dir)) return false;
   for (const auto& e : fs::directory_iterator(dir))
-    if (!stays(e.path())) return true;
+    if (!stays(e.path()) && !half_made(e.path())) return true;
   return false;
 }
 

@@ -3,9 +3,11 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <exception>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -155,7 +157,14 @@ void MpiSession::abort(int status) const {
 #ifdef SDGFRAC_WITH_MPI
   if (active_) MPI_Abort(MPI_COMM_WORLD, status);
 #endif
-  std::exit(status);
+  // _Exit, not exit: after a fatal error (a full disk ...) library teardown
+  // can crash on the state the error left (HDF5 retries closing a file whose
+  // close failed, from its atexit handler). The store needs no teardown: it
+  // is consistent after every transaction, as after a kill.
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(status);
 }
 
 void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, const std::vector<Job>& jobs,

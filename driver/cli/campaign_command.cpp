@@ -61,12 +61,31 @@ int run_campaign(const CampaignArguments& args) {
   std::optional<campaign::PreparedStore> prepared;
   std::optional<campaign::StoreLock> lock;
   try {
+    // Everything that can be checked is checked before the disk is touched.
     if (args.workers < -1) throw InputError("--workers", "N", std::to_string(args.workers), "must be >= 0");
     spec = campaign::load_campaign_spec(args.spec);
     if (std::filesystem::exists(args.store) && !std::filesystem::is_directory(args.store))
       throw InputError("--store", "DIR", args.store, "exists and is not a directory");
-    lock.emplace(args.store);
-    prepared = campaign::prepare_store(spec, args.spec, args.store, args.start_new, args.retry_failed);
+    if (default_workers(spec, args, use_mpi) == 0 && !use_mpi)
+      throw InputError("--workers", "N", "0", "needs >= 1 without mpirun");
+    const std::filesystem::path dir(args.store);
+    const bool dir_existed = std::filesystem::exists(dir);
+    const bool lock_existed = std::filesystem::exists(dir / campaign::lock_file_name);
+    try {
+      lock.emplace(args.store);
+      prepared = campaign::prepare_store(spec, args.spec, args.store, args.start_new, args.retry_failed);
+    } catch (...) {
+      // Refused or failed: leave DIR as it was. The lock file is removed
+      // while still held (a process that opened it meanwhile fails to lock it).
+      std::error_code ignored;
+      if (lock && !lock_existed) std::filesystem::remove(dir / campaign::lock_file_name, ignored);
+      lock.reset();
+      if (!dir_existed) {
+        std::filesystem::remove(dir / "bulk", ignored);  // only if empty
+        std::filesystem::remove(dir, ignored);          // only if empty
+      }
+      throw;
+    }
   } catch (...) {
     std::string none;
     mpi.broadcast(false, none);

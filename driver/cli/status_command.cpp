@@ -19,7 +19,7 @@ struct StatusArguments {
 };
 
 int run_status(const StatusArguments& args) {
-  const auto store = store::Store::open(args.dir);
+  const auto store = store::Store::open_read_only(args.dir);
   const auto c = store.campaign();
   const auto counts = store.status_counts();
   int total = 0;

@@ -1,5 +1,7 @@
 #include "sdgfrac/store/bulk.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -35,6 +37,9 @@ void check_sizes(const BulkData& b) {
   if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
 }
 
+std::string write_bulk_files(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,
+                             const BulkData& b);
+
 }  // namespace
 
 std::string xdmf_text(const std::string& h5, const BulkData& b) {
@@ -61,6 +66,25 @@ std::string xdmf_text(const std::string& h5, const BulkData& b) {
 std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,
                        const BulkData& b) {
   check_sizes(b);
+  try {
+    return write_bulk_files(store_dir, realisation_id, design_point_id, b);
+  } catch (const std::exception& e) {
+    // A full disk or another write error: no partial file is left behind,
+    // and the message says why (the realisation stays 'running': redone on resume).
+    std::error_code ignored;
+    const fs::path h5 = store_dir / bulk_file_name(realisation_id);
+    fs::remove(fs::path(h5.string() + ".partial"), ignored);
+    fs::remove(h5.parent_path() / (h5.stem().string() + ".xdmf.partial"), ignored);
+    const std::string space = fs::space(store_dir, ignored).available < (1u << 20) ? " (the disk is full)" : "";
+    throw std::runtime_error("cannot write the bulk file of realisation " + std::to_string(realisation_id) + " in " +
+                             (store_dir / "bulk").string() + space + ": " + e.what());
+  }
+}
+
+namespace {
+
+std::string write_bulk_files(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,
+                             const BulkData& b) {
   const std::string rel = bulk_file_name(realisation_id);
   const fs::path final_path = store_dir / rel;
   fs::create_directories(final_path.parent_path());
@@ -104,10 +128,13 @@ std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, i
   {
     std::ofstream out(xdmf_tmp);
     out << xdmf_text(h5_name, b);
-    if (!out) throw std::runtime_error("cannot write " + xdmf_tmp.string());
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + xdmf_tmp.string() + ": " + std::strerror(errno));
   }
   fs::rename(xdmf_tmp, xdmf);
   return rel;
 }
+
+}  // namespace
 
 }  // namespace sdgfrac::store

@@ -47,7 +47,9 @@ void exec(sqlite3* db, const char* sql) {
   if (sqlite3_exec(db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
     std::string msg = err ? err : "?";
     sqlite3_free(err);
-    throw std::runtime_error(std::string("store: ") + msg + " in: " + sql);
+    std::string statement(sql);
+    if (statement.size() > 60) statement = statement.substr(0, 57) + "...";
+    throw std::runtime_error(std::string("store: ") + msg + " in: " + statement);
   }
 }
 
@@ -140,6 +142,63 @@ sqlite3* open_database(const fs::path& file, int flags) {
   return db;
 }
 
+/// A damaged or foreign database file: exit status 2 with what SQLite found.
+[[noreturn]] void refuse_damaged(const fs::path& dir, const std::string& what) {
+  throw InputError(dir.string(), "store", "",
+                   std::string(database_name) + " is damaged or not a campaign database (" + what +
+                       "); restore it from a copy, or start over with `sdgfrac campaign SPEC --store DIR --new`");
+}
+
+/// PRAGMA quick_check (b-tree structure, record formats, NOT NULL / CHECK
+/// constraints) and the campaign row; refuses a damaged store.
+void check_integrity(sqlite3* db, const fs::path& dir) {
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v2(db, "PRAGMA quick_check(3)", -1, &stmt, nullptr) != SQLITE_OK)
+    refuse_damaged(dir, sqlite3_errmsg(db));
+  std::string problems;
+  int rc = 0;
+  while ((rc = sqlite3_step(stmt)) == SQLITE_ROW) {
+    const auto* text = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+    const std::string row = text ? text : "";
+    if (row != "ok") problems += (problems.empty() ? "" : "; ") + row;
+  }
+  const std::string error = rc == SQLITE_DONE ? "" : sqlite3_errmsg(db);
+  sqlite3_finalize(stmt);
+  if (!error.empty()) refuse_damaged(dir, error);
+  if (!problems.empty()) refuse_damaged(dir, "quick_check: " + problems);
+  if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM campaign", -1, &stmt, nullptr) != SQLITE_OK)
+    refuse_damaged(dir, sqlite3_errmsg(db));
+  rc = sqlite3_step(stmt);
+  const bool one = rc == SQLITE_ROW && sqlite3_column_int64(stmt, 0) == 1;
+  sqlite3_finalize(stmt);
+  if (!one) refuse_damaged(dir, "no campaign row");
+}
+
+/// Opens for reading only. A WAL database on a read-only file system whose
+/// -wal / -shm files are gone (a cleanly closed store) cannot be opened
+/// that way; it is then opened immutable, which is exact because no WAL
+/// content exists and nothing can write it.
+sqlite3* open_read_only_database(const fs::path& file, const fs::path& dir) {
+  for (bool immutable : {false, true}) {
+    sqlite3* db = nullptr;
+    const std::string name = immutable ? "file:" + file.string() + "?immutable=1" : file.string();
+    const int flags = SQLITE_OPEN_READONLY | (immutable ? SQLITE_OPEN_URI : 0);
+    if (sqlite3_open_v2(name.c_str(), &db, flags, nullptr) == SQLITE_OK) {
+      sqlite3_busy_timeout(db, 10000);
+      const int rc = sqlite3_exec(db, "SELECT COUNT(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+      if (rc == SQLITE_OK) return db;
+      const int code = sqlite3_errcode(db) & 0xff;
+      const std::string msg = sqlite3_errmsg(db);
+      sqlite3_close(db);
+      if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) refuse_damaged(dir, msg);
+      if (!immutable && (code == SQLITE_CANTOPEN || code == SQLITE_READONLY)) continue;
+      throw std::runtime_error("store: cannot read " + file.string() + ": " + msg);
+    }
+    sqlite3_close(db);
+  }
+  throw std::runtime_error("store: cannot open " + file.string() + " for reading");
+}
+
 RealisationRecord read_realisation(const Statement& s) {
   RealisationRecord r;
   r.id = s.integer(0);
@@ -215,13 +274,19 @@ Store::~Store() {
 Store Store::create(const fs::path& dir, const CampaignRecord& c, const std::vector<DesignPointRecord>& points,
                     const std::vector<RealisationRecord>& realisations) {
   if (exists(dir)) throw std::logic_error("store: " + dir.string() + " already holds a campaign");
-  fs::create_directories(dir / "bulk");
+  fs::create_directories(dir);
   // Build the database under a temporary name and rename it into place, so
   // that a store either has its complete campaign definition or no database.
-  const fs::path tmp = dir / "campaign.sqlite.creating";
-  fs::remove(tmp);
-  fs::remove(fs::path(tmp.string() + "-wal"));
-  fs::remove(fs::path(tmp.string() + "-shm"));
+  const fs::path tmp = dir / creating_name;
+  remove_half_made(dir);
+  // A failure here (a full disk ...) leaves no half-made store behind.
+  struct Cleanup {
+    const fs::path& dir;
+    bool armed = true;
+    ~Cleanup() {
+      if (armed) remove_half_made(dir);
+    }
+  } cleanup{dir};
   {
     sqlite3* raw = open_database(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
     Store s(dir, raw);
@@ -257,12 +322,38 @@ Store Store::create(const fs::path& dir, const CampaignRecord& c, const std::vec
     exec(raw, "PRAGMA journal_mode=DELETE");  // fold the WAL in before the rename
   }
   fs::rename(tmp, dir / database_name);
+  cleanup.armed = false;
+  fs::create_directories(dir / "bulk");
   return open(dir);
+}
+
+void remove_half_made(const fs::path& dir) {
+  std::error_code ignored;
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    fs::remove(dir / (std::string(creating_name) + suffix), ignored);
 }
 
 Store Store::open(const fs::path& dir) {
   if (!exists(dir)) throw InputError(dir.string(), "store", "", "no campaign store here (no " + std::string(database_name) + ")");
-  return Store(dir, open_database(dir / database_name, SQLITE_OPEN_READWRITE));
+  sqlite3* db = nullptr;
+  try {
+    db = open_database(dir / database_name, SQLITE_OPEN_READWRITE);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    if (what.find("not a database") != std::string::npos || what.find("malformed") != std::string::npos)
+      refuse_damaged(dir, what);
+    throw;
+  }
+  Store s(dir, db);
+  check_integrity(db, dir);
+  return s;
+}
+
+Store Store::open_read_only(const fs::path& dir) {
+  if (!exists(dir)) throw InputError(dir.string(), "store", "", "no campaign store here (no " + std::string(database_name) + ")");
+  Store s(dir, open_read_only_database(dir / database_name, dir));
+  check_integrity(s.db_, dir);
+  return s;
 }
 
 CampaignRecord Store::campaign() const {

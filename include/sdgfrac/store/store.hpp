@@ -21,6 +21,11 @@ struct sqlite3;
 namespace sdgfrac::store {
 
 inline constexpr const char* database_name = "campaign.sqlite";
+/// The database while Store::create builds it (renamed to database_name last).
+inline constexpr const char* creating_name = "campaign.sqlite.creating";
+
+/// Removes what an interrupted Store::create left (campaign.sqlite.creating*).
+void remove_half_made(const std::filesystem::path& dir);
 
 struct CampaignRecord {
   std::string name;
@@ -86,12 +91,18 @@ class Store {
   /// True when DIR holds a campaign database.
   static bool exists(const std::filesystem::path& dir);
   /// Creates DIR (and DIR/bulk), the schema, and the campaign, design point
-  /// and queued realisation rows in one transaction. DIR must not hold a store.
+  /// and queued realisation rows in one transaction, under creating_name,
+  /// renamed into place last; on failure nothing of it is left. DIR must not
+  /// hold a store.
   static Store create(const std::filesystem::path& dir, const CampaignRecord& campaign,
                       const std::vector<DesignPointRecord>& design_points,
                       const std::vector<RealisationRecord>& realisations);
-  /// Opens an existing store; throws InputError when DIR holds none.
+  /// Opens an existing store for reading and writing; throws InputError when
+  /// DIR holds none or its database fails PRAGMA quick_check.
   static Store open(const std::filesystem::path& dir);
+  /// Opens an existing store for reading only (status, report): works on a
+  /// read-only file system. Same checks as open().
+  static Store open_read_only(const std::filesystem::path& dir);
 
   Store(Store&&) noexcept;
   Store& operator=(Store&&) noexcept;

@@ -28,3 +28,11 @@ foreach(script ${_cli_tests})
   add_test(NAME cli.${_name} COMMAND bash ${script} $<TARGET_FILE:sdgfrac> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${_name} PROPERTIES TIMEOUT 900 ENVIRONMENT "SDGFRAC_PYTHON=${SDGFRAC_PYTHON}")
 endforeach()
+
+# The seeded mutation fuzzer of the spec front end (tests/fuzz/spec_fuzz.cpp):
+# a short run in the suite; CI runs it longer (scripts/ci_checks.sh).
+add_executable(spec_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/spec_fuzz.cpp)
+target_link_libraries(spec_fuzz PRIVATE sdgfrac_driver)
+add_test(NAME fuzz.spec_short COMMAND spec_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus --iterations 3000 --seed 7
+         --failures ${CMAKE_CURRENT_BINARY_DIR}/fuzz-failures)
+set_tests_properties(fuzz.spec_short PROPERTIES TIMEOUT 300)

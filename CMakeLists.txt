@@ -13,6 +13,15 @@ option(SDGFRAC_WITH_MPI "Open MPI dispatch for campaigns" ON)
 option(SDGFRAC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SDGFRAC_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+# Sanitizers for the input, store and mesh layers and their tests
+# (scripts/ci_checks.sh: address,undefined). The SDG and fracture numerics
+# are built without them: instrumenting their templates costs most of the
+# build time and they are not what the sanitizer subset exercises.
+set(SDGFRAC_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (e.g. address,undefined); empty: none")
+if(SDGFRAC_SANITIZE)
+  add_link_options(-fsanitize=${SDGFRAC_SANITIZE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SdgfracDependencies)
 include(SdgfracVersion)
@@ -37,4 +46,14 @@ if(SDGFRAC_BUILD_TESTS)
 endif()
 if(SDGFRAC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(SDGFRAC_SANITIZE)
+  foreach(_t sdgfrac_common sdgfrac_mesh sdgfrac_engine sdgfrac_driver sdgfrac_analysis sdgfrac
+             spec_fuzz test_common test_mesh test_driver)
+    if(TARGET ${_t})
+      target_compile_options(${_t} PRIVATE -fsanitize=${SDGFRAC_SANITIZE} -fno-omit-frame-pointer
+                             -fno-sanitize-recover=all)
+    endif()
+  endforeach()
 endif()

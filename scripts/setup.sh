@@ -12,6 +12,7 @@ packages=(
   libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-matplotlib python3-h5py
+  libasan8 libubsan1  # the sanitizer build of scripts/ci_checks.sh (come with g++ 12)
 )
 if [ "${SDGFRAC_WITH_BROWSER:-0}" = 1 ]; then
   packages+=(chromium)

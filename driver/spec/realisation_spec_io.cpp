@@ -380,7 +380,7 @@ void set_number(RealisationSpec& spec, const std::string& key, double value_in_s
   } else if (e.info.kind == ValueKind::integer) {
     if (value_in_si != std::floor(value_in_si)) throw InputError(source, key, format_number(value_in_si), "expected an integer");
     // Compared as doubles first: the conversion to long long is undefined outside its range.
-    if (!(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
+    if (e.range && !(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
       check_range(e, value_in_si < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max(),
                   format_number(value_in_si), source);
     const auto i = static_cast<long long>(value_in_si);

@@ -6,10 +6,10 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <optional>
-#include <type_traits>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <type_traits>
 #include <variant>
 
 #include "sdgfrac/common/errors.hpp"

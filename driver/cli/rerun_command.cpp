@@ -37,7 +37,7 @@ std::string show(double x) {
 }
 
 int run_rerun(const RerunArguments& args) {
-  const auto store = store::Store::open(args.dir);
+  const auto store = store::Store::open_read_only(args.dir);  // rerun only reads the store
   const auto rec = store.realisation(args.id);
   if (!rec) throw InputError("--realisation", "ID", std::to_string(args.id), "no such realisation in " + args.dir);
   if (rec->status == store::Status::queued || rec->status == store::Status::running)

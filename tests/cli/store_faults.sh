@@ -106,6 +106,9 @@ mount -o remount,ro "$WORK/ro"
 if "$SDGFRAC" status "$WORK/ro/store" >"$WORK/out" 2>"$WORK/err" && grep -q "2 done" "$WORK/out"; then
   echo "ok   status of a read-only store"
 else echo "FAIL status of a read-only store: $(cat "$WORK/err")"; fail=1; fi
+if "$SDGFRAC" rerun "$WORK/ro/store" --realisation 1 >"$WORK/out" 2>"$WORK/err" && grep -q MATCH "$WORK/out"; then
+  echo "ok   rerun on a read-only store"
+else echo "FAIL rerun on a read-only store: $(cat "$WORK/err")"; fail=1; fi
 if "$SDGFRAC" report "$WORK/ro/store" --no-figures --out "$WORK/r3" >"$WORK/out" 2>"$WORK/err" && [ -d "$WORK/r3/tables" ]; then
   echo "ok   report of a read-only store"
 else echo "FAIL report of a read-only store: $(cat "$WORK/err")"; fail=1; fi

@@ -100,7 +100,7 @@ class Store {
   /// Opens an existing store for reading and writing; throws InputError when
   /// DIR holds none or its database fails PRAGMA quick_check.
   static Store open(const std::filesystem::path& dir);
-  /// Opens an existing store for reading only (status, report): works on a
+  /// Opens an existing store for reading only (status, rerun): works on a
   /// read-only file system. Same checks as open().
   static Store open_read_only(const std::filesystem::path& dir);
 

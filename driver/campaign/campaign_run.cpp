@@ -9,6 +9,7 @@
 #include <ctime>
 #include <ostream>
 
+#include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/store/bulk.hpp"
 #include "sdgfrac/version.hpp"
@@ -33,6 +34,15 @@ bool is_previous(const fs::path& p) { return p.filename().string().rfind("previo
 /// Entries a store directory keeps when its contents are moved aside.
 bool stays(const fs::path& p) { return is_previous(p) || p.filename() == lock_file_name; }
 
+/// What an interrupted creation of a store in DIR leaves: the database being
+/// built, an empty bulk/, the crash record. The same command cleans it up.
+bool half_made(const fs::path& p) {
+  const std::string name = p.filename().string();
+  if (name.rfind(store::creating_name, 0) == 0 || name == crash_file_name) return true;
+  std::error_code ec;
+  return name == "bulk" && fs::is_directory(p, ec) && fs::is_empty(p, ec);
+}
+
 /// Moves every entry of dir (except earlier previous-* folders) into dir/previous-<timestamp>.
 std::string move_aside(const fs::path& dir) {
   fs::path target = dir / ("previous-" + timestamp_for_dir());
@@ -49,8 +59,30 @@ std::string move_aside(const fs::path& dir) {
 bool has_entries(const fs::path& dir) {
   if (!fs::exists(dir)) return false;
   for (const auto& e : fs::directory_iterator(dir))
-    if (!stays(e.path())) return true;
+    if (!stays(e.path()) && !half_made(e.path())) return true;
   return false;
+}
+
+/// Realisations that killed the process with a signal (crash_record.hpp)
+/// are failed with that reason instead of being redone (and crashing) again.
+int fail_crashed(store::Store& store) {
+  int n = 0;
+  for (const auto& [id, signal] : take_crash_records(store.dir())) {
+    const auto rec = store.realisation(id);
+    // Still queued when the main thread had not yet recorded its start.
+    if (!rec || (rec->status != store::Status::running && rec->status != store::Status::queued)) continue;
+    store::Outcome o;
+    o.realisation_id = id;
+    o.host = rec->host;
+    o.rank = rec->rank.value_or(0);
+    o.started_at = rec->started_at;
+    o.finished_at = store::utc_now();
+    o.wall_time = std::nan("");
+    o.failure_reason = "the process died with " + signal + " while running this realisation";
+    store.record(o, "");
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace
@@ -124,6 +156,7 @@ PreparedStore prepare_store(const CampaignSpec& spec, const fs::path& spec_path,
     if (c.spec_hash == spec.hash && !start_new) {
       out.store = std::move(existing);
       out.resumed = true;
+      out.crashed = fail_crashed(*out.store);
       out.requeued = out.store->requeue_running();
       if (retry_failed) out.requeued += out.store->requeue_failed();
       return out;

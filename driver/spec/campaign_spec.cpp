@@ -9,6 +9,8 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -78,12 +80,17 @@ std::int64_t integer_value(const std::string& file, const toml::node& node, cons
 
 /// A number with an optional unit: 1e-5, "10us". SI result.
 double quantity_value(const std::string& file, const toml::node& node, const std::string& key, Dimension d) {
-  if (auto f = node.as_floating_point()) return f->get();
+  if (auto f = node.as_floating_point()) {
+    if (!std::isfinite(f->get())) refuse(file, node, key, "must be finite");
+    if (!is_normal_or_zero(f->get())) refuse(file, node, key, "below the smallest normal double (about 2.2e-308)");
+    return f->get();
+  }
   if (auto i = node.as_integer()) return static_cast<double>(i->get());
   if (auto s = node.as_string()) {
     if (auto v = parse_quantity(s->get(), d)) return *v;
     refuse(file, node, key,
-           std::string("not a ") + dimension_name(d) + " (accepted units: " + accepted_units(d) + ")");
+           std::string("not a ") + dimension_name(d) + " (" + quantity_problem(s->get(), d) +
+               "; accepted units: " + accepted_units(d) + ")");
   }
   refuse(file, node, key, std::string("expected a number or a quantity with units, got ") + type_name(node));
 }
@@ -115,6 +122,17 @@ struct Entry {
   const toml::node* node;
   toml::source_region where;  // of the key
 };
+
+/// A key written twice ("a.b" quoted and a.b dotted, or [sample."a.b"] and
+/// [sample.a.b]) is refused, naming both lines: TOML sees two different keys.
+void refuse_repeated(const std::string& file, const std::vector<Entry>& entries, const std::string& prefix) {
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (entries[i].key == entries[j].key)
+        throw InputError(at(file, entries[i].where), prefix + entries[i].key,
+                         entries[i].node->is_table() ? std::string() : value_text(*entries[i].node),
+                         "written twice (also at " + at(file, entries[j].where) + "); give it once");
+}
 
 /// [grid] with quoted ("loading.ramp_time" = [...]) or dotted (loading.ramp_time = [...]) keys.
 void collect_grid(const toml::table& t, const std::string& prefix, std::vector<Entry>& out) {
@@ -200,7 +218,8 @@ void parse_campaign_table(const std::string& file, const toml::table& t, Campaig
   const toml::node* r = t.get("realisations_per_point");
   if (!r) throw InputError(at(file, t.source()), "campaign.realisations_per_point", "", "missing (an integer >= 1)");
   const auto rv = integer_value(file, *r, "campaign.realisations_per_point", 1);
-  if (rv > 100000000) refuse(file, *r, "campaign.realisations_per_point", "too large");
+  if (rv > max_realisations)
+    refuse(file, *r, "campaign.realisations_per_point", "at most " + std::to_string(max_realisations));
   c.realisations_per_point = static_cast<int>(rv);
   if (auto w = t.get("workers")) {
     const auto wv = integer_value(file, *w, "campaign.workers", 0);
@@ -235,28 +254,37 @@ void parse_grid_table(const std::string& file, const toml::table& t, CampaignSpe
   std::vector<Entry> entries;
   collect_grid(t, "", entries);
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return before(a.where, b.where); });
+  refuse_repeated(file, entries, "grid.");
   for (const auto& e : entries) {
     const std::string gk = "grid." + e.key;
     const spec::KeyInfo* info = spec::find_key(e.key);
     if (!info) throw InputError(at(file, e.where), gk, value_text(*e.node), "unknown realisation key");
+    if (e.key.rfind("seeds.", 0) == 0)
+      throw InputError(at(file, e.where), gk, value_text(*e.node),
+                       "a campaign derives the seeds from campaign.master_seed; seed keys cannot be grid factors");
     auto arr = e.node->as_array();
     if (!arr) refuse(file, *e.node, gk, std::string("expected an array of levels, got ") + type_name(*e.node));
     if (arr->empty()) refuse(file, *e.node, gk, "empty grid: give at least one level");
     GridFactor f;
     f.key = e.key;
-    std::set<std::string> seen;
+    // Levels are compared by the value they set ("10us" and 1e-5 are one level).
+    std::map<std::string, std::string> seen;  // canonical value -> level as written
     for (const auto& level : *arr) {
       FactorLevel l;
       l.text = value_text(level);
       l.source = at(file, level.source().begin.line ? level.source() : e.node->source());
-      if (!seen.insert(l.text).second) throw InputError(l.source, gk, l.text, "level given twice");
       // The realisation schema checks the level (kind, units, choices).
       RealisationSpec probe = c.fixed;
       spec::set_key(probe, e.key, l.text, l.source);
+      const std::string canonical = spec::get_key(probe, e.key);
+      if (auto [it, fresh] = seen.emplace(canonical, l.text); !fresh)
+        throw InputError(l.source, gk, l.text,
+                         it->second == l.text ? "level given twice"
+                                              : "level given twice (equal to '" + it->second + "')");
       if (info->kind == spec::ValueKind::number || info->kind == spec::ValueKind::integer)
-        l.value = std::stod(spec::get_key(probe, e.key));
+        l.value = std::strtod(canonical.c_str(), nullptr);
       else if (info->kind == spec::ValueKind::boolean)
-        l.value = spec::get_key(probe, e.key) == "true" ? 1.0 : 0.0;
+        l.value = canonical == "true" ? 1.0 : 0.0;
       try {
         spec::validate(probe, l.source);
       } catch (const InputError& err) {
@@ -274,9 +302,13 @@ void parse_sample_tables(const std::string& file, const toml::table& t, Campaign
   std::vector<Entry> entries;
   collect_samples(file, t, "", entries);
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return before(a.where, b.where); });
+  refuse_repeated(file, entries, "sample.");
   for (const auto& e : entries) {
     const spec::KeyInfo* info = spec::find_key(e.key);
     if (!info) throw InputError(at(file, e.where), "sample." + e.key, "", "unknown realisation key");
+    if (e.key.rfind("seeds.", 0) == 0)
+      throw InputError(at(file, e.where), "sample." + e.key, "",
+                       "a campaign derives the seeds from campaign.master_seed; seed keys cannot be sampled");
     if (info->kind != spec::ValueKind::number)
       throw InputError(at(file, e.where), "sample." + e.key, "", "only number keys can be sampled");
     for (const auto& g : c.grid)
@@ -308,10 +340,21 @@ const char* bulk_policy_name(BulkPolicy p) {
   return "?";
 }
 
-int CampaignSpec::design_point_count() const {
-  int n = 1;
-  for (const auto& f : grid) n *= static_cast<int>(f.levels.size());
+namespace {
+std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
+  std::int64_t p = 0;
+  return __builtin_mul_overflow(a, b, &p) ? std::numeric_limits<std::int64_t>::max() : p;
+}
+}  // namespace
+
+std::int64_t CampaignSpec::design_point_count() const {
+  std::int64_t n = 1;
+  for (const auto& f : grid) n = saturating_product(n, static_cast<std::int64_t>(f.levels.size()));
   return n;
+}
+
+std::int64_t CampaignSpec::realisation_count() const {
+  return saturating_product(design_point_count(), realisations_per_point);
 }
 
 CampaignSpec parse_campaign_spec(const std::string& text, const std::string& source) {
@@ -339,9 +382,15 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& sou
   if (auto st = doc.get("store")) parse_store_table(source, table_of(source, *st, "store"), c);
   if (auto gt = doc.get("grid")) parse_grid_table(source, table_of(source, *gt, "grid"), c);
   if (auto sa = doc.get("sample")) parse_sample_tables(source, table_of(source, *sa, "sample"), c);
-  if (c.realisation_count() > 100000000)
+  if (c.realisation_count() > max_realisations) {
+    auto count = [](std::int64_t n) {
+      return n == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9.2e18") : std::to_string(n);
+    };
     throw InputError(source, "campaign.realisations_per_point", std::to_string(c.realisations_per_point),
-                     "the campaign would have more than 1e8 realisations");
+                     count(c.design_point_count()) + " design points x realisations_per_point = " +
+                         count(c.realisation_count()) + " realisations; at most " + std::to_string(max_realisations) +
+                         " (docs/campaigns.md, Limits)");
+  }
   c.hash = digest(canonical_text(c));
   validate_all_realisations(c);
   return c;

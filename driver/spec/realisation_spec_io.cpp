@@ -4,9 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <type_traits>
 #include <variant>
 
 #include "sdgfrac/common/errors.hpp"
@@ -17,11 +20,30 @@ namespace {
 
 using Value = std::variant<double, long long, bool, std::string, std::vector<double>>;
 
+/// Accepted values of an integer key (both ends included).
+struct IntegerRange {
+  long long min, max;
+};
+
 struct Entry {
   KeyInfo info;
   std::function<void(RealisationSpec&, const Value&)> set;
   std::function<Value(const RealisationSpec&)> get;
+  /// Integer keys: checked before the value is stored, so that it never
+  /// wraps in the field's type. Defaults to the range of that type.
+  std::optional<IntegerRange> range = std::nullopt;
 };
+
+/// The values a field of type T holds exactly, as long long.
+template <class T>
+IntegerRange range_of_type() {
+  const long long lo = std::is_signed_v<T> ? static_cast<long long>(std::numeric_limits<T>::min()) : 0;
+  const long long hi = std::numeric_limits<T>::max() > static_cast<std::make_unsigned_t<long long>>(
+                                                           std::numeric_limits<long long>::max())
+                           ? std::numeric_limits<long long>::max()
+                           : static_cast<long long>(std::numeric_limits<T>::max());
+  return {lo, hi};
+}
 
 template <class Member>
 Entry number(std::string key, Dimension d, Member member, std::string help) {
@@ -30,15 +52,23 @@ Entry number(std::string key, Dimension d, Member member, std::string help) {
           [member](const RealisationSpec& s) { return Value(member(const_cast<RealisationSpec&>(s))); }};
 }
 
+/// An integer key; `range` (default: the field type's range) is checked when
+/// the key is set, before the value is converted to the field's type.
 template <class Member>
-Entry integer(std::string key, Member member, std::string help) {
+Entry integer(std::string key, Member member, std::string help, std::optional<IntegerRange> range = std::nullopt) {
+  using Field = std::remove_reference_t<decltype(member(std::declval<RealisationSpec&>()))>;
+  const IntegerRange type_range = range_of_type<Field>();
+  IntegerRange r = range.value_or(type_range);
+  r.min = std::max(r.min, type_range.min);
+  r.max = std::min(r.max, type_range.max);
   return {{std::move(key), ValueKind::integer, Dimension::dimensionless, {}, std::move(help)},
           [member](RealisationSpec& s, const Value& v) {
             member(s) = static_cast<std::remove_reference_t<decltype(member(s))>>(std::get<long long>(v));
           },
           [member](const RealisationSpec& s) {
             return Value(static_cast<long long>(member(const_cast<RealisationSpec&>(s))));
-          }};
+          },
+          r};
 }
 
 template <class Member>
@@ -71,7 +101,8 @@ std::vector<Entry> make_entries() {
   return {
       number("geometry.domain_size", D::length, FIELD(geometry.domain_size), "side of the square domain"),
       number("geometry.wellbore_radius", D::length, FIELD(geometry.wellbore_radius), "wellbore radius a"),
-      integer("geometry.perforation_count", FIELD(geometry.perforation_count), "perforations at equal phasing"),
+      integer("geometry.perforation_count", FIELD(geometry.perforation_count), "perforations at equal phasing",
+              IntegerRange{0, 64}),
       number("geometry.perforation_length", D::length, FIELD(geometry.perforation_length),
              "perforation length from the wall"),
       number("geometry.perforation_angle", D::angle, FIELD(geometry.perforation_angle),
@@ -121,11 +152,12 @@ std::vector<Entry> make_entries() {
              "largest angle between a requested crack and the mesh edge that takes it"),
       number("nucleation.max_tip_speed", D::speed, FIELD(nucleation.max_tip_speed),
              "c_lim: fastest crack-tip advance (0 = the Rayleigh speed c_R of the material)"),
-      integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis"),
+      integer("numerics.order", FIELD(numerics.order), "p, total degree of the spacetime basis", IntegerRange{1, 3}),
       number("numerics.end_time", D::time, FIELD(numerics.end_time), "simulated time"),
       number("numerics.causality_safety", D::dimensionless, FIELD(numerics.causality_safety),
              "|grad tau| <= safety / c_d"),
-      integer("numerics.threads", FIELD(numerics.threads), "threads for the tent solves of one realisation"),
+      integer("numerics.threads", FIELD(numerics.threads), "threads for the tent solves of one realisation",
+              IntegerRange{1, 256}),
       choice<OuterBoundary>("numerics.outer_boundary",
                             {{"absorbing", OuterBoundary::absorbing}, {"traction", OuterBoundary::traction}},
                             FIELD(numerics.outer_boundary), "outer boundary condition"),
@@ -176,12 +208,46 @@ std::string trim(std::string s) {
   return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
 }
 
+/// Largest accepted magnitude of a number key, by its dimension (SI): far
+/// above any physical value, low enough that products of a few of them
+/// stay finite. docs/campaigns.md lists them.
+double largest_magnitude(Dimension d) {
+  switch (d) {
+    case Dimension::length: return 1e3;             // m (the geometry has its own bounds, mesh::validate)
+    case Dimension::time: return 1e7;               // s (about 116 days)
+    case Dimension::stress: return 1e13;            // Pa (10 TPa)
+    case Dimension::density: return 1e6;            // kg/m^3
+    case Dimension::area: return 1e6;               // m^2
+    case Dimension::energy_per_area: return 1e12;   // J/m^2
+    case Dimension::angle: return 2 * std::numbers::pi;  // rad (360 deg)
+    case Dimension::speed: return 1e8;              // m/s
+    case Dimension::dimensionless: return 1e12;
+  }
+  return 1e12;
+}
+
+/// Refuses a number key's value beyond largest_magnitude of its dimension.
+void check_magnitude(const KeyInfo& info, double value, const std::string& text, const std::string& source) {
+  const double limit = largest_magnitude(info.dimension);
+  if (std::abs(value) <= limit) return;
+  std::ostringstream shown;
+  shown << limit;
+  throw InputError(source, info.key, text,
+                   std::string("magnitude above the accepted ") + shown.str() + " (SI " +
+                       dimension_name(info.dimension) + "; docs/campaigns.md)");
+}
+
 double parse_number(const KeyInfo& info, const std::string& text, const std::string& source) {
   auto value = parse_quantity(text, info.dimension);
-  if (!value)
+  if (!value) {
+    const std::string problem = quantity_problem(text, info.dimension);
+    if (problem.find("double") != std::string::npos || problem.find("infinity") != std::string::npos)
+      throw InputError(source, info.key, text, problem);
     throw InputError(source, info.key, text,
                      std::string("expected a ") + dimension_name(info.dimension) + " in " +
                          accepted_units(info.dimension));
+  }
+  check_magnitude(info, *value, text, source);
   return *value;
 }
 
@@ -192,6 +258,8 @@ Value parse_value(const KeyInfo& info, const std::string& raw, const std::string
     case ValueKind::integer: {
       long long v = 0;
       auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
+        throw InputError(source, info.key, text, "outside the 64-bit integer range");
       if (ec != std::errc{} || end != text.data() + text.size() || text.empty())
         throw InputError(source, info.key, text, "expected an integer");
       return v;
@@ -272,6 +340,13 @@ void apply_table(RealisationSpec& spec, const toml::table& table, const std::str
   }
 }
 
+/// Refuses an integer outside the entry's range, before it is stored.
+void check_range(const Entry& e, long long value, const std::string& text, const std::string& source) {
+  if (!e.range || (value >= e.range->min && value <= e.range->max)) return;
+  throw InputError(source, e.info.key, text,
+                   "must be between " + std::to_string(e.range->min) + " and " + std::to_string(e.range->max));
+}
+
 [[noreturn]] void refuse(const std::string& source, const std::string& key, double value, const std::string& why) {
   throw InputError(source, key, format_number(value), why);
 }
@@ -295,17 +370,31 @@ const KeyInfo* find_key(std::string_view dotted) {
 
 void set_key(RealisationSpec& spec, const std::string& key, const std::string& text, const std::string& source) {
   const Entry& e = entry(key, text, source);
-  e.set(spec, parse_value(e.info, text, source));
+  for (char ch : text)
+    if (static_cast<unsigned char>(ch) < 0x20 && ch != ' ' && ch != '\t')
+      throw InputError(source, key, text, "contains a control character");
+  const Value v = parse_value(e.info, text, source);
+  if (auto i = std::get_if<long long>(&v)) check_range(e, *i, trim(text), source);
+  e.set(spec, v);
 }
 
 void set_number(RealisationSpec& spec, const std::string& key, double value_in_si, const std::string& source) {
   const Entry& e = entry(key, format_number(value_in_si), source);
   if (!std::isfinite(value_in_si)) throw InputError(source, key, format_number(value_in_si), "must be finite");
+  if (!is_normal_or_zero(value_in_si))
+    throw InputError(source, key, format_number(value_in_si), "below the smallest normal double (about 2.2e-308)");
   if (e.info.kind == ValueKind::number) {
+    check_magnitude(e.info, value_in_si, format_number(value_in_si), source);
     e.set(spec, value_in_si);
   } else if (e.info.kind == ValueKind::integer) {
     if (value_in_si != std::floor(value_in_si)) throw InputError(source, key, format_number(value_in_si), "expected an integer");
-    e.set(spec, static_cast<long long>(value_in_si));
+    // Compared as doubles first: the conversion to long long is undefined outside its range.
+    if (e.range && !(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
+      check_range(e, value_in_si < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max(),
+                  format_number(value_in_si), source);
+    const auto i = static_cast<long long>(value_in_si);
+    check_range(e, i, format_number(value_in_si), source);
+    e.set(spec, i);
   } else {
     throw InputError(source, key, format_number(value_in_si), "is not a numeric key");
   }
@@ -388,6 +477,12 @@ void validate(const RealisationSpec& s, const std::string& source) {
   positive("material.density", s.material.density);
   if (!(s.material.poisson_ratio > -1 && s.material.poisson_ratio < 0.5))
     refuse(source, "material.poisson_ratio", s.material.poisson_ratio, "must be in (-1, 0.5)");
+  // Derived sizes, bounded before anything is allocated (docs/campaigns.md, "Limits").
+  const double c_d = s.material.dilatational_speed();
+  if (!(c_d > 0 && c_d <= largest_magnitude(Dimension::speed)))
+    refuse(source, "material.youngs_modulus", s.material.youngs_modulus,
+           "gives a wave speed c_d = " + format_number(c_d) + " m/s with material.density = " +
+               format_number(s.material.density) + " (must be positive and at most 1e8 m/s)");
   non_negative("in_situ.sigma_h", s.in_situ.sigma_h);
   positive("in_situ.anisotropy", s.in_situ.anisotropy);
   non_negative("loading.peak_pressure", s.loading.peak_pressure);
@@ -430,6 +525,19 @@ void validate(const RealisationSpec& s, const std::string& source) {
     previous = t;
   }
   non_negative("output.energy_interval", s.output.energy_interval);
+  if (s.output.snapshot_times.size() > max_snapshots)
+    refuse(source, "output.snapshot_times", static_cast<double>(s.output.snapshot_times.size()),
+           "more than " + std::to_string(max_snapshots) + " snapshot times");
+  if (s.output.energy_interval > 0 && !(s.numerics.end_time / s.output.energy_interval <= max_flat_fronts))
+    refuse(source, "output.energy_interval", s.output.energy_interval,
+           "would sample the energy at more than " + format_number(max_flat_fronts) +
+               " flat fronts (numerics.end_time / output.energy_interval)");
+  // Tent layers at the wall: end_time c_d / h_min; a bound on the work per vertex.
+  const double layers = s.numerics.end_time * c_d / s.mesh.h_min;
+  if (!(layers <= max_tent_layers))
+    refuse(source, "numerics.end_time", s.numerics.end_time,
+           "the run would pitch about " + format_number(std::round(layers)) + " tent layers at the wall (end_time c_d / "
+           "mesh.h_min; at most " + format_number(max_tent_layers) + ")");
   positive("metrics.activation_length", s.activation_length);
   non_negative("metrics.process_zone_length", s.process_zone_length);
 }

@@ -128,6 +128,17 @@ std::vector<Entry> make_entries() {
              "wall-time limit of one run (0 = none)"),
       boolean("numerics.energy_audit", FIELD(numerics.energy_audit),
               "split the energy balance into numerical dissipation and interface bookkeeping (slower)"),
+      choice<QuasiStaticStart>("numerics.quasi_static_start",
+                               {{"off", QuasiStaticStart::off}, {"on", QuasiStaticStart::on},
+                                {"auto", QuasiStaticStart::automatic}},
+                               FIELD(numerics.quasi_static_start),
+                               "start from the static state at p = gamma p_1 (auto: when t_r >= 10 wave transit times)"),
+      number("numerics.quasi_static_gamma", D::dimensionless, FIELD(numerics.quasi_static_gamma),
+             "gamma: the quasi-static start is at p = gamma p_1, p_1 the first nucleation pressure"),
+      number("numerics.stop_after_breakdown", D::time, FIELD(numerics.stop_after_breakdown),
+             "stop this long after the first perforation activation (0 = never)"),
+      number("numerics.stop_when_quiet", D::time, FIELD(numerics.stop_when_quiet),
+             "stop when nothing has grown for this long once p = p_max (0 = never)"),
       {{"output.snapshot_times", ValueKind::number_list, D::time, {}, "flat-front snapshot times"},
        [](RealisationSpec& s, const Value& v) { s.output.snapshot_times = std::get<std::vector<double>>(v); },
        [](const RealisationSpec& s) { return Value(s.output.snapshot_times); }},
@@ -413,6 +424,10 @@ void validate(const RealisationSpec& s, const std::string& source) {
   if (s.numerics.threads < 1 || s.numerics.threads > 256)
     refuse(source, "numerics.threads", s.numerics.threads, "must be between 1 and 256");
   non_negative("numerics.wall_time_limit", s.numerics.wall_time_limit);
+  if (!(s.numerics.quasi_static_gamma > 0 && s.numerics.quasi_static_gamma <= 1))
+    refuse(source, "numerics.quasi_static_gamma", s.numerics.quasi_static_gamma, "must be in (0, 1]");
+  non_negative("numerics.stop_after_breakdown", s.numerics.stop_after_breakdown);
+  non_negative("numerics.stop_when_quiet", s.numerics.stop_when_quiet);
   double previous = 0;
   for (double t : s.output.snapshot_times) {
     if (!(t > previous && t < s.numerics.end_time))

@@ -24,6 +24,12 @@ std::vector<std::pair<std::string, double>> named_metrics(const Metrics& m) {
       {"triangles", static_cast<double>(m.triangles)},
       {"simulated_time", m.simulated_time},
       {"wall_time", m.wall_time},
+      {"quasi_static_start", m.quasi_static_start},
+      {"start_time", m.start_time},
+      {"start_pressure", m.start_pressure},
+      {"predicted_nucleation_pressure", m.predicted_nucleation_pressure},
+      {"predicted_nucleation_vertex", m.predicted_nucleation_vertex},
+      {"stop_reason", m.stop_reason},
   };
 }
 

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
+#include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
@@ -87,12 +90,33 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     return observer ? observer->keep_going() : true;
   };
 
+  // Quasi-static start (docs/quasi-static-start.md): the run begins at t_0,
+  // where p = gamma p_1, from the static state.
+  std::unique_ptr<QuasiStaticField> quasi_static;
+  if (quasi_static_start_requested(spec)) {
+    quasi_static = std::make_unique<QuasiStaticField>(spec, mesh);
+    const QuasiStaticRecord plan = plan_quasi_static_start(
+        spec, *quasi_static, predict_first_nucleation(*quasi_static, result.vertex_strength, spec));
+    apply_quasi_static_start(plan, *quasi_static, spec, setup, cracks);
+    Metrics& m = result.metrics;
+    m.quasi_static_start = plan.used ? 1 : 0;
+    m.start_time = plan.start_time;
+    m.start_pressure = plan.start_pressure;
+    m.predicted_nucleation_pressure = plan.nucleation_pressure;
+    m.predicted_nucleation_vertex = plan.nucleation_vertex;
+    result.quasi_static_note = plan.note;
+  }
+  const double start_time = setup.start_time;
+  // Stop rules (stop_rules.hpp), checked on flat fronts.
+  StopRules stop_rules(spec, mesh, cracks, growth);
+  if (stop_rules.active()) setup.stop_at_flat = [&stop_rules](double t) { return stop_rules.should_stop(t); };
+
   sdg::ElastodynamicsRun run(setup);
   const sdg::FrontEnergy initial = run.energy();
   EnergyWatch watch;
   watch.cracks = &cracks;
   watch.initial_strain = initial.strain;
-  watch.history.push_back({0.0, 0.0, initial.kinetic, 0.0, 0.0});
+  watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
   fracture::NetworkOptions network;  // DESIGN §6
   network.activation_length = spec.activation_length;
   network.wellbore_radius = spec.geometry.wellbore_radius;
@@ -106,6 +130,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const double interval =
       spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
   for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
+  for (double t : stop_rules.check_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
+  std::erase_if(flat_times, [start_time](double t) { return t <= start_time; });  // before a quasi-static start
   std::sort(flat_times.begin(), flat_times.end());
   flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
   const sdg::PitchStatistics stats = run.run(spec.numerics.end_time, flat_times, &watch);
@@ -117,7 +143,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   Metrics& m = result.metrics;
   m.tents = stats.tents;
   m.tetrahedra = stats.tetrahedra;
-  m.simulated_time = spec.numerics.end_time;
+  m.simulated_time = run.final_time();
+  m.stop_reason = static_cast<int>(run.ended_by_stop_rule() ? stop_rules.record().reason : StopReason::end_time);
   const sdg::FrontEnergy final_energy = run.energy();
   m.kinetic_energy = final_energy.kinetic;
   m.strain_energy = final_energy.strain - initial.strain;
@@ -147,7 +174,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   fracture::activation_from_damage_times(mesh, result.cracks, network,
                                          [&spec](double t) { return spec.loading.pressure(t); }, m);
   m.wall_time = seconds_since(start);
-  if (observer) observer->progress(spec.numerics.end_time, m.tents);
+  if (observer) observer->progress(m.simulated_time, m.tents);
   return result;
 }
 

@@ -59,8 +59,15 @@ class RunCallback final : public TentSolveCallback {
     solver_.solve(tent, front_, &ledger_);
     if (setup_.after_tent) setup_.after_tent(tent, front_);
   }
-  void flat_front(double t) override { on_flat_(t); }
-  bool keep_going() override { return setup_.keep_going ? setup_.keep_going() : true; }
+  void flat_front(double t) override {
+    on_flat_(t);
+    if (setup_.stop_at_flat && t < end_time_ && setup_.stop_at_flat(t)) ended_by_rule_ = true;
+  }
+  bool keep_going() override {
+    if (ended_by_rule_) return false;
+    return setup_.keep_going ? setup_.keep_going() : true;
+  }
+  bool ended_by_rule() const { return ended_by_rule_; }
   void progress(double min_time, std::int64_t tents) override {
     if (!setup_.progress_line) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -77,6 +84,7 @@ class RunCallback final : public TentSolveCallback {
   const RunSetup& setup_;
   double end_time_;
   std::chrono::steady_clock::time_point start_;
+  bool ended_by_rule_ = false;
 };
 
 }  // namespace
@@ -87,7 +95,7 @@ PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double
   ran_ = true;
   {
     const FrontEnergy e0 = energy();
-    history_.push_back({0.0, e0.kinetic, e0.strain, 0.0});
+    history_.push_back({setup_.start_time, e0.kinetic, e0.strain, 0.0});
   }
   PitchOptions options;
   options.wave_speed = medium_.dilatational_speed();
@@ -95,7 +103,8 @@ PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double
   options.end_time = end_time;
   options.flat_times = flat_times;
   options.threads = setup_.threads;
-  double last_flat = 0;
+  options.start_time = setup_.start_time;
+  double last_flat = setup_.start_time;
   RunCallback callback(
       *solver_, front_, ledger_,
       [&](double t) {
@@ -107,7 +116,9 @@ PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double
       setup_, end_time);
   const PitchStatistics stats = advance_front(mesh_, options, callback);
   if (setup_.progress_line) std::fprintf(stderr, "\n");
-  stopped_ = last_flat < end_time;
+  ended_by_rule_ = callback.ended_by_rule();
+  stopped_ = last_flat < end_time && !ended_by_rule_;
+  final_time_ = last_flat;
   return stats;
 }
 

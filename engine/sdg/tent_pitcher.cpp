@@ -141,10 +141,16 @@ void validate(const PitchOptions& options) {
   if (!(options.end_time > 0.0) || !std::isfinite(options.end_time)) {
     throw InputError(source, "end_time", to_text(options.end_time), "must be positive and finite");
   }
+  if (!(options.start_time >= 0.0 && options.start_time < options.end_time)) {
+    throw InputError(source, "start_time", to_text(options.start_time),
+                     "must lie in [0, end_time = " + to_text(options.end_time) + ")");
+  }
   double previous = -1.0;
   for (double t : options.flat_times) {
-    if (!(t >= 0.0 && t < options.end_time)) {
-      throw InputError(source, "flat_times", to_text(t), "must lie in [0, end_time = " + to_text(options.end_time) + ")");
+    if (!(t >= options.start_time && t < options.end_time)) {
+      throw InputError(source, "flat_times", to_text(t),
+                       "must lie in [start_time = " + to_text(options.start_time) + ", end_time = " +
+                           to_text(options.end_time) + ")");
     }
     if (!(t > previous)) {
       throw InputError(source, "flat_times", to_text(t), "must be strictly ascending");
@@ -157,7 +163,7 @@ void validate(const PitchOptions& options) {
 }
 
 TentPitcher::TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, double progress_factor)
-    : front_(mesh, 0.0), slope_(0.0), progress_factor_(progress_factor) {
+    : front_(mesh, options.start_time), slope_(0.0), progress_factor_(progress_factor) {
   validate(options);
   if (!(progress_factor > 0.0 && progress_factor < 1.0)) {
     throw InputError("pitch options", "progress_factor", to_text(progress_factor), "must lie in (0, 1)");
@@ -167,6 +173,7 @@ TentPitcher::TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, do
   }
   slope_ = causal_slope(options.wave_speed, options.safety);
   caps_ = options.flat_times;
+  flat_time_ = options.start_time;
   caps_.push_back(options.end_time);
   stars_.reserve(mesh.vertex_count());
   std::vector<Entry> entries;
@@ -176,7 +183,7 @@ TentPitcher::TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, do
     if (stars_.back().triangles.empty()) {
       isolated_.push_back(v);
     } else {
-      entries.emplace_back(0.0, v);
+      entries.emplace_back(options.start_time, v);
     }
   }
   queue_ = decltype(queue_)(std::greater<Entry>(), std::move(entries));

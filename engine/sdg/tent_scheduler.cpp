@@ -53,6 +53,7 @@ PitchStatistics run_serial(TentPitcher& pitcher, TentSolveCallback& callback) {
     if (step == TentPitcher::Step::finished) break;
     if (step == TentPitcher::Step::flat_front) {
       callback.flat_front(pitcher.flat_time());
+      if (!callback.keep_going()) break;  // a stop asked for at the flat front ends the run on it
       continue;
     }
     callback.solve(tent);

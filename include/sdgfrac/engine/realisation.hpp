@@ -44,8 +44,15 @@ struct Metrics {
   std::int64_t tents = 0;
   std::int64_t tetrahedra = 0;
   std::int64_t triangles = 0;            ///< of the space mesh
-  double simulated_time = 0.0;           ///< [s]
+  double simulated_time = 0.0;           ///< the time the run ended at [s]
   double wall_time = 0.0;                ///< [s]
+  // Quasi-static start and stop rules (docs/quasi-static-start.md, docs/engine.md "Stop rules").
+  int quasi_static_start = 0;            ///< 1 when the run started from the quasi-static state
+  double start_time = 0.0;               ///< t_0, the flat front the dynamic run started from [s]
+  double start_pressure = 0.0;           ///< p(t_0) [Pa]
+  double predicted_nucleation_pressure = not_computed;  ///< p_1 from the static field [Pa]
+  int predicted_nucleation_vertex = -1;  ///< the vertex that nucleates first at p_1 (-1: none / not computed)
+  int stop_reason = 0;                   ///< 0 end_time, 1 stop_after_breakdown, 2 stop_when_quiet
   std::vector<PerforationMetrics> perforations;
 };
 
@@ -110,6 +117,7 @@ struct RealisationResult {
   /// Requests at crack vertices held back by the tip-speed limit (checks, not distinct cracks).
   std::int64_t deferred_growth = 0;
   EnergyAudit energy_audit;
+  std::string quasi_static_note;  ///< why the run did (not) start quasi-statically ("" when not requested)
 };
 
 /// Receives progress and may stop a run (wall-time limits, cancellation).

@@ -70,6 +70,10 @@ struct Nucleation {
 
 enum class OuterBoundary { absorbing, traction };
 
+/// Start from the quasi-static state (docs/quasi-static-start.md): off, on,
+/// or automatic (on when t_r >= quasi_static_auto_ratio x the wave transit time).
+enum class QuasiStaticStart { off, on, automatic };
+
 struct Numerics {
   int order = 1;                  ///< p, total degree of the spacetime basis
   double end_time = 1.7e-3;       ///< [s]
@@ -78,6 +82,10 @@ struct Numerics {
   OuterBoundary outer_boundary = OuterBoundary::absorbing;
   double wall_time_limit = 0.0;   ///< [s] of wall time; 0 = none
   bool energy_audit = false;      ///< keep the scheme's energy audit (RealisationResult::energy_audit)
+  QuasiStaticStart quasi_static_start = QuasiStaticStart::automatic;
+  double quasi_static_gamma = 0.9;   ///< gamma: the dynamic run starts where p = gamma p_1
+  double stop_after_breakdown = 0.0; ///< [s] stop this long after the first perforation activation; 0 = never
+  double stop_when_quiet = 0.0;      ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
 };
 
 struct Output {

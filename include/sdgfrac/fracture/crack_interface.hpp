@@ -81,6 +81,12 @@ class CrackInterface {
   /// Throws std::invalid_argument if the edge is not interior or already a crack.
   void add_crack(int edge, double tau_vertex0, double tau_vertex1);
 
+  /// A start from a quasi-static state at `time` (crack_interface_start.cpp):
+  /// every perforation point gets the displacement jump `jump(edge, xi)`
+  /// (delta = u- - u+, local frame), the time `time`, zero energies, and the
+  /// mode separation where the jump opens (delta_n > 0), stick contact
+  /// elsewhere. Call before the run; std::logic_error once a point has moved.
+  void start_perforations(double time, const std::function<Eigen::Vector2d(int edge, double xi)>& jump);
   /// s_bar along an edge: linear between its two vertex strengths.
   double strength_at(int edge, double xi) const;
 

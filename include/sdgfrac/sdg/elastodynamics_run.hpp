@@ -28,7 +28,8 @@ struct RunSetup {
   double safety = 0.9;         ///< causality safety factor
   int threads = 1;
   BoundaryConditions boundary;
-  std::function<State(const mesh::Point&)> initial;  ///< q at t = 0 (empty: at rest, stress-free)
+  std::function<State(const mesh::Point&)> initial;  ///< q at t = start_time (empty: at rest, stress-free)
+  double start_time = 0.0;     ///< the flat front the run starts from [s] (a quasi-static start)
   const EdgeTargetModel* edge_model = nullptr;
   EdgeTargetModel* edge_model_advance = nullptr;
   /// Solve each tent with an overridden edge twice, predictor then corrector
@@ -41,6 +42,9 @@ struct RunSetup {
   bool energy_audit = false;
   bool progress_line = false;  ///< a progress line on stderr (simulated time, tents/s)
   std::function<bool()> keep_going;  ///< optional: false stops the run
+  /// Optional: called on every flat front after the observer; true ends the
+  /// run there, as a finished run (stop rules), not a stopped one.
+  std::function<bool(double t)> stop_at_flat;
   /// Optional: called after each tent is solved, with the front holding the
   /// tent's new top (crack nucleation at the pitched vertex). Runs on the
   /// scheduler's threads; may only touch state of the tent's star (edges of V).
@@ -70,9 +74,10 @@ class ElastodynamicsRun {
  public:
   explicit ElastodynamicsRun(RunSetup setup);
 
-  /// Advances from the flat front t = 0 to end_time, stopping flat at each
-  /// of flat_times (ascending, in (0, end_time)); energy history at each flat
-  /// front. Call once.
+  /// Advances from the flat front t = start_time to end_time, stopping flat
+  /// at each of flat_times (ascending, in (start_time, end_time)); energy
+  /// history at each flat front. Call once. RunSetup::stop_at_flat may end
+  /// it earlier on a flat front (final_time()).
   PitchStatistics run(double end_time, const std::vector<double>& flat_times = {},
                       FlatFrontObserver* observer = nullptr);
 
@@ -81,6 +86,9 @@ class ElastodynamicsRun {
   const FrontSolution& front() const { return front_; }
   int order() const { return setup_.order; }
   bool stopped() const { return stopped_; }
+  /// The flat front the run ended on: end_time, or where stop_at_flat ended it.
+  double final_time() const { return final_time_; }
+  bool ended_by_stop_rule() const { return ended_by_rule_; }
 
   /// The state at a point of triangle t on the current (flat) front.
   State evaluate(int t, const Eigen::Vector3d& barycentric) const { return front_.evaluate(t, barycentric); }
@@ -112,7 +120,8 @@ class ElastodynamicsRun {
   EdgeLedger ledger_;
   std::unique_ptr<TentSolver> solver_;
   std::vector<EnergyRecord> history_;
-  bool ran_ = false, stopped_ = false;
+  bool ran_ = false, stopped_ = false, ended_by_rule_ = false;
+  double final_time_ = 0.0;
 };
 
 }  // namespace sdgfrac::sdg

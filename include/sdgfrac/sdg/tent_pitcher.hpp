@@ -57,7 +57,7 @@ class TentPitcher {
  public:
   enum class Step { tent, flat_front, finished };
 
-  /// A flat front at t = 0 over `mesh` (kept by reference). Validates `options`.
+  /// A flat front at t = options.start_time over `mesh` (kept by reference). Validates `options`.
   TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options,
               double progress_factor = default_progress_factor);
 

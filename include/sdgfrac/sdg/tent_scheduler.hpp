@@ -31,8 +31,9 @@ struct PitchOptions {
   double wave_speed;               ///< c_d, the fastest characteristic speed [m/s]
   double safety = 0.9;             ///< |grad tau| <= safety / c, in (0, 1]
   double end_time;                 ///< [s]
-  std::vector<double> flat_times;  ///< requested flat fronts (snapshots), ascending, in [0, end_time)
+  std::vector<double> flat_times;  ///< requested flat fronts (snapshots), ascending, in [start_time, end_time)
   int threads = 1;                 ///< worker threads for solve(); 1 = everything on the calling thread
+  double start_time = 0.0;         ///< the flat front the run starts from [s] (a quasi-static start)
 };
 
 class TentSolveCallback {
@@ -45,7 +46,8 @@ class TentSolveCallback {
   virtual void solve(const Tent& tent) = 0;
   /// Called once for each flat_time and once for end_time, when every vertex
   /// of the front stands exactly at t and every tent below was solved; from
-  /// one thread, with no solve() running.
+  /// one thread, with no solve() running. keep_going() is polled right
+  /// after it, so a stop asked for here ends the run on this flat front.
   virtual void flat_front(double t) {}
   /// Polled between batches of tents (from the calling thread, possibly
   /// while solve() runs on workers); false stops the run after the tents

@@ -1,0 +1,94 @@
+// Quasi-static start against the full dynamic run from t = 0, side by side
+// (issue 13, "Verification"; docs/quasi-static-start.md): for each seed, the
+// same realisation with numerics.quasi_static_start = off and = on, one after
+// the other on the same machine; prints per seed the predicted first
+// nucleation (pressure p_1, vertex) and the full run's first growth event
+// (vertex, p(t)), breakdown pressures, active perforations, fracture lengths
+// and wall times, then the means.
+//
+//   compare_quasi_static_start SEEDS [KEY=VALUE ...]
+// e.g.
+//   compare_quasi_static_start 10 mesh.h_min=25mm mesh.h_max=0.2m loading.ramp_time=10ms \
+//       numerics.end_time=9ms numerics.stop_after_breakdown=200us
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/spec/realisation_spec_io.hpp"
+
+using namespace sdgfrac;
+
+namespace {
+
+struct Row {
+  double breakdown, length, wall, first_p, start_time, simulated;
+  int active, first_vertex;
+};
+
+Row summarise(const RealisationSpec& spec, const RealisationResult& r) {
+  Row row{r.metrics.breakdown_pressure, r.metrics.fracture_length, r.metrics.wall_time, std::nan(""),
+          r.metrics.start_time, r.metrics.simulated_time, r.metrics.active_perforations, -1};
+  if (!r.growth_events.empty()) {
+    row.first_vertex = r.growth_events.front().vertex;
+    row.first_p = spec.loading.pressure(r.growth_events.front().time);
+  }
+  return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s SEEDS [KEY=VALUE ...]\n", argv[0]);
+    return 2;
+  }
+  const int seeds = std::atoi(argv[1]);
+  RealisationSpec base;
+  base.numerics.threads = 1;
+  try {
+    for (int k = 2; k < argc; ++k) spec::apply_override(base, argv[k]);
+    spec::validate(base, "command line");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  std::printf("seed | p_1 [MPa] vertex | full: first p [MPa] vertex | breakdown full / qs [MPa] | active full / qs | "
+              "length full / qs [m] | t_0 [ms] | wall full / qs [s]\n");
+  double sum_len[2] = {0, 0}, sum_len2[2] = {0, 0}, wall[2] = {0, 0};
+  int same_active = 0, within = 0, compared = 0;
+  for (int s = 1; s <= seeds; ++s) {
+    RealisationSpec full = base, quasi = base;
+    full.seeds.strength = quasi.seeds.strength = static_cast<std::uint64_t>(s);
+    full.numerics.quasi_static_start = QuasiStaticStart::off;
+    quasi.numerics.quasi_static_start = QuasiStaticStart::on;
+    const Row f = summarise(full, run_realisation(full));
+    const RealisationResult qr = run_realisation(quasi);
+    const Row q = summarise(quasi, qr);
+    std::printf("%4d | %7.3f %6d | %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / %.1f\n", s,
+                qr.metrics.predicted_nucleation_pressure / 1e6, qr.metrics.predicted_nucleation_vertex, f.first_p / 1e6,
+                f.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active, f.length, q.length,
+                q.start_time * 1e3, f.wall, q.wall);
+    std::fflush(stdout);
+    const Row* rows[2] = {&f, &q};
+    for (int k = 0; k < 2; ++k) {
+      sum_len[k] += rows[k]->length, sum_len2[k] += rows[k]->length * rows[k]->length, wall[k] += rows[k]->wall;
+    }
+    same_active += f.active == q.active;
+    if (std::isfinite(f.breakdown) && std::isfinite(q.breakdown)) {
+      ++compared;
+      within += std::abs(q.breakdown - f.breakdown) <= 0.02 * f.breakdown;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double mean = sum_len[k] / seeds;
+    const double sd = seeds > 1 ? std::sqrt(std::max(0.0, (sum_len2[k] - seeds * mean * mean) / (seeds - 1))) : 0.0;
+    std::printf("%s: fracture length mean %.4f m, standard error %.4f m, wall %.1f s\n", k == 0 ? "full" : "quasi-static",
+                mean, sd / std::sqrt(static_cast<double>(seeds)), wall[k]);
+  }
+  std::printf("breakdown within 2 %%: %d of %d seeds with breakdown in both; active perforations equal: %d of %d\n",
+              within, compared, same_active, seeds);
+  return 0;
+}

@@ -1,0 +1,241 @@
+// The quasi-static start (quasi_static_start.hpp, docs/quasi-static-start.md).
+#include "sdgfrac/engine/quasi_static_start.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sdgfrac/engine/wellbore_boundary.hpp"
+#include "sdgfrac/fracture/crack_growth.hpp"
+#include "sdgfrac/fracture/interface_state.hpp"
+#include "sdgfrac/fracture/nucleation.hpp"
+#include "sdgfrac/statics/triangle_locator.hpp"
+
+namespace sdgfrac {
+namespace {
+
+constexpr int static_order = 2;  // P2: its stresses are linear per triangle, exact in the P1 front
+
+Eigen::Matrix2d as_matrix(const Eigen::Vector3d& s) {
+  Eigen::Matrix2d m;
+  m << s[0], s[2], s[2], s[1];
+  return m;
+}
+
+double normal_stress(const Eigen::Vector3d& s, const Eigen::Vector2d& n) {
+  return s[0] * n.x() * n.x() + s[1] * n.y() * n.y() + 2 * s[2] * n.x() * n.y();
+}
+
+// Points along perforation edge e where the crack interface keeps its state.
+std::vector<double> interface_points() { return fracture::gauss_legendre(3).points; }
+
+}  // namespace
+
+double wave_transit_time(const RealisationSpec& spec) {
+  const double reach = spec.geometry.domain_size / std::numbers::sqrt2 - spec.geometry.wellbore_radius;
+  return reach / spec.material.shear_speed();
+}
+
+bool quasi_static_start_requested(const RealisationSpec& spec) {
+  switch (spec.numerics.quasi_static_start) {
+    case QuasiStaticStart::off: return false;
+    case QuasiStaticStart::on: return true;
+    case QuasiStaticStart::automatic: break;
+  }
+  return spec.loading.ramp_time >= quasi_static_auto_ratio * wave_transit_time(spec);
+}
+
+QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh& mesh)
+    : spec_(spec),
+      mesh_(mesh),
+      closed_{[&] {
+        // Closed perforations: no slits; the wall under the unit pressure.
+        const statics::StaticProblem problem(mesh, spec.material, static_order, std::vector<bool>(mesh.edge_count(), false));
+        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing ? statics::RigidBodyGauge::outer_impedance
+                                                                                   : statics::RigidBodyGauge::zero_momentum;
+        const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
+          return -wellbore_initial_state(spec, x).head<3>();
+        };
+        statics::StaticLoad correction;  // the polygonal wall made traction-free
+        correction.wall = statics::traction_of(minus_in_situ);
+        statics::StaticLoad unit;
+        unit.wall = statics::pressure_traction(1.0);
+        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge)};
+      }()},
+      open_{[&] {
+        // Open perforations: slits whose faces carry the pressure.
+        const statics::StaticProblem problem(mesh, spec.material, static_order);
+        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing ? statics::RigidBodyGauge::outer_impedance
+                                                                                   : statics::RigidBodyGauge::zero_momentum;
+        const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
+          return -wellbore_initial_state(spec, x).head<3>();
+        };
+        statics::StaticLoad correction;  // wall and faces traction-free at p = 0
+        correction.wall = statics::traction_of(minus_in_situ);
+        correction.perforation = statics::traction_of(minus_in_situ);
+        return Branch{problem.solve(correction, gauge), problem.solve(statics::StaticLoad::unit_wellbore_pressure(), gauge)};
+      }()} {
+  // p_c: the closed branch's bonded normal traction sigma_nn(p) = s0 + p s1
+  // reaches the open faces' -p at a perforation point: p = -s0 / (1 + s1).
+  // p_open: the open branch's opening delta_n(p) = d0 + p d1 >= 0 at every point.
+  closing_pressure_ = std::numeric_limits<double>::infinity();
+  opening_pressure_ = 0;
+  for (std::size_t e = 0; e < mesh.edge_count(); ++e) {
+    if (mesh.edges[e].tag != mesh::EdgeTag::perforation) continue;
+    const fracture::EdgeFrame frame = fracture::edge_frame(mesh, static_cast<int>(e));
+    for (double xi : interface_points()) {
+      const mesh::Point x = frame.origin + xi * frame.length * frame.tangent;
+      Eigen::Vector3d s0 = wellbore_initial_state(spec, x).head<3>(), s1 = Eigen::Vector3d::Zero();
+      for (int side = 0; side < 2; ++side) {
+        const int t = mesh.edges[e].triangles[side];
+        const Eigen::Vector3d L = statics::barycentric_coordinates(mesh, t, x);
+        s0 += 0.5 * closed_.in_situ.stress(t, L);
+        s1 += 0.5 * closed_.unit.stress(t, L);
+      }
+      const double sn0 = normal_stress(s0, frame.normal), sn1 = normal_stress(s1, frame.normal);
+      if (sn0 >= 0) closing_pressure_ = 0;
+      else if (1 + sn1 > 0) closing_pressure_ = std::min(closing_pressure_, -sn0 / (1 + sn1));
+      const double d0 = perforation_jump(static_cast<int>(e), xi, 0.0, PerforationBranch::open)[0];
+      const double d1 = perforation_jump(static_cast<int>(e), xi, 1.0, PerforationBranch::open)[0] - d0;
+      if (d0 < 0) opening_pressure_ = d1 > 0 ? std::max(opening_pressure_, -d0 / d1) : std::numeric_limits<double>::infinity();
+    }
+  }
+}
+
+Eigen::Matrix2d QuasiStaticField::vertex_stress(int v, double p, PerforationBranch b) const {
+  const Branch& f = branch(b);
+  const Eigen::Vector3d s =
+      wellbore_initial_state(spec_, mesh_.vertices[v]).head<3>() + f.in_situ.vertex_stress(v) + p * f.unit.vertex_stress(v);
+  return as_matrix(s);
+}
+
+sdg::State QuasiStaticField::state_at(const mesh::Point& x, double p, double dpdt, PerforationBranch b) const {
+  const Branch& f = branch(b);
+  sdg::State q = wellbore_initial_state(spec_, x);
+  q.head<3>() += f.in_situ.stress_at(x) + p * f.unit.stress_at(x);
+  q.tail<2>() += dpdt * f.unit.displacement_at(x);
+  return q;
+}
+
+Eigen::Vector2d QuasiStaticField::side_displacement(const statics::StaticField& f, int edge, int side,
+                                                    const mesh::Point& x) const {
+  const int t = mesh_.edges[edge].triangles[side];
+  return f.displacement(t, statics::barycentric_coordinates(mesh_, t, x));
+}
+
+Eigen::Vector2d QuasiStaticField::perforation_jump(int edge, double xi, double p, PerforationBranch b) const {
+  const Branch& f = branch(b);
+  const fracture::EdgeFrame frame = fracture::edge_frame(mesh_, edge);
+  const mesh::Point x = frame.origin + xi * frame.length * frame.tangent;
+  // delta = u- - u+, side + = triangles[0], side - = triangles[1] (interface_state.hpp).
+  Eigen::Vector2d jump = Eigen::Vector2d::Zero();
+  for (const statics::StaticField* field : {&f.in_situ, &f.unit}) {
+    const double scale = field == &f.in_situ ? 1.0 : p;
+    jump += scale * (side_displacement(*field, edge, 1, x) - side_displacement(*field, edge, 0, x));
+  }
+  return frame.to_local(jump);
+}
+
+NucleationPrediction predict_first_nucleation(const QuasiStaticField& field, const std::vector<double>& strength,
+                                              const RealisationSpec& spec) {
+  const mesh::Mesh& m = field.mesh();
+  const double p_max = spec.loading.peak_pressure, p_c = field.closing_pressure(), p_open = field.opening_pressure();
+  const double served_angle = fracture::GrowthOptions{}.satisfied_angle;
+  // The line of the perforation through an interior perforation vertex (its
+  // requests along it are served by the perforation; fracture::CrackGrowth).
+  auto perforation_line = [&m](int v) -> double {
+    for (int k = m.vertex_edge_offset[v]; k < m.vertex_edge_offset[v + 1]; ++k) {
+      const mesh::Edge& e = m.edges[m.vertex_edges[k]];
+      if (e.tag != mesh::EdgeTag::perforation) continue;
+      const mesh::Point d = m.vertices[e.vertices[1]] - m.vertices[e.vertices[0]];
+      return std::atan2(d.y(), d.x());
+    }
+    return std::nan("");
+  };
+  auto requests_at = [&](int v, double p, PerforationBranch b, double line) {
+    auto r = fracture::crack_requests(field.vertex_stress(v, p, b), spec.damage.beta_s, strength[v]);
+    if (std::isfinite(line))
+      std::erase_if(r, [&](const auto& q) { return fracture::line_misalignment(q.crack_angle, line) <= served_angle; });
+    return !r.empty();
+  };
+  auto nucleates = [&](int v, double p, double line) {
+    if (p <= p_c && requests_at(v, p, PerforationBranch::closed, line)) return true;
+    if (p >= p_open && requests_at(v, p, PerforationBranch::open, line)) return true;
+    if (p > p_c && p < p_open)  // partly open: either branch (conservative)
+      return requests_at(v, p, PerforationBranch::closed, line) || requests_at(v, p, PerforationBranch::open, line);
+    return false;
+  };
+  constexpr int steps = 64;
+  NucleationPrediction best;
+  for (int v = 0; v < static_cast<int>(m.vertex_count()); ++v) {
+    const std::uint32_t tag = m.vertex_tags[v];
+    if (tag & mesh::vertex_outer_boundary) continue;  // no requests there (run_realisation)
+    const bool through = (tag & mesh::vertex_perforation) && !(tag & (mesh::vertex_perforation_tip | mesh::vertex_wellbore_wall));
+    const double line = through ? perforation_line(v) : std::nan("");
+    double lo = -1, hi = -1;
+    for (int k = 0; k <= steps; ++k) {
+      const double p = p_max * k / steps;
+      if (p > best.pressure) break;  // cannot beat the best vertex so far
+      if (nucleates(v, p, line)) {
+        hi = p, lo = k > 0 ? p_max * (k - 1) / steps : p;
+        break;
+      }
+    }
+    if (hi < 0) continue;
+    while (hi - lo > 1e-9 * p_max) {
+      const double mid = 0.5 * (lo + hi);
+      (nucleates(v, mid, line) ? hi : lo) = mid;
+    }
+    if (hi < best.pressure) best = {hi, v};
+  }
+  return best;
+}
+
+QuasiStaticRecord plan_quasi_static_start(const RealisationSpec& spec, const QuasiStaticField& field,
+                                          const NucleationPrediction& prediction) {
+  QuasiStaticRecord r;
+  r.requested = true;
+  r.gamma = spec.numerics.quasi_static_gamma;
+  r.nucleation_pressure = prediction.pressure;
+  r.nucleation_vertex = prediction.vertex;
+  r.closing_pressure = field.closing_pressure();
+  r.opening_pressure = field.opening_pressure();
+  const double p_max = spec.loading.peak_pressure;
+  const double target = r.gamma * std::min(prediction.pressure, p_max);
+  if (target <= r.closing_pressure) {
+    r.branch = PerforationBranch::closed, r.start_pressure = target;
+  } else if (target >= r.opening_pressure) {
+    r.branch = PerforationBranch::open, r.start_pressure = target;
+  } else {
+    r.branch = PerforationBranch::closed, r.start_pressure = r.closing_pressure;
+    r.note = "perforations partly open at gamma p_1: start at p_c, ";
+  }
+  r.start_time = spec.loading.ramp_time * r.start_pressure / p_max;
+  if (!(r.start_time > 0)) {
+    r.note += "no quasi-static stretch (p_start = 0): full run from t = 0";
+    r.start_time = 0, r.start_pressure = 0;
+    return r;
+  }
+  if (!(r.start_time < spec.numerics.end_time)) {
+    r.note += "t_0 not before the end time: full run from t = 0";
+    r.start_time = 0, r.start_pressure = 0;
+    return r;
+  }
+  r.used = true;
+  r.note += r.branch == PerforationBranch::open ? "started on the open branch" : "started on the closed branch";
+  return r;
+}
+
+void apply_quasi_static_start(const QuasiStaticRecord& plan, const QuasiStaticField& field, const RealisationSpec& spec,
+                              sdg::RunSetup& setup, fracture::CrackInterface& cracks) {
+  if (!plan.used) return;
+  const double p0 = plan.start_pressure, dpdt = spec.loading.peak_pressure / spec.loading.ramp_time;
+  const PerforationBranch branch = plan.branch;
+  setup.start_time = plan.start_time;
+  setup.initial = [&field, p0, dpdt, branch](const mesh::Point& x) { return field.state_at(x, p0, dpdt, branch); };
+  cracks.start_perforations(plan.start_time, [&field, p0, branch](int edge, double xi) {
+    return field.perforation_jump(edge, xi, p0, branch);
+  });
+}
+
+}  // namespace sdgfrac

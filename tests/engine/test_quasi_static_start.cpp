@@ -1,0 +1,167 @@
+// The quasi-static start (docs/quasi-static-start.md) and the stop rules
+// (docs/engine.md, "Stop rules") on a coarse mesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sdgfrac/engine/quasi_static_start.hpp"
+#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/engine/stop_rules.hpp"
+#include "sdgfrac/fracture/strength.hpp"
+
+using namespace sdgfrac;
+
+namespace {
+
+RealisationSpec coarse_spec() {
+  RealisationSpec spec;
+  spec.mesh.h_min = 0.05;
+  spec.mesh.h_max = 0.3;
+  spec.seeds.strength = 42;
+  return spec;
+}
+
+mesh::Mesh mesh_of(const RealisationSpec& spec) { return mesh::make_wellbore_mesh(spec.geometry, spec.mesh); }
+
+}  // namespace
+
+TEST(QuasiStaticStart, AutoIsOnWhenTheRampIsTenWaveTransitTimesOrLonger) {
+  RealisationSpec spec;
+  const double transit = (2.0 / std::sqrt(2.0) - 0.1) / std::sqrt(spec.material.mu() / spec.material.density);
+  EXPECT_NEAR(wave_transit_time(spec), transit, 1e-15);
+  spec.loading.ramp_time = 9.9 * transit;
+  EXPECT_FALSE(quasi_static_start_requested(spec));
+  spec.loading.ramp_time = 10.0 * transit;
+  EXPECT_TRUE(quasi_static_start_requested(spec));
+  spec.numerics.quasi_static_start = QuasiStaticStart::off;
+  EXPECT_FALSE(quasi_static_start_requested(spec));
+  spec.loading.ramp_time = 100e-6;
+  spec.numerics.quasi_static_start = QuasiStaticStart::on;
+  EXPECT_TRUE(quasi_static_start_requested(spec));
+}
+
+TEST(QuasiStaticStart, PerforationsUnderIsotropicInSituStressCloseAndOpenAtPEqualSigmaH) {
+  // Kirsch + Lame for a hydrostatic sigma_h: the hoop stress -sigma_h (1 + a^2/r^2)
+  // + p a^2/r^2 reaches -p at p = sigma_h at every r (closing pressure), and at
+  // p = sigma_h the open problem is the uniform state -sigma_h: no opening anywhere.
+  RealisationSpec spec = coarse_spec();
+  spec.mesh.h_min = 0.025;
+  spec.mesh.h_max = 0.2;
+  const mesh::Mesh mesh = mesh_of(spec);
+  const QuasiStaticField field(spec, mesh);
+  EXPECT_NEAR(field.closing_pressure(), spec.in_situ.sigma_h, 0.02 * spec.in_situ.sigma_h);
+  EXPECT_NEAR(field.opening_pressure(), spec.in_situ.sigma_h, 0.02 * spec.in_situ.sigma_h);
+}
+
+TEST(QuasiStaticStart, RunStartsWhereThePressureIsGammaTimesTheFirstNucleationPressure) {
+  RealisationSpec spec = coarse_spec();
+  spec.loading.ramp_time = 10e-3;
+  spec.nucleation.model = NucleationModel::deterministic;
+  spec.numerics.quasi_static_start = QuasiStaticStart::on;
+  const mesh::Mesh mesh = mesh_of(spec);
+  const QuasiStaticField field(spec, mesh);
+  const std::vector<double> strength = fracture::sample_strength_field(mesh, spec.nucleation, spec.seeds.strength);
+  const NucleationPrediction first = predict_first_nucleation(field, strength, spec);
+  ASSERT_GE(first.vertex, 0);
+  // Deterministic strength s_bar: the wall between the perforations reaches
+  // s_bar in tension at p = 2 sigma_h + s_bar at the latest (Kirsch + Lame hoop stress).
+  EXPECT_LT(first.pressure, 2 * spec.in_situ.sigma_h + spec.nucleation.deterministic_strength);
+  EXPECT_GT(first.pressure, field.opening_pressure());
+  const QuasiStaticRecord plan = plan_quasi_static_start(spec, field, first);
+  ASSERT_TRUE(plan.used);
+  EXPECT_EQ(plan.branch, PerforationBranch::open);
+  EXPECT_DOUBLE_EQ(plan.start_pressure, 0.9 * first.pressure);
+  EXPECT_DOUBLE_EQ(plan.start_time, spec.loading.ramp_time * plan.start_pressure / spec.loading.peak_pressure);
+
+  spec.numerics.end_time = plan.start_time + 20e-6;
+  const RealisationResult r = run_realisation(spec);
+  EXPECT_EQ(r.metrics.quasi_static_start, 1);
+  EXPECT_DOUBLE_EQ(r.metrics.start_time, plan.start_time);
+  EXPECT_DOUBLE_EQ(r.metrics.predicted_nucleation_pressure, first.pressure);
+  EXPECT_EQ(r.metrics.predicted_nucleation_vertex, first.vertex);
+  EXPECT_DOUBLE_EQ(r.energy_history.front().time, plan.start_time);
+  EXPECT_DOUBLE_EQ(r.metrics.simulated_time, spec.numerics.end_time);
+  EXPECT_EQ(r.metrics.stop_reason, 0);
+  EXPECT_TRUE(r.growth_events.empty()) << "below gamma p_1 < p_1 nothing nucleates in 20 us";
+}
+
+TEST(QuasiStaticStart, StartStateOfAnUnperforatedHoleIsAnEquilibriumOfTheDynamicScheme) {
+  // Rock too strong to break, no perforations: started from the static state
+  // at p_0 = gamma p_max, 50 us of a 10 ms ramp add strain energy and next to
+  // no waves (a start off equilibrium releases waves of the energy of its
+  // stress error, here comparable to the energy added). With perforations the P2 static
+  // field and the P1 dynamic one differ at the tips; that transient is
+  // measured in docs/quasi-static-start.md.
+  RealisationSpec spec = coarse_spec();
+  spec.geometry.perforation_count = 0;
+  spec.loading.ramp_time = 10e-3;
+  spec.nucleation.model = NucleationModel::deterministic;
+  spec.nucleation.deterministic_strength = 1e9;
+  spec.numerics.quasi_static_start = QuasiStaticStart::on;
+  const double t0 = 0.9 * spec.loading.ramp_time;  // p_1 = inf: gamma p_max
+  spec.numerics.end_time = t0 + 50e-6;
+  const RealisationResult r = run_realisation(spec);
+  ASSERT_EQ(r.metrics.quasi_static_start, 1);
+  EXPECT_NEAR(r.metrics.start_time, t0, 1e-15);
+  EXPECT_FALSE(std::isfinite(r.metrics.predicted_nucleation_pressure));
+  ASSERT_GT(r.metrics.strain_energy, 0.0);
+  EXPECT_LT(r.metrics.kinetic_energy, 0.1 * r.metrics.strain_energy);
+}
+
+TEST(QuasiStaticStart, OpenPerforationFacesStartApartAndClosedOnesTouching) {
+  RealisationSpec spec = coarse_spec();
+  const mesh::Mesh mesh = mesh_of(spec);
+  const QuasiStaticField field(spec, mesh);
+  const double p = 4 * spec.in_situ.sigma_h;  // well above p_open ~ sigma_h
+  int checked = 0;
+  for (std::size_t e = 0; e < mesh.edge_count(); ++e) {
+    if (mesh.edges[e].tag != mesh::EdgeTag::perforation) continue;
+    EXPECT_GT(field.perforation_jump(static_cast<int>(e), 0.5, p, PerforationBranch::open)[0], 0.0) << "edge " << e;
+    EXPECT_NEAR(field.perforation_jump(static_cast<int>(e), 0.5, p, PerforationBranch::closed).norm(), 0.0, 1e-15);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(StopRules, StopAfterBreakdownEndsTheRunDeltaAfterTheFirstActivation) {
+  RealisationSpec spec = coarse_spec();
+  spec.loading.ramp_time = 10e-6;
+  spec.numerics.end_time = 400e-6;
+  spec.numerics.stop_after_breakdown = 20e-6;
+  const RealisationResult r = run_realisation(spec);
+  double first = INFINITY;
+  for (const PerforationMetrics& p : r.metrics.perforations)
+    if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);
+  ASSERT_TRUE(std::isfinite(first)) << "the fast ramp breaks down";
+  EXPECT_EQ(r.metrics.stop_reason, static_cast<int>(StopReason::breakdown));
+  EXPECT_GE(r.metrics.simulated_time, first + 20e-6);
+  EXPECT_LE(r.metrics.simulated_time, first + 20e-6 + 10e-6 + 1e-12);  // checks every Delta / 2
+  EXPECT_LT(r.metrics.simulated_time, spec.numerics.end_time);
+}
+
+TEST(StopRules, StopWhenQuietEndsTheRunDeltaAfterTheLastGrowthAtPeakPressure) {
+  RealisationSpec spec = coarse_spec();
+  spec.loading.ramp_time = 10e-6;
+  spec.numerics.end_time = 2e-3;
+  spec.numerics.stop_when_quiet = 30e-6;
+  const RealisationResult r = run_realisation(spec);
+  double last = spec.loading.ramp_time;
+  for (const GrowthEvent& e : r.growth_events) last = std::max(last, e.time);
+  for (double d : r.cracks.damaged_at)
+    if (std::isfinite(d)) last = std::max(last, d);
+  EXPECT_EQ(r.metrics.stop_reason, static_cast<int>(StopReason::quiet));
+  EXPECT_GE(r.metrics.simulated_time, last + 30e-6);
+  EXPECT_LE(r.metrics.simulated_time, last + 30e-6 + 15e-6 + 1e-12);
+  EXPECT_LT(r.metrics.simulated_time, spec.numerics.end_time);
+}
+
+TEST(StopRules, WithoutRulesOrBeforeThemTheRunEndsAtTheEndTime) {
+  RealisationSpec spec = coarse_spec();
+  spec.loading.ramp_time = 10e-6;
+  spec.numerics.end_time = 30e-6;
+  spec.numerics.stop_when_quiet = 1e-3;
+  const RealisationResult r = run_realisation(spec);
+  EXPECT_EQ(r.metrics.stop_reason, 0);
+  EXPECT_DOUBLE_EQ(r.metrics.simulated_time, 30e-6);
+}

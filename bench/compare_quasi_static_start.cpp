@@ -6,7 +6,7 @@
 // (vertex, p(t)), breakdown pressures, active perforations, fracture lengths
 // and wall times, then the means.
 //
-//   compare_quasi_static_start SEEDS [KEY=VALUE ...]
+//   compare_quasi_static_start [--first-seed N] SEEDS [KEY=VALUE ...]
 // e.g.
 //   compare_quasi_static_start 10 mesh.h_min=25mm mesh.h_max=0.2m loading.ramp_time=10ms \
 //       numerics.end_time=9ms numerics.stop_after_breakdown=200us
@@ -41,25 +41,27 @@ Row summarise(const RealisationSpec& spec, const RealisationResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SEEDS [KEY=VALUE ...]\n", argv[0]);
+  int arg = 1, first_seed = 1;
+  if (argc > 2 && std::string(argv[1]) == "--first-seed") first_seed = std::atoi(argv[2]), arg = 3;
+  if (argc <= arg) {
+    std::fprintf(stderr, "usage: %s [--first-seed N] SEEDS [KEY=VALUE ...]\n", argv[0]);
     return 2;
   }
-  const int seeds = std::atoi(argv[1]);
+  const int seeds = std::atoi(argv[arg]);
   RealisationSpec base;
   base.numerics.threads = 1;
   try {
-    for (int k = 2; k < argc; ++k) spec::apply_override(base, argv[k]);
+    for (int k = arg + 1; k < argc; ++k) spec::apply_override(base, argv[k]);
     spec::validate(base, "command line");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  std::printf("seed | p_1 [MPa] vertex | full: first p [MPa] vertex | breakdown full / qs [MPa] | active full / qs | "
+  std::printf("seed | p_1 [MPa] vertex | first growth full / qs: p [MPa] vertex | breakdown full / qs [MPa] | active full / qs | "
               "length full / qs [m] | t_0 [ms] | wall full / qs [s]\n");
   double sum_len[2] = {0, 0}, sum_len2[2] = {0, 0}, wall[2] = {0, 0};
   int same_active = 0, within = 0, compared = 0;
-  for (int s = 1; s <= seeds; ++s) {
+  for (int s = first_seed; s < first_seed + seeds; ++s) {
     RealisationSpec full = base, quasi = base;
     full.seeds.strength = quasi.seeds.strength = static_cast<std::uint64_t>(s);
     full.numerics.quasi_static_start = QuasiStaticStart::off;
@@ -67,9 +69,9 @@ int main(int argc, char** argv) {
     const Row f = summarise(full, run_realisation(full));
     const RealisationResult qr = run_realisation(quasi);
     const Row q = summarise(quasi, qr);
-    std::printf("%4d | %7.3f %6d | %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / %.1f\n", s,
+    std::printf("%4d | %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / %.1f\n", s,
                 qr.metrics.predicted_nucleation_pressure / 1e6, qr.metrics.predicted_nucleation_vertex, f.first_p / 1e6,
-                f.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active, f.length, q.length,
+                f.first_vertex, q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active, f.length, q.length,
                 q.start_time * 1e3, f.wall, q.wall);
     std::fflush(stdout);
     const Row* rows[2] = {&f, &q};

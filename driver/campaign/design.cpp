@@ -43,13 +43,13 @@ std::vector<DesignPoint> design_points(const CampaignSpec& spec) {
   for (int id = 0; id < n; ++id) {
     DesignPoint p;
     p.id = id;
-    // Mixed-radix digits of id, the last factor fastest.
+    // Mixed-radix digits of id over the axes (a linked group is one axis), the last fastest.
     std::vector<int> digit(spec.grid.size());
+    const auto axes = spec.axes();
     int rest = id;
-    for (std::size_t f = spec.grid.size(); f-- > 0;) {
-      const int radix = static_cast<int>(spec.grid[f].levels.size());
-      digit[f] = rest % radix;
-      rest /= radix;
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      for (std::size_t f = axes[a].first; f < axes[a].first + axes[a].count; ++f) digit[f] = rest % axes[a].levels;
+      rest /= axes[a].levels;
     }
     for (std::size_t f = 0; f < spec.grid.size(); ++f) {
       const auto& level = spec.grid[f].levels[digit[f]];

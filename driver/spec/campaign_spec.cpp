@@ -231,12 +231,12 @@ void parse_store_table(const std::string& file, const toml::table& t, CampaignSp
   }
 }
 
-void parse_grid_table(const std::string& file, const toml::table& t, CampaignSpec& c) {
-  std::vector<Entry> entries;
-  collect_grid(t, "", entries);
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return before(a.where, b.where); });
-  for (const auto& e : entries) {
-    const std::string gk = "grid." + e.key;
+/// One factor of [grid] (prefix "grid.") or one key of a linked group
+/// (prefix "linked.NAME.", where levels may repeat: the group's columns must differ).
+GridFactor parse_factor(const std::string& file, const Entry& e, const std::string& prefix, const CampaignSpec& c) {
+  {
+    const std::string gk = prefix + e.key;
+    const bool linked = prefix != "grid.";
     const spec::KeyInfo* info = spec::find_key(e.key);
     if (!info) throw InputError(at(file, e.where), gk, value_text(*e.node), "unknown realisation key");
     auto arr = e.node->as_array();
@@ -249,7 +249,7 @@ void parse_grid_table(const std::string& file, const toml::table& t, CampaignSpe
       FactorLevel l;
       l.text = value_text(level);
       l.source = at(file, level.source().begin.line ? level.source() : e.node->source());
-      if (!seen.insert(l.text).second) throw InputError(l.source, gk, l.text, "level given twice");
+      if (!seen.insert(l.text).second && !linked) throw InputError(l.source, gk, l.text, "level given twice");
       // The realisation schema checks the level (kind, units, choices).
       RealisationSpec probe = c.fixed;
       spec::set_key(probe, e.key, l.text, l.source);
@@ -266,8 +266,68 @@ void parse_grid_table(const std::string& file, const toml::table& t, CampaignSpe
       }
       f.levels.push_back(std::move(l));
     }
-    c.grid.push_back(std::move(f));
+    return f;
   }
+}
+
+/// An axis of the factorial before ordering: its position in the file and its factors.
+struct PendingAxis {
+  toml::source_region where;
+  std::vector<GridFactor> factors;
+};
+
+void parse_grid_table(const std::string& file, const toml::table& t, const CampaignSpec& c,
+                      std::vector<PendingAxis>& axes) {
+  std::vector<Entry> entries;
+  collect_grid(t, "", entries);
+  for (const auto& e : entries) axes.push_back({e.where, {parse_factor(file, e, "grid.", c)}});
+}
+
+/// [linked.NAME]: keys with level arrays of one length, varying together.
+void parse_linked_tables(const std::string& file, const toml::table& t, const CampaignSpec& c,
+                         std::vector<PendingAxis>& axes) {
+  for (auto&& [name, node] : t) {
+    const std::string group(name.str());
+    auto table = node.as_table();
+    if (!table) refuse(file, node, "linked." + group, "expected a table [linked." + group + "] of keys with level arrays");
+    std::vector<Entry> entries;
+    collect_grid(*table, "", entries);
+    if (entries.empty()) refuse(file, node, "linked." + group, "empty group: give at least one key");
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return before(a.where, b.where); });
+    PendingAxis axis{entries.front().where, {}};
+    for (const auto& e : entries) {
+      GridFactor f = parse_factor(file, e, "linked." + group + ".", c);
+      f.linked = group;
+      const auto& first = axis.factors.empty() ? f : axis.factors.front();
+      if (f.levels.size() != first.levels.size())
+        throw InputError(at(file, e.where), "linked." + group + "." + e.key, value_text(*e.node),
+                         std::to_string(f.levels.size()) + " levels, but linked." + group + "." + first.key + " has " +
+                             std::to_string(first.levels.size()) + " (linked keys take one level per column)");
+      axis.factors.push_back(std::move(f));
+    }
+    std::set<std::string> columns;
+    for (std::size_t k = 0; k < axis.factors.front().levels.size(); ++k) {
+      std::string column;
+      for (const auto& f : axis.factors) column += (column.empty() ? "" : " ") + f.key + "=" + f.levels[k].text;
+      if (!columns.insert(column).second)
+        throw InputError(axis.factors.front().levels[k].source, "linked." + group, column, "column given twice");
+    }
+    axes.push_back(std::move(axis));
+  }
+}
+
+/// The grid and linked axes in the order written; a key in two of them is refused.
+void order_axes(const std::string& file, std::vector<PendingAxis> axes, CampaignSpec& c) {
+  std::sort(axes.begin(), axes.end(), [](const PendingAxis& a, const PendingAxis& b) { return before(a.where, b.where); });
+  std::set<std::string> keys;
+  for (auto& axis : axes)
+    for (auto& f : axis.factors) {
+      if (!keys.insert(f.key).second)
+        throw InputError(f.levels.front().source, (f.linked.empty() ? "grid." : "linked." + f.linked + ".") + f.key, "",
+                         "is a factor twice (in [grid] and [linked.*], or in two groups); give it one role");
+      c.grid.push_back(std::move(f));
+    }
+  (void)file;
 }
 
 void parse_sample_tables(const std::string& file, const toml::table& t, CampaignSpec& c) {
@@ -281,7 +341,7 @@ void parse_sample_tables(const std::string& file, const toml::table& t, Campaign
       throw InputError(at(file, e.where), "sample." + e.key, "", "only number keys can be sampled");
     for (const auto& g : c.grid)
       if (g.key == e.key)
-        throw InputError(at(file, e.where), "sample." + e.key, "", "is also a grid factor; give it one role");
+        throw InputError(at(file, e.where), "sample." + e.key, "", "is also a grid or linked factor; give it one role");
     c.samples.push_back({e.key, parse_distribution(file, e.key, *e.node->as_table(), *info), at(file, e.where)});
   }
 }
@@ -295,7 +355,7 @@ void parse_sample_tables(const std::string& file, const toml::table& t, Campaign
 }  // namespace
 
 const std::vector<std::string>& reserved_tables() {
-  static const std::vector<std::string> names{"campaign", "grid", "sample", "store"};
+  static const std::vector<std::string> names{"campaign", "grid", "linked", "sample", "store"};
   return names;
 }
 
@@ -308,9 +368,21 @@ const char* bulk_policy_name(BulkPolicy p) {
   return "?";
 }
 
+std::vector<CampaignSpec::Axis> CampaignSpec::axes() const {
+  std::vector<Axis> out;
+  for (std::size_t f = 0; f < grid.size(); ++f) {
+    if (!grid[f].linked.empty() && f > 0 && grid[f - 1].linked == grid[f].linked) {
+      ++out.back().count;
+      continue;
+    }
+    out.push_back({f, 1, static_cast<int>(grid[f].levels.size())});
+  }
+  return out;
+}
+
 int CampaignSpec::design_point_count() const {
   int n = 1;
-  for (const auto& f : grid) n *= static_cast<int>(f.levels.size());
+  for (const auto& a : axes()) n *= a.levels;
   return n;
 }
 
@@ -337,7 +409,12 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& sou
   if (!ct) throw InputError(source, "campaign", "", "missing [campaign] table (master_seed, realisations_per_point)");
   parse_campaign_table(source, table_of(source, *ct, "campaign"), c);
   if (auto st = doc.get("store")) parse_store_table(source, table_of(source, *st, "store"), c);
-  if (auto gt = doc.get("grid")) parse_grid_table(source, table_of(source, *gt, "grid"), c);
+  {
+    std::vector<PendingAxis> axes;
+    if (auto gt = doc.get("grid")) parse_grid_table(source, table_of(source, *gt, "grid"), c, axes);
+    if (auto lt = doc.get("linked")) parse_linked_tables(source, table_of(source, *lt, "linked"), c, axes);
+    order_axes(source, std::move(axes), c);
+  }
   if (auto sa = doc.get("sample")) parse_sample_tables(source, table_of(source, *sa, "sample"), c);
   if (c.realisation_count() > 100000000)
     throw InputError(source, "campaign.realisations_per_point", std::to_string(c.realisations_per_point),
@@ -363,6 +440,7 @@ std::string canonical_text(const CampaignSpec& c) {
     << "\nperturb_mesh = " << (c.perturb_mesh ? "true" : "false") << "\n";
   s << "[store]\nbulk = " << bulk_policy_name(c.bulk) << "\n[grid]\n";
   for (const auto& f : c.grid) {
+    if (!f.linked.empty()) s << "linked." << f.linked << ": ";
     s << f.key << " =";
     for (const auto& l : f.levels) s << " " << l.text;
     s << "\n";

@@ -66,6 +66,15 @@ expect negative_end 11 numerics.end_time -20us
 printf '%s[grid]\n"loading.ramp_time" = []\n' "$base" >"$WORK/empty_grid.toml"
 expect empty_grid 13 grid.loading.ramp_time '[]'
 
+printf '%s[linked.ramp]\n"loading.ramp_time" = ["10us", "1ms"]\n"numerics.end_time" = ["1ms"]\n' "$base" >"$WORK/linked_length.toml"
+expect linked_length 14 linked.ramp.numerics.end_time '[1ms]'
+
+printf '%squasi_static_start = "sometimes"\n' "$base" >"$WORK/qs_mode.toml"
+expect qs_mode 12 numerics.quasi_static_start sometimes
+
+printf '%sstop_when_quiet = "-1ms"\n' "$base" >"$WORK/quiet_negative.toml"
+expect quiet_negative 12 numerics.stop_when_quiet -1ms
+
 printf '%s[sample."loading.peak_pressure"]\ndistribution = "gaussian"\nmean = "40MPa"\n' "$base" >"$WORK/bad_distribution.toml"
 expect bad_distribution 13 sample.loading.peak_pressure.distribution gaussian
 

@@ -209,3 +209,44 @@ TEST(CampaignSpec, SeedsJsonRoundTrips) {
   EXPECT_EQ(back.sample, s.sample);
   EXPECT_THROW(parse_seeds_json("{\"strength\": \"1\"}"), std::runtime_error);
 }
+
+TEST(CampaignSpec, LinkedKeysVaryTogetherAsOneFactorInTheOrderWritten) {
+  const auto spec = parse_campaign_spec(base + R"(
+[grid]
+"nucleation.model" = ["weibull", "deterministic"]
+
+[linked.ramp]
+"loading.ramp_time" = ["10us", "1ms", "100ms"]
+"numerics.end_time" = ["800us", "800us", "145ms"]
+)", "l.toml");
+  ASSERT_EQ(spec.grid.size(), 3u);
+  EXPECT_EQ(spec.design_point_count(), 6);  // 2 models x 3 columns, not 2 x 3 x 2
+  const auto points = design_points(spec);
+  EXPECT_EQ(points[0].label, "nucleation.model=weibull loading.ramp_time=10us numerics.end_time=800us");
+  EXPECT_EQ(points[2].label, "nucleation.model=weibull loading.ramp_time=100ms numerics.end_time=145ms");
+  EXPECT_EQ(points[4].label, "nucleation.model=deterministic loading.ramp_time=1ms numerics.end_time=800us");
+  const auto plan = plan_realisation(spec, points[5], 0);
+  EXPECT_DOUBLE_EQ(plan.spec.loading.ramp_time, 0.1);
+  EXPECT_DOUBLE_EQ(plan.spec.numerics.end_time, 0.145);
+  // The same levels as a [grid] are another campaign (another hash).
+  const auto crossed = parse_campaign_spec(base + R"(
+[grid]
+"nucleation.model" = ["weibull", "deterministic"]
+"loading.ramp_time" = ["10us", "1ms", "100ms"]
+"numerics.end_time" = ["800us", "145ms"]
+)", "g.toml");
+  EXPECT_EQ(crossed.design_point_count(), 12);
+  EXPECT_NE(crossed.hash, spec.hash);
+}
+
+TEST(CampaignSpec, BadLinkedGroupsAreOneLineErrorsNamingFileLineKeyAndValue) {
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"1ms\"]\n\"numerics.end_time\" = [\"1ms\"]\n",
+               14, "linked.ramp.numerics.end_time", "[1ms]");
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"10us\"]\n\"numerics.end_time\" = [\"1ms\", \"1ms\"]\n",
+               13, "linked.ramp", "loading.ramp_time=10us numerics.end_time=1ms");
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_tim\" = [\"10us\"]\n", 13, "linked.ramp.loading.ramp_tim", "");
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"-1ms\"]\n", 13, "loading.ramp_time", "-1ms");
+  expect_error(base + "[grid]\n\"loading.ramp_time\" = [\"10us\"]\n[linked.ramp]\n\"loading.ramp_time\" = [\"1ms\"]\n",
+               15, "linked.ramp.loading.ramp_time", "");
+  expect_error(base + "[linked]\nramp = 3\n", 13, "linked.ramp", "3");
+}

@@ -4,6 +4,8 @@
 //   [campaign]             name, master_seed, realisations_per_point, workers,
 //                          wall_time_limit, perturb_mesh
 //   [grid]                 dotted key = [levels ...]  (full factorial, in the order written)
+//   [linked.NAME]          dotted keys = [levels ...] of equal length: one factor whose
+//                          levels are the columns (the keys vary together)
 //   [sample."dotted.key"]  distribution = "uniform" | "log_uniform" | "normal" |
 //                          "truncated_normal" | "weibull", with its parameters
 //   [store]                bulk = "none" | "cracks" | "fields"
@@ -32,6 +34,9 @@ struct FactorLevel {
 struct GridFactor {
   std::string key;  ///< dotted RealisationSpec key
   std::vector<FactorLevel> levels;
+  /// Name of the [linked.NAME] group: consecutive factors of one group take
+  /// their k-th levels together (one axis of the factorial); empty for [grid].
+  std::string linked;
 };
 
 struct SampledParameter {
@@ -52,7 +57,7 @@ struct CampaignSpec {
   bool perturb_mesh = false;     ///< draw the "mesh" stream (Seeds::mesh, MeshOptions::perturbation_seed)
   BulkPolicy bulk = BulkPolicy::cracks;
   RealisationSpec fixed;         ///< the fixed parameters
-  std::vector<GridFactor> grid;  ///< in the order written; the first varies slowest
+  std::vector<GridFactor> grid;  ///< [grid] keys and [linked.*] groups in the order written; the first varies slowest
   std::vector<SampledParameter> samples;  ///< in the order written
 
   std::string source;  ///< file name used in messages
@@ -60,6 +65,13 @@ struct CampaignSpec {
   std::string hash;    ///< of canonical_text()
 
   int design_point_count() const;
+  /// The axes of the factorial: [first, first + count) of `grid` (a [grid]
+  /// key alone, or a linked group), each with its number of levels.
+  struct Axis {
+    std::size_t first = 0, count = 1;
+    int levels = 1;
+  };
+  std::vector<Axis> axes() const;
   std::int64_t realisation_count() const { return std::int64_t(design_point_count()) * realisations_per_point; }
 };
 

@@ -153,7 +153,25 @@ std::vector<Job> pending_jobs(const store::Store& store) {
   return jobs;
 }
 
-StoreSink::StoreSink(store::Store& store, Progress* progress) : store_(store), progress_(progress) {}
+StoreSink::StoreSink(store::Store& store, Progress* progress, SharedRuns shared)
+    : store_(store), progress_(progress), sharing_(sharing_groups(shared)) {}
+
+int record_finished_shared(store::Store& store, const SharedRuns& shared) {
+  int n = 0;
+  for (const auto& r : store.realisations()) {
+    if (r.status != store::Status::queued) continue;
+    const auto it = shared.find(r.id);
+    if (it != shared.end() && store.record_shared(r.id, it->second)) ++n;
+  }
+  return n;
+}
+
+std::vector<Job> jobs_to_run(const std::vector<Job>& pending, const SharedRuns& shared) {
+  std::vector<Job> out;
+  for (const Job& j : pending)
+    if (!shared.count(j.id)) out.push_back(j);
+  return out;
+}
 
 void StoreSink::started(const Job& job, const std::string& host, int rank, const std::string& started_at) {
   store_.mark_running(job.id, host, rank, started_at);
@@ -174,6 +192,13 @@ void StoreSink::finished(store::Outcome&& outcome) {
   --running_;
   (outcome.ok ? done_ : failed_) += 1;
   if (progress_) progress_->finished(outcome.ok, running_);
+  // The realisations with the same effective inputs: the same run, copied.
+  if (const auto it = sharing_.find(outcome.realisation_id); it != sharing_.end())
+    for (std::int64_t id : it->second)
+      if (store_.record_shared(id, outcome.realisation_id)) {
+        (outcome.ok ? done_ : failed_) += 1;
+        if (progress_) progress_->finished(outcome.ok, running_);
+      }
 }
 
 void StoreSink::tick() {

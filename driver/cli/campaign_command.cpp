@@ -78,7 +78,11 @@ int run_campaign(const CampaignArguments& args) {
   const int workers = default_workers(spec, args, use_mpi);
   if (workers == 0 && !use_mpi) throw InputError("--workers", "N", "0", "needs >= 1 without mpirun");
   const auto points = campaign::design_points(spec);
-  const auto jobs = campaign::pending_jobs(store);
+  // Identical realisations run once (docs/campaigns.md, "Shared runs").
+  const campaign::SharedRuns shared = campaign::shared_runs(spec, points);
+  const int filled = campaign::record_finished_shared(store, shared);
+  const auto pending = campaign::pending_jobs(store);
+  const auto jobs = campaign::jobs_to_run(pending, shared);
   const long total = static_cast<long>(spec.realisation_count());
 
   if (!prepared->moved_aside.empty()) std::cerr << "sdgfrac: moved the old contents of the store to " << prepared->moved_aside << "\n";
@@ -86,6 +90,9 @@ int run_campaign(const CampaignArguments& args) {
             << " realisations = " << total << "; " << (prepared->resumed ? "resuming, " : "") << jobs.size()
             << " to run";
   if (prepared->requeued) std::cerr << " (" << prepared->requeued << " interrupted or failed, redone)";
+  if (!shared.empty())
+    std::cerr << "; " << shared.size() << " share the run of an identical earlier realisation"
+              << (filled ? " (" + std::to_string(filled) + " recorded now)" : "");
   std::cerr << "; " << workers << " worker thread(s)" << (use_mpi ? " on rank 0 + " + std::to_string(mpi.size() - 1) + " MPI ranks" : "")
             << "; store " << args.store << "\n";
 
@@ -96,8 +103,8 @@ int run_campaign(const CampaignArguments& args) {
   session.workers = workers + (use_mpi ? mpi.size() - 1 : 0);
   const auto session_id = store.begin_session(session);
 
-  campaign::Progress progress(std::cerr, isatty(STDERR_FILENO) != 0, total, total - static_cast<long>(jobs.size()));
-  campaign::StoreSink sink(store, args.quiet ? nullptr : &progress);
+  campaign::Progress progress(std::cerr, isatty(STDERR_FILENO) != 0, total, total - static_cast<long>(pending.size()));
+  campaign::StoreSink sink(store, args.quiet ? nullptr : &progress, shared);
   campaign::DispatchOptions options;
   options.local_workers = workers;
   options.use_mpi = use_mpi;

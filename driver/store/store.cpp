@@ -444,6 +444,41 @@ void Store::record(const Outcome& o, const std::string& bulk_file) {
   tx.commit();
 }
 
+bool Store::record_shared(std::int64_t id, std::int64_t same_as) {
+  const auto first = realisation(same_as);
+  if (!first || (first->status != Status::done && first->status != Status::failed)) return false;
+  exec(db_, "CREATE TABLE IF NOT EXISTS shared_runs (realisation_id INTEGER PRIMARY KEY REFERENCES realisations(id), "
+            "same_run_as INTEGER NOT NULL REFERENCES realisations(id))");
+  Transaction tx(db_);
+  const char* steps[] = {
+      "DELETE FROM metrics WHERE realisation_id = ?1 AND ?2 = ?2",  // (every statement binds both)
+      "DELETE FROM perforations WHERE realisation_id = ?1 AND ?2 = ?2",
+      "UPDATE realisations SET (status, host, rank, started_at, finished_at, wall_time, failure_reason, bulk_file) = "
+      "(SELECT status, host, rank, started_at, finished_at, 0, failure_reason, bulk_file FROM realisations WHERE id = ?2) "
+      "WHERE id = ?1",
+      "INSERT INTO metrics (realisation_id, name, value) SELECT ?1, name, value FROM metrics WHERE realisation_id = ?2",
+      "INSERT INTO perforations (realisation_id, perforation, active, fracture_length, radial_reach, activation_time) "
+      "SELECT ?1, perforation, active, fracture_length, radial_reach, activation_time FROM perforations "
+      "WHERE realisation_id = ?2",
+      "INSERT OR REPLACE INTO shared_runs (realisation_id, same_run_as) VALUES (?1, ?2)"};
+  for (const char* sql : steps) {
+    Statement s(db_, sql);
+    s.bind(1, id).bind(2, same_as);
+    s.run();
+  }
+  tx.commit();
+  return true;
+}
+
+std::map<std::int64_t, std::int64_t> Store::shared_runs() const {
+  std::map<std::int64_t, std::int64_t> out;
+  Statement t(db_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'shared_runs'");
+  if (!t.step() || t.integer(0) == 0) return out;
+  Statement s(db_, "SELECT realisation_id, same_run_as FROM shared_runs ORDER BY realisation_id");
+  while (s.step()) out[s.integer(0)] = s.integer(1);
+  return out;
+}
+
 std::int64_t Store::begin_session(const SessionRecord& r) {
   Statement s(db_, "INSERT INTO sessions (started_at, host, ranks, workers) VALUES (?, ?, ?, ?)");
   s.bind(1, r.started_at).bind(2, r.host).bind(3, r.ranks).bind(4, r.workers);

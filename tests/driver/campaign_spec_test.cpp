@@ -7,6 +7,7 @@
 
 #include "sdgfrac/campaign/campaign_spec.hpp"
 #include "sdgfrac/campaign/design.hpp"
+#include "sdgfrac/campaign/shared_runs.hpp"
 #include "sdgfrac/common/errors.hpp"
 
 using namespace sdgfrac;
@@ -249,4 +250,17 @@ TEST(CampaignSpec, BadLinkedGroupsAreOneLineErrorsNamingFileLineKeyAndValue) {
   expect_error(base + "[grid]\n\"loading.ramp_time\" = [\"10us\"]\n[linked.ramp]\n\"loading.ramp_time\" = [\"1ms\"]\n",
                15, "linked.ramp.loading.ramp_time", "");
   expect_error(base + "[linked]\nramp = 3\n", 13, "linked.ramp", "3");
+}
+
+TEST(SharedRuns, DeterministicRealisationsShareOneRunUnlessTheMeshIsPerturbedOrTheyDrawStrengths) {
+  const std::string det = base + "[nucleation]\nmodel = \"deterministic\"\n[grid]\n\"in_situ.anisotropy\" = [1, 1.5]\n";
+  const auto spec = parse_campaign_spec(det, "d.toml");
+  const SharedRuns shared = shared_runs(spec, design_points(spec));
+  EXPECT_EQ(shared, (SharedRuns{{2, 1}, {3, 1}, {5, 4}, {6, 4}}));  // 3 realisations per point
+  std::string perturbed = det;
+  perturbed.replace(perturbed.find("master_seed"), 0, "perturb_mesh = true\n");
+  const auto p = parse_campaign_spec(perturbed, "p.toml");
+  EXPECT_TRUE(shared_runs(p, design_points(p)).empty());
+  const auto w = parse_campaign_spec(base, "w.toml");  // Weibull: own strength field each
+  EXPECT_TRUE(shared_runs(w, design_points(w)).empty());
 }

@@ -71,7 +71,7 @@ TEST(QuasiStaticStart, RunStartsWhereThePressureIsGammaTimesTheFirstNucleationPr
   const QuasiStaticRecord plan = plan_quasi_static_start(spec, field, first);
   ASSERT_TRUE(plan.used);
   EXPECT_EQ(plan.branch, PerforationBranch::open);
-  EXPECT_DOUBLE_EQ(plan.start_pressure, 0.9 * first.pressure);
+  EXPECT_DOUBLE_EQ(plan.start_pressure, spec.numerics.quasi_static_gamma * first.pressure);
   EXPECT_DOUBLE_EQ(plan.start_time, spec.loading.ramp_time * plan.start_pressure / spec.loading.peak_pressure);
 
   spec.numerics.end_time = plan.start_time + 20e-6;
@@ -99,7 +99,7 @@ TEST(QuasiStaticStart, StartStateOfAnUnperforatedHoleIsAnEquilibriumOfTheDynamic
   spec.nucleation.model = NucleationModel::deterministic;
   spec.nucleation.deterministic_strength = 1e9;
   spec.numerics.quasi_static_start = QuasiStaticStart::on;
-  const double t0 = 0.9 * spec.loading.ramp_time;  // p_1 = inf: gamma p_max
+  const double t0 = spec.numerics.quasi_static_gamma * spec.loading.ramp_time;  // p_1 = inf: gamma p_max
   spec.numerics.end_time = t0 + 50e-6;
   const RealisationResult r = run_realisation(spec);
   ASSERT_EQ(r.metrics.quasi_static_start, 1);

@@ -12,6 +12,7 @@
 #include "sdgfrac/campaign/design.hpp"
 #include "sdgfrac/campaign/progress.hpp"
 #include "sdgfrac/campaign/scheduler.hpp"
+#include "sdgfrac/campaign/shared_runs.hpp"
 #include "sdgfrac/store/store.hpp"
 
 namespace sdgfrac::campaign {
@@ -57,7 +58,9 @@ std::vector<Job> pending_jobs(const store::Store& store);
 /// Writes outcomes to the store and keeps the progress display up to date.
 class StoreSink : public Sink {
  public:
-  StoreSink(store::Store& store, Progress* progress);
+  /// `shared`: realisations that share the run of an earlier one
+  /// (shared_runs.hpp); each is recorded right after the one it shares.
+  StoreSink(store::Store& store, Progress* progress, SharedRuns shared = {});
   void started(const Job& job, const std::string& host, int rank, const std::string& started_at) override;
   void finished(store::Outcome&& outcome) override;
   void tick() override;
@@ -67,8 +70,16 @@ class StoreSink : public Sink {
  private:
   store::Store& store_;
   Progress* progress_;
+  std::map<std::int64_t, std::vector<std::int64_t>> sharing_;
   int done_ = 0, failed_ = 0, running_ = 0;
 };
+
+/// Records every queued realisation whose shared run is already finished
+/// (a run killed between the first's record and the copies). Returns how many.
+int record_finished_shared(store::Store& store, const SharedRuns& shared);
+
+/// The pending jobs without the realisations that share another's run.
+std::vector<Job> jobs_to_run(const std::vector<Job>& pending, const SharedRuns& shared);
 
 /// Per design point: n done / failed / pending, mean active perforations,
 /// mean wall time; then the failures with their reasons.

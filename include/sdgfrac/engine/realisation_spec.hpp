@@ -83,7 +83,7 @@ struct Numerics {
   double wall_time_limit = 0.0;   ///< [s] of wall time; 0 = none
   bool energy_audit = false;      ///< keep the scheme's energy audit (RealisationResult::energy_audit)
   QuasiStaticStart quasi_static_start = QuasiStaticStart::automatic;
-  double quasi_static_gamma = 0.9;   ///< gamma: the dynamic run starts where p = gamma p_1
+  double quasi_static_gamma = 0.8;   ///< gamma: the dynamic run starts where p = gamma p_1 (docs/quasi-static-start.md)
   double stop_after_breakdown = 0.0; ///< [s] stop this long after the first perforation activation; 0 = never
   double stop_when_quiet = 0.0;      ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
 };

@@ -121,6 +121,15 @@ class Store {
   void mark_running(std::int64_t id, const std::string& host, int rank, const std::string& started_at);
   /// Records a finished realisation (done or failed) in one transaction.
   void record(const Outcome& outcome, const std::string& bulk_file);
+  /// Realisation `id` is the same run as `same_as` (identical effective
+  /// inputs; campaign/shared_runs.hpp): in one transaction, its row takes
+  /// same_as's status, host, times, failure reason and bulk file (wall_time
+  /// 0: nothing ran), its metric and perforation rows are copies of
+  /// same_as's, and the additive table shared_runs records the pair. Does
+  /// nothing (returns false) while same_as is not finished.
+  bool record_shared(std::int64_t id, std::int64_t same_as);
+  /// The recorded pairs (id -> same_as); empty for a store without the table.
+  std::map<std::int64_t, std::int64_t> shared_runs() const;
 
   std::int64_t begin_session(const SessionRecord& session);
   void end_session(std::int64_t id, const std::string& finished_at);

@@ -8,8 +8,8 @@
 //
 //   compare_quasi_static_start [--first-seed N] SEEDS [KEY=VALUE ...]
 // e.g.
-//   compare_quasi_static_start 10 mesh.h_min=25mm mesh.h_max=0.2m loading.ramp_time=10ms \
-//       numerics.end_time=9ms numerics.stop_after_breakdown=200us
+//   compare_quasi_static_start 10 mesh.h_min=25mm mesh.h_max=0.2m loading.ramp_time=10ms
+//       numerics.end_time=12ms numerics.stop_after_breakdown=200us   (one line)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

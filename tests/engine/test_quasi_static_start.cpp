@@ -1,5 +1,5 @@
 // The quasi-static start (docs/quasi-static-start.md) and the stop rules
-// (docs/engine.md, "Stop rules") on a coarse mesh.
+// (docs/quasi-static-start.md, "Stop rules") on a coarse mesh.
 #include <gtest/gtest.h>
 
 #include <algorithm>

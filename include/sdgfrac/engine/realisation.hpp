@@ -46,7 +46,7 @@ struct Metrics {
   std::int64_t triangles = 0;            ///< of the space mesh
   double simulated_time = 0.0;           ///< the time the run ended at [s]
   double wall_time = 0.0;                ///< [s]
-  // Quasi-static start and stop rules (docs/quasi-static-start.md, docs/engine.md "Stop rules").
+  // Quasi-static start and stop rules (docs/quasi-static-start.md).
   int quasi_static_start = 0;            ///< 1 when the run started from the quasi-static state
   double start_time = 0.0;               ///< t_0, the flat front the dynamic run started from [s]
   double start_pressure = 0.0;           ///< p(t_0) [Pa]

@@ -1,5 +1,5 @@
 #pragma once
-// Stop rules of a realisation (docs/engine.md, "Stop rules"): besides the
+// Stop rules of a realisation (docs/quasi-static-start.md, "Stop rules"): besides the
 // hard limit numerics.end_time,
 //  - numerics.stop_after_breakdown = Delta_b: stop once t >= t_b + Delta_b,
 //    t_b the breakdown (the first perforation activation, DESIGN §6);

@@ -165,3 +165,22 @@ TEST(StopRules, WithoutRulesOrBeforeThemTheRunEndsAtTheEndTime) {
   EXPECT_EQ(r.metrics.stop_reason, 0);
   EXPECT_DOUBLE_EQ(r.metrics.simulated_time, 30e-6);
 }
+
+TEST(QuasiStaticStart, StartAndStopRulesGiveTheSameResultOnOneAndTwoThreads) {
+  RealisationSpec spec = coarse_spec();
+  spec.loading.ramp_time = 2e-3;
+  spec.numerics.quasi_static_start = QuasiStaticStart::on;
+  spec.numerics.end_time = 1.5e-3;
+  spec.numerics.stop_after_breakdown = 20e-6;
+  RealisationSpec two = spec;
+  two.numerics.threads = 2;
+  const RealisationResult a = run_realisation(spec), b = run_realisation(two);
+  ASSERT_EQ(a.metrics.quasi_static_start, 1);
+  ASSERT_EQ(a.metrics.stop_reason, static_cast<int>(StopReason::breakdown));  // both rules in play
+  EXPECT_EQ(a.metrics.start_time, b.metrics.start_time);
+  EXPECT_EQ(a.metrics.simulated_time, b.metrics.simulated_time);
+  EXPECT_EQ(a.metrics.stop_reason, b.metrics.stop_reason);
+  EXPECT_EQ(a.metrics.tents, b.metrics.tents);
+  EXPECT_EQ(a.metrics.strain_energy, b.metrics.strain_energy);
+  EXPECT_EQ(a.cracks.edges, b.cracks.edges);
+}

@@ -241,3 +241,22 @@ TEST(StaticElasticity, StressAtAPointEqualsTheStressOfItsTriangle) {
   EXPECT_THROW(field.stress_at(mesh::Point(5.0, 5.0)), std::out_of_range);
   EXPECT_THROW(field.stress_at(mesh::Point(0.0, 0.0)), std::out_of_range);  // in the hole
 }
+
+TEST(StaticElasticity, PerforatedWallStressOfTheDefaultMeshAgreesWithARefinedSolveWithinOnePercent) {
+  // Unit pressure on the wall and the four perforation faces: the hoop stress
+  // next to the wall between the perforations (45, 135, ... deg) on the
+  // default mesh (h_min 12.5 mm) against the same solve at h_min 6.25 mm.
+  // (With the faces pressurised the wedges between the slits are pushed
+  // together: the hoop stress there is about -p, not the +p of Lame.)
+  const StaticLoad load = StaticLoad::unit_wellbore_pressure();
+  const mesh::Mesh coarse = hole_mesh(2.0, 0.0125, 0.1, 4), fine = hole_mesh(2.0, 0.00625, 0.05, 4);
+  const StaticField fc = StaticProblem(coarse, Material{}, 2).solve(load);
+  const StaticField ff = StaticProblem(fine, Material{}, 2).solve(load);
+  for (int k = 0; k < 4; ++k) {
+    const double theta = std::numbers::pi / 4 + k * std::numbers::pi / 2;
+    const mesh::Point x = 1.02 * a * mesh::Point(std::cos(theta), std::sin(theta));
+    const double reference = polar(ff.stress_at(x), x, 1);
+    EXPECT_GT(std::abs(reference), 0.5) << "of the order of p at the wall";
+    EXPECT_NEAR(polar(fc.stress_at(x), x, 1), reference, 0.01 * std::abs(reference)) << "theta " << theta;
+  }
+}

@@ -7,6 +7,7 @@
 
 #include "sdgfrac/campaign/campaign_spec.hpp"
 #include "sdgfrac/campaign/design.hpp"
+#include "sdgfrac/campaign/shared_runs.hpp"
 #include "sdgfrac/common/errors.hpp"
 
 using namespace sdgfrac;
@@ -208,4 +209,58 @@ TEST(CampaignSpec, SeedsJsonRoundTrips) {
   EXPECT_EQ(back.mesh, s.mesh);
   EXPECT_EQ(back.sample, s.sample);
   EXPECT_THROW(parse_seeds_json("{\"strength\": \"1\"}"), std::runtime_error);
+}
+
+TEST(CampaignSpec, LinkedKeysVaryTogetherAsOneFactorInTheOrderWritten) {
+  const auto spec = parse_campaign_spec(base + R"(
+[grid]
+"nucleation.model" = ["weibull", "deterministic"]
+
+[linked.ramp]
+"loading.ramp_time" = ["10us", "1ms", "100ms"]
+"numerics.end_time" = ["800us", "800us", "145ms"]
+)", "l.toml");
+  ASSERT_EQ(spec.grid.size(), 3u);
+  EXPECT_EQ(spec.design_point_count(), 6);  // 2 models x 3 columns, not 2 x 3 x 2
+  const auto points = design_points(spec);
+  EXPECT_EQ(points[0].label, "nucleation.model=weibull loading.ramp_time=10us numerics.end_time=800us");
+  EXPECT_EQ(points[2].label, "nucleation.model=weibull loading.ramp_time=100ms numerics.end_time=145ms");
+  EXPECT_EQ(points[4].label, "nucleation.model=deterministic loading.ramp_time=1ms numerics.end_time=800us");
+  const auto plan = plan_realisation(spec, points[5], 0);
+  EXPECT_DOUBLE_EQ(plan.spec.loading.ramp_time, 0.1);
+  EXPECT_DOUBLE_EQ(plan.spec.numerics.end_time, 0.145);
+  // The same levels as a [grid] are another campaign (another hash).
+  const auto crossed = parse_campaign_spec(base + R"(
+[grid]
+"nucleation.model" = ["weibull", "deterministic"]
+"loading.ramp_time" = ["10us", "1ms", "100ms"]
+"numerics.end_time" = ["800us", "145ms"]
+)", "g.toml");
+  EXPECT_EQ(crossed.design_point_count(), 12);
+  EXPECT_NE(crossed.hash, spec.hash);
+}
+
+TEST(CampaignSpec, BadLinkedGroupsAreOneLineErrorsNamingFileLineKeyAndValue) {
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"1ms\"]\n\"numerics.end_time\" = [\"1ms\"]\n",
+               14, "linked.ramp.numerics.end_time", "[1ms]");
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"10us\"]\n\"numerics.end_time\" = [\"1ms\", \"1ms\"]\n",
+               13, "linked.ramp", "loading.ramp_time=10us numerics.end_time=1ms");
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_tim\" = [\"10us\"]\n", 13, "linked.ramp.loading.ramp_tim", "");
+  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"-1ms\"]\n", 13, "loading.ramp_time", "-1ms");
+  expect_error(base + "[grid]\n\"loading.ramp_time\" = [\"10us\"]\n[linked.ramp]\n\"loading.ramp_time\" = [\"1ms\"]\n",
+               15, "linked.ramp.loading.ramp_time", "");
+  expect_error(base + "[linked]\nramp = 3\n", 13, "linked.ramp", "3");
+}
+
+TEST(SharedRuns, DeterministicRealisationsShareOneRunUnlessTheMeshIsPerturbedOrTheyDrawStrengths) {
+  const std::string det = base + "[nucleation]\nmodel = \"deterministic\"\n[grid]\n\"in_situ.anisotropy\" = [1, 1.5]\n";
+  const auto spec = parse_campaign_spec(det, "d.toml");
+  const SharedRuns shared = shared_runs(spec, design_points(spec));
+  EXPECT_EQ(shared, (SharedRuns{{2, 1}, {3, 1}, {5, 4}, {6, 4}}));  // 3 realisations per point
+  std::string perturbed = det;
+  perturbed.replace(perturbed.find("master_seed"), 0, "perturb_mesh = true\n");
+  const auto p = parse_campaign_spec(perturbed, "p.toml");
+  EXPECT_TRUE(shared_runs(p, design_points(p)).empty());
+  const auto w = parse_campaign_spec(base, "w.toml");  // Weibull: own strength field each
+  EXPECT_TRUE(shared_runs(w, design_points(w)).empty());
 }

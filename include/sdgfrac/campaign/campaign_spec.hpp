@@ -4,6 +4,8 @@
 //   [campaign]             name, master_seed, realisations_per_point, workers,
 //                          wall_time_limit, perturb_mesh
 //   [grid]                 dotted key = [levels ...]  (full factorial, in the order written)
+//   [linked.NAME]          dotted keys = [levels ...] of equal length: one factor whose
+//                          levels are the columns (the keys vary together)
 //   [sample."dotted.key"]  distribution = "uniform" | "log_uniform" | "normal" |
 //                          "truncated_normal" | "weibull", with its parameters
 //   [store]                bulk = "none" | "cracks" | "fields"
@@ -32,6 +34,9 @@ struct FactorLevel {
 struct GridFactor {
   std::string key;  ///< dotted RealisationSpec key
   std::vector<FactorLevel> levels;
+  /// Name of the [linked.NAME] group: consecutive factors of one group take
+  /// their k-th levels together (one axis of the factorial); empty for [grid].
+  std::string linked;
 };
 
 struct SampledParameter {
@@ -52,17 +57,24 @@ struct CampaignSpec {
   bool perturb_mesh = false;     ///< draw the "mesh" stream (Seeds::mesh, MeshOptions::perturbation_seed)
   BulkPolicy bulk = BulkPolicy::cracks;
   RealisationSpec fixed;         ///< the fixed parameters
-  std::vector<GridFactor> grid;  ///< in the order written; the first varies slowest
+  std::vector<GridFactor> grid;  ///< [grid] keys and [linked.*] groups in the order written; the first varies slowest
   std::vector<SampledParameter> samples;  ///< in the order written
 
   std::string source;  ///< file name used in messages
   std::string text;    ///< the file's text, stored with the campaign
   std::string hash;    ///< of canonical_text()
 
-  /// Product of the grid's level counts, in 64 bits, saturating at INT64_MAX.
+  /// Product of the axes' level counts, in 64 bits, saturating at INT64_MAX.
   std::int64_t design_point_count() const;
   /// design_point_count() x realisations_per_point, saturating at INT64_MAX.
   std::int64_t realisation_count() const;
+  /// The axes of the factorial: [first, first + count) of `grid` (a [grid]
+  /// key alone, or a linked group), each with its number of levels.
+  struct Axis {
+    std::size_t first = 0, count = 1;
+    int levels = 1;
+  };
+  std::vector<Axis> axes() const;
 };
 
 /// The largest campaign accepted: parse_campaign_spec refuses more

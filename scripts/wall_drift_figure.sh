@@ -22,4 +22,4 @@ run coarse-p2-chord h_min=0.025 h_max=0.2 end=10e-3 order=2 wall=chord
 run coarse-p2-curved h_min=0.025 h_max=0.2 end=10e-3 order=2 wall=curved
 run default-p1-chord h_min=0.0125 h_max=0.1 end=10e-3 wall=chord
 run default-p1-curved h_min=0.0125 h_max=0.1 end=10e-3 wall=curved
-python3 analysis/python/wall_drift_plot.py "$out" docs/figures/wall-drift.png
+/usr/bin/python3 analysis/python/wall_drift_plot.py "$out" docs/figures/wall-drift.png

@@ -105,8 +105,11 @@ TEST(QuasiStaticStart, StartStateOfAnUnperforatedHoleIsAnEquilibriumOfTheDynamic
   ASSERT_EQ(r.metrics.quasi_static_start, 1);
   EXPECT_NEAR(r.metrics.start_time, t0, 1e-15);
   EXPECT_FALSE(std::isfinite(r.metrics.predicted_nucleation_pressure));
-  ASSERT_GT(r.metrics.strain_energy, 0.0);
-  EXPECT_LT(r.metrics.kinetic_energy, 0.1 * r.metrics.strain_energy);
+  // Measured against the work the load put in over those 50 us: with the
+  // curved wall the strain energy first dips a little as the P2 static stress
+  // settles onto the P1 front, so its change is no measure of the load.
+  ASSERT_GT(r.metrics.input_work, 0.0);
+  EXPECT_LT(r.metrics.kinetic_energy, 0.1 * r.metrics.input_work);
 }
 
 TEST(QuasiStaticStart, OpenPerforationFacesStartApartAndClosedOnesTouching) {

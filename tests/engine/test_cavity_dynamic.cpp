@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sdgfrac/statics/triangle_locator.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
@@ -39,16 +40,12 @@ struct CavityErrors {
 
 /// The triangle holding x and x's barycentric coordinates in it.
 std::pair<int, Eigen::Vector3d> locate(const mesh::Mesh& m, const mesh::Point& x) {
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    const auto& tri = m.triangles[t];
-    const mesh::Point a = m.vertices[tri[0]], b = m.vertices[tri[1]], c = m.vertices[tri[2]];
-    const double det = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    const double l1 = ((x - a).x() * (c - a).y() - (x - a).y() * (c - a).x()) / det;
-    const double l2 = ((b - a).x() * (x - a).y() - (b - a).y() * (x - a).x()) / det;
-    if (l1 >= -1e-12 && l2 >= -1e-12 && l1 + l2 <= 1 + 1e-12) return {static_cast<int>(t), {1 - l1 - l2, l1, l2}};
+  const statics::MeshLocation at = statics::TriangleLocator(m).locate(x);
+  if (at.triangle < 0) {
+    ADD_FAILURE() << "point outside the mesh";
+    return {0, {1, 0, 0}};
   }
-  ADD_FAILURE() << "point outside the mesh";
-  return {0, {1, 0, 0}};
+  return {at.triangle, at.barycentric};
 }
 
 struct CavityComparison : FlatFrontObserver {

@@ -34,7 +34,7 @@ std::vector<double> interface_points() { return fracture::gauss_legendre(3).poin
 /// a traction sigma(x) c and the pressure act on the circle's normal
 /// c = -x / |x|, not on the chord's.
 Eigen::Vector2d wall_normal(const RealisationSpec& spec, const mesh::Point& x, const Eigen::Vector2d& chord_normal) {
-  return spec.numerics.curved_wall ? Eigen::Vector2d(-x.normalized()) : chord_normal;
+  return spec.numerics.curved_wall ? wellbore_wall_normal(x) : chord_normal;
 }
 
 statics::TractionField wall_traction(const RealisationSpec& spec, statics::StressField sigma) {

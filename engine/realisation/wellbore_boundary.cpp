@@ -14,8 +14,7 @@ sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec) {
   bc.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing ? sdg::BoundaryCondition::absorbing(kirsch)
                                                                        : sdg::BoundaryCondition::traction_of(kirsch);
   bc.wellbore = sdg::BoundaryCondition::pressure([loading](double t) { return loading.pressure(t); });
-  if (spec.numerics.curved_wall)  // the wall is the circle |x| = a about the origin (mesh/wellbore_mesh.hpp)
-    bc.wellbore.true_normal = [](const mesh::Point& x) -> Eigen::Vector2d { return -x.normalized(); };
+  if (spec.numerics.curved_wall) bc.wellbore.true_normal = wellbore_wall_normal;
   bc.perforation = sdg::PerforationFaces::pressurised;
   bc.perforation_pressure = [loading](double t) { return loading.pressure(t); };
   return bc;

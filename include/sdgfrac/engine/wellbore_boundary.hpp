@@ -10,6 +10,11 @@
 
 namespace sdgfrac {
 
+/// Outward unit normal of the body on the wellbore's circle |x| = a about the
+/// origin (into the hole), at the point of the circle that x stands for: the
+/// true normal of the wall polygon's chords (docs/formulation.md, "Curved wall").
+inline Eigen::Vector2d wellbore_wall_normal(const mesh::Point& x) { return -x.normalized(); }
+
 /// The boundary conditions of `spec`'s wellbore problem. Perforation faces
 /// are pressurised by the kernel; a crack-interface model overrides them.
 sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec);

@@ -5,7 +5,7 @@
 //   wall_drift [key=value ...]
 //     h_min=0.025 h_max=0.2 order=1 ramp=5e-3 pressure=10e6 end=20e-3
 //     every=1e-3 safety=0.9 in_situ=0 ratio=1 threads=1
-//     initial=kirsch|lame wall=curved|chord|... profile=0 vertices=0
+//     initial=kirsch|lame wall=curved|chord|... profile=0 vertices=0 on_circle=1
 //
 // Prints one line per flat front: time, max and RMS wall-vertex hoop error
 // relative to p, mean wall hoop stress / p, RMS error of the first ring of
@@ -124,6 +124,7 @@ int main(int argc, char** argv) {
   mesh::MeshOptions o;
   o.h_min = number(kv, "h_min", 0.025);
   o.h_max = number(kv, "h_max", 0.2);
+  o.wall_on_circle = number(kv, "on_circle", 1) != 0;  // 0: the mesher's wall points stay on the chords
   const mesh::Mesh mesh = mesh::make_wellbore_mesh(g, o);
   const double ramp = number(kv, "ramp", 5e-3), p_max = number(kv, "pressure", 10e6);
   const double end = number(kv, "end", 20e-3), every = number(kv, "every", 1e-3);

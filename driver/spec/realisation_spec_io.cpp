@@ -112,6 +112,8 @@ std::vector<Entry> make_entries() {
       number("mesh.grading_length", D::length, FIELD(mesh.grading_length),
              "distance over which h grows from h_min to h_max (0 = to the boundary)"),
       number("mesh.min_angle", D::dimensionless, FIELD(mesh.min_angle_deg), "smallest triangle angle [deg]"),
+      boolean("mesh.wall_on_circle", FIELD(mesh.wall_on_circle),
+              "put the wall points the mesher adds on the circle (false: on the chords of the input polygon)"),
       number("mesh.perturbation_density", D::dimensionless, FIELD(mesh.perturbation_density),
              "random Steiner points per h^2 when the mesh is perturbed (seeds.mesh != 0)"),
       number("material.youngs_modulus", D::stress, FIELD(material.youngs_modulus), "E"),

@@ -196,6 +196,22 @@ std::vector<Point> perturbation_points(const WellboreGeometry& g, const MeshOpti
 
 }  // namespace
 
+void put_wall_vertices_on_circle(Mesh& mesh, double radius) {
+  bool moved = false;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (!(mesh.vertex_tags[v] & vertex_wellbore_wall)) continue;
+    const double r = mesh.vertices[v].norm();
+    if (std::abs(r - radius) <= 1e-12 * radius) continue;  // an input vertex, already on the circle
+    mesh.vertices[v] *= radius / r;
+    moved = true;
+  }
+  if (!moved) return;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (triangle_area(mesh, static_cast<int>(t)) <= 0)
+      throw std::logic_error("putting the wall vertices on the circle turned a triangle over");
+  mesh.patch_area = vertex_patch_areas(mesh);
+}
+
 Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& options,
                         const std::function<bool()>& keep_going) {
   validate(geometry, options);
@@ -247,6 +263,7 @@ Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& opt
     tagged.push_back({ia->second, ib->second, c->tag, c->perforation});
   }
   build_topology(mesh, tagged);
+  if (options.wall_on_circle) put_wall_vertices_on_circle(mesh, geometry.wellbore_radius);
 
   auto find_vertex = [&mesh](const Point& x) {
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v)

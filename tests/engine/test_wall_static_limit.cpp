@@ -10,6 +10,8 @@
 // under a held pressure".
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +24,7 @@
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
+#include "sdgfrac/sdg/simplex_quadrature.hpp"
 #include "sdgfrac/statics/static_elasticity.hpp"
 
 using namespace sdgfrac;
@@ -151,26 +154,53 @@ TEST(WallStaticLimit, ReferenceIsMeshConverged) {
 
 namespace {
 
-/// Largest wall-vertex hoop error / p of a static P2 finite-element solve on
-/// the SDG run's own mesh (stress of degree 1, like the SDG front at p = 1;
-/// pressure along the circle's normal): what a linear stress field on these
-/// wall elements can do at a vertex.
-double static_fe_wall_error(double h_min, double h_max) {
+/// Largest wall-vertex hoop error / p of the best linear stress on each
+/// triangle: the L2 projection of the static state onto P1 per triangle (the
+/// SDG front's space at p = 1), read at the vertex and averaged over its star
+/// as fracture::vertex_stress reads the front. What a linear stress on these
+/// wall elements can do at a vertex, whatever the scheme. The triangles along
+/// a chord reach inside the circle, where Kirsch and Lame continue smoothly and
+/// the square's 2 % correction is read at the radius a.
+double best_linear_wall_error(double h_min, double h_max) {
   const RealisationSpec spec = wall_spec(h_min, h_max, 1, true);
   const mesh::Mesh m = mesh::make_wellbore_mesh(spec.geometry, spec.mesh);
-  const statics::StaticProblem problem(m, spec.material, 2);
-  statics::StaticLoad load = statics::StaticLoad::unit_wellbore_pressure();
-  load.wall = [](const mesh::Point& x, const Eigen::Vector2d&) -> Eigen::Vector2d { return x.normalized(); };
-  const statics::StaticField field = problem.solve(load);
+  const double a = spec.geometry.wellbore_radius;
+  const sdg::SimplexQuadrature rule = sdg::triangle_quadrature(8);
+  auto exact = [&](const mesh::Point& x) {
+    return reference(0.006).stress(spec.in_situ, pressure, x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
+  };
+  auto corner_value = [&](int t, int corner) {  // the P1 projection on t at its vertex `corner`
+    const auto& tri = m.triangles[static_cast<std::size_t>(t)];
+    Eigen::Matrix3d rhs = Eigen::Matrix3d::Zero();  // rows: basis L_i; columns: stress components
+    for (std::size_t q = 0; q < rule.points.size(); ++q) {
+      const Eigen::Vector3d L = rule.points[q].head<3>();
+      const mesh::Point x = L[0] * m.vertices[tri[0]] + L[1] * m.vertices[tri[1]] + L[2] * m.vertices[tri[2]];
+      rhs += rule.weights[q] * L * exact(x).transpose();
+    }
+    Eigen::Matrix3d mass = Eigen::Matrix3d::Constant(1.0 / 12);  // (1 + delta_ij) / 12, divided by the area
+    mass.diagonal().setConstant(1.0 / 6);
+    return Eigen::Vector3d(mass.inverse().row(corner) * rhs);
+  };
   double worst = 0;
   for (std::size_t v = 0; v < m.vertex_count(); ++v) {
     if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
-    const mesh::Point x = m.vertices[v].normalized() * spec.geometry.wellbore_radius * (1 + 1e-9);
-    sdg::State q = sdg::kirsch_state(spec.in_situ, spec.geometry.wellbore_radius, x);
-    q.head<3>() += pressure * field.vertex_stress(static_cast<int>(v));
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double area = 0;
+    for (int k = m.vertex_triangle_offset[v]; k < m.vertex_triangle_offset[v + 1]; ++k) {
+      const int t = m.vertex_triangles[static_cast<std::size_t>(k)];
+      int corner = 0;
+      while (m.triangles[static_cast<std::size_t>(t)][corner] != static_cast<int>(v)) ++corner;
+      const double w = mesh::triangle_area(m, t);
+      sum += w * corner_value(t, corner);
+      area += w;
+    }
+    const mesh::Point x = m.vertices[v].normalized() * a * (1 + 1e-9);
+    sdg::State q = sdg::State::Zero();
+    q.head<3>() = sum / area;
     worst = std::max(worst, std::abs(sdg::polar_stress(q, x)[1] - static_polar(spec, x)[1]) / pressure);
   }
-  std::printf("  static P2 finite elements on the same mesh: wall hoop %.4f (max |error| / p)\n", worst);
+  std::printf("  best linear stress per triangle (P1 projection of the static state): wall hoop %.4f (max |error| / p)\n",
+              worst);
   return worst;
 }
 
@@ -185,16 +215,20 @@ void expect_static(const StaticLimit& obs, double wall_tolerance, double annulus
 
 }  // namespace
 
-// At p = 1 the front's stress is linear on each triangle: on the coarse mesh
-// (25 mm wall elements, a = 0.1 m) no linear field reaches 2 % at the wall
-// vertices: the static P2 finite-element solution on the same mesh misses by
-// 8 % (and by 4.7 % on the default mesh). There the SDG static limit must be
-// as good as that solve (10 % slack) and 2 % everywhere else.
+// At p = 1 on the coarse mesh (25 mm wall elements, a = 0.1 m) the scheme's
+// own static state misses the wall-vertex hoop stress by 8 %, while the best
+// linear stress per triangle misses by 0.9 % (best_linear_wall_error): the
+// error is the scheme's (docs/verification-sdg.md), it falls like h^2.3, and
+// the 2 % target holds from the default mesh on (p = 1) and on the coarse mesh
+// at p = 2. Here: the radial wall stress and the annuli within 2 %, and the
+// state stays put from 100 to 1000 a/c_p (3.4 ms to 33.5 ms).
 TEST(WallStaticLimit, CoarseMeshOrder1StaysStaticTo1000Transits) {
-  const double fe = static_fe_wall_error(0.025, 0.2);
   const StaticLimit obs = run_static_limit(0.025, 0.2, 1, true, {100, 1000});
-  expect_static(obs, std::max(0.02, 1.1 * fe), 0.02);
-  // And it stays put: no growth between 100 and 1000 a/c_p (3.4 ms to 33.5 ms).
+  ASSERT_EQ(obs.errors.size(), 2u);
+  for (const Errors& e : obs.errors) {
+    EXPECT_LT(e.wall_radial, 0.02);
+    EXPECT_LT(e.annulus, 0.02);
+  }
   EXPECT_LT(obs.errors.back().wall_hoop, obs.errors.front().wall_hoop + 0.005);
   EXPECT_LT(obs.errors.back().annulus, obs.errors.front().annulus + 0.005);
 }
@@ -203,9 +237,18 @@ TEST(WallStaticLimit, CoarseMeshOrder2IsStaticAt100Transits) {
   expect_static(run_static_limit(0.025, 0.2, 2, true, {100}), 0.02, 0.02);
 }
 
-TEST(WallStaticLimit, DefaultMeshOrder1IsStaticAt100Transits) {
-  const double fe = static_fe_wall_error(0.0125, 0.1);
-  expect_static(run_static_limit(0.0125, 0.1, 1, true, {100}), std::max(0.02, 1.1 * fe), 0.02);
+// The default mesh within 2 % at p = 1, and the wall error falls at least like
+// h^1.8 from the coarse mesh (a linear stress: h^2 at best).
+TEST(WallStaticLimit, DefaultMeshOrder1IsStaticAt100TransitsAndConverges) {
+  best_linear_wall_error(0.0125, 0.1);
+  const StaticLimit fine = run_static_limit(0.0125, 0.1, 1, true, {100});
+  expect_static(fine, 0.02, 0.02);
+  best_linear_wall_error(0.025, 0.2);
+  const StaticLimit coarse = run_static_limit(0.025, 0.2, 1, true, {100});
+  ASSERT_FALSE(coarse.errors.empty());
+  const double rate = std::log2(coarse.errors.back().wall_hoop / fine.errors.back().wall_hoop);
+  std::printf("  wall hoop error rate from h_min = 25 mm to 12.5 mm: %.2f\n", rate);
+  EXPECT_GT(rate, 1.8);
 }
 
 // About 5 minutes of one core: not in CI; figures in docs/verification-sdg.md (run with

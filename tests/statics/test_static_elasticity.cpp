@@ -3,6 +3,8 @@
 // and the convergence rates of P1 and P2.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +16,12 @@ using namespace sdgfrac::statics;
 
 namespace {
 
+// The wall's points stay on the chords of the input polygon: these checks are of
+// the solver against the circle's exact solution with the load and the free
+// wall on straight sides, which is the circle's problem away from the
+// polygon's corners only. A Steiner point put on the circle makes a corner in
+// the middle of an input chord, next to the mid-points of its short chords
+// (there the chord problem differs from the circle's by up to 5 %).
 mesh::Mesh hole_mesh(double domain, double h_min, double h_max, int perforations = 0) {
   mesh::WellboreGeometry g;
   g.domain_size = domain;
@@ -21,6 +29,7 @@ mesh::Mesh hole_mesh(double domain, double h_min, double h_max, int perforations
   mesh::MeshOptions o;
   o.h_min = h_min;
   o.h_max = h_max;
+  o.wall_on_circle = false;
   return mesh::make_wellbore_mesh(g, o);
 }
 
@@ -108,6 +117,31 @@ TEST(StaticElasticity, LameWallStressesOfAPressurisedHoleWithinOnePercentForP2) 
   const StaticField exact_sides = problem.solve(load);
   EXPECT_LT(wall_vertex_error(m, exact_sides, lame, 0, p), 0.01);
   EXPECT_LT(wall_vertex_error(m, exact_sides, lame, 1, p), 0.01);
+}
+
+TEST(StaticElasticity, LameWallStressesOnTheEnginesWallWithThePressureOnTheCircleNormal) {
+  // The engine's mesh (wall vertices on the circle, mesh.wall_on_circle) and
+  // the engine's wall load with the curved wall (-p along the circle's normal,
+  // the quasi-static start's static loads): vertex and mid-point values.
+  // Measured 2026-12-15: vertices rr 0.75 %, tt 1.4 %; mid-points rr 0.86 %,
+  // tt 2.5 %: the polygon is not the circle (sagitta h^2 / 8a = 0.2 % of a),
+  // where -p n on the chords misses by 9 % at the corners (docs/statics.md).
+  const double p = 10e6;
+  mesh::WellboreGeometry g;
+  g.perforation_count = 0;
+  const mesh::Mesh m = mesh::make_wellbore_mesh(g, mesh::MeshOptions{});
+  StaticLoad load;
+  load.wall = [p](const mesh::Point& x, const Eigen::Vector2d&) -> Eigen::Vector2d { return p * x.normalized(); };
+  const StressField lame = stress_of([p](const mesh::Point& x) { return sdg::lame_pressure_state(p, a, x); });
+  load.outer = traction_of(lame);
+  const StaticField field = StaticProblem(m, Material{}, 2).solve(load);
+  const double rr = wall_vertex_error(m, field, lame, 0, p), tt = wall_vertex_error(m, field, lame, 1, p);
+  const double mid_rr = wall_midpoint_error(m, field, lame, 0, p), mid_tt = wall_midpoint_error(m, field, lame, 1, p);
+  std::printf("  vertices: rr %.4f tt %.4f; mid-points: rr %.4f tt %.4f (max |error| / p)\n", rr, tt, mid_rr, mid_tt);
+  EXPECT_LT(tt, 0.02);
+  EXPECT_LT(rr, 0.01);
+  EXPECT_LT(mid_tt, 0.03);
+  EXPECT_LT(mid_rr, 0.01);
 }
 
 TEST(StaticElasticity, LameWallStressOnALargeTractionFreeDomainWithinOnePercentForP2) {

@@ -26,6 +26,7 @@ struct MeshOptions {
   double min_angle_deg = 25.0;       ///< smallest triangle angle [deg]
   std::uint64_t perturbation_seed = 0;  ///< 0: no perturbation; otherwise seeds random Steiner points
   double perturbation_density = 0.3; ///< random Steiner points per local cell h^2 when perturbed
+  bool wall_on_circle = true;        ///< put every wall vertex, the mesher's Steiner points too, on the circle
 };
 
 /// Checks the geometry and options; throws InputError naming the option
@@ -38,6 +39,14 @@ void validate(const WellboreGeometry& geometry, const MeshOptions& options);
 inline constexpr double min_length = 1e-6;        ///< [m], smallest accepted geometry / mesh length
 inline constexpr double max_length = 1e3;         ///< [m], largest accepted geometry / mesh length
 inline constexpr double max_triangles = 4e6;      ///< largest accepted estimated_triangle_count
+
+/// Moves every wellbore-wall vertex that is not on the circle of `radius`
+/// (the points the mesher adds when it splits a wall chord lie on the chord,
+/// inside the circle) radially onto it, and recomputes the patch areas. The
+/// wall is then a polygon inscribed in the circle at every vertex, which the
+/// curved-wall boundary condition (docs/formulation.md, "Curved wall")
+/// assumes. Throws std::logic_error if a triangle would turn over.
+void put_wall_vertices_on_circle(Mesh& mesh, double radius);
 
 /// Triangles of the mesh of (geometry, options), estimated by integrating
 /// 1/h(x)^2 (an equilateral triangle of side h covers sqrt(3)/4 h^2) over

@@ -96,6 +96,86 @@ TEST(WellboreMesh, PatchAreasSumToSquareMinusHole) {
   for (double a : mesh.patch_area) EXPECT_GT(a, 0.0);
 }
 
+TEST(WellboreMesh, PerforationEdgesAreCollinearWithTheirDirectionAndHaveTheRightLength) {
+  const WellboreGeometry g;
+  const Mesh& mesh = default_mesh();
+  std::vector<double> length(4, 0.0);
+  for (const Edge& e : mesh.edges) {
+    if (e.tag != EdgeTag::perforation) continue;
+    ASSERT_GE(e.perforation, 0);
+    ASSERT_LT(e.perforation, 4);
+    const Point dir(std::cos(e.perforation * std::numbers::pi / 2), std::sin(e.perforation * std::numbers::pi / 2));
+    for (int v : e.vertices) {
+      const Point& x = mesh.vertices[v];
+      EXPECT_NEAR(x.x() * dir.y() - x.y() * dir.x(), 0.0, 1e-12) << "off the perforation line";
+      EXPECT_GE(x.dot(dir), g.wellbore_radius - 1e-12);
+      EXPECT_LE(x.dot(dir), g.wellbore_radius + g.perforation_length + 1e-12);
+    }
+    EXPECT_NE(e.triangles[1], -1) << "a perforation is an interior edge with two faces";
+    length[e.perforation] += (mesh.vertices[e.vertices[1]] - mesh.vertices[e.vertices[0]]).norm();
+  }
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(length[k], g.perforation_length, 1e-12) << "perforation " << k;
+}
+
+TEST(WellboreMesh, BoundaryTagsMatchGeometry) {
+  const Mesh& mesh = default_mesh();
+  double wall_length = 0, outer_length = 0;
+  for (const Edge& e : mesh.edges) {
+    const Point& a = mesh.vertices[e.vertices[0]];
+    const Point& b = mesh.vertices[e.vertices[1]];
+    double len = (b - a).norm();
+    switch (e.tag) {
+      case EdgeTag::outer_boundary:
+        EXPECT_EQ(e.triangles[1], -1);
+        EXPECT_TRUE((std::abs(a.x()) == 1.0 && a.x() == b.x()) || (std::abs(a.y()) == 1.0 && a.y() == b.y()));
+        outer_length += len;
+        break;
+      case EdgeTag::wellbore_wall:
+        EXPECT_EQ(e.triangles[1], -1);
+        EXPECT_LE(a.norm(), 0.1 + 1e-12);
+        EXPECT_GE(a.norm(), 0.1 * std::cos(std::numbers::pi / 32) - 1e-12);
+        wall_length += len;
+        break;
+      case EdgeTag::interior:
+      case EdgeTag::perforation:
+        EXPECT_NE(e.triangles[1], -1);
+        break;
+    }
+  }
+  EXPECT_NEAR(outer_length, 8.0, 1e-12);
+  EXPECT_NEAR(wall_length, 2 * std::numbers::pi * 0.1, 2e-3);
+}
+
+TEST(WellboreMesh, PerforationTipsAreTaggedVerticesAtTheTips) {
+  const WellboreGeometry g;
+  const Mesh& mesh = default_mesh();
+  ASSERT_EQ(mesh.perforation_tips.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    int v = mesh.perforation_tips[k];
+    EXPECT_TRUE(mesh.vertex_tags[v] & vertex_perforation_tip);
+    EXPECT_NEAR((mesh.vertices[v] - 0.2 * perforation_direction(g, k)).norm(), 0.0, 1e-14);
+    EXPECT_TRUE(mesh.vertex_tags[mesh.perforation_roots[k]] & vertex_wellbore_wall);
+    EXPECT_TRUE(mesh.vertex_tags[mesh.perforation_roots[k]] & vertex_perforation);
+  }
+  int tips = 0;
+  for (auto tag : mesh.vertex_tags) tips += (tag & vertex_perforation_tip) ? 1 : 0;
+  EXPECT_EQ(tips, 4);
+}
+
+TEST(WellboreMesh, GradedFromHminAtTheWallToHmaxOutside) {
+  const Mesh& mesh = default_mesh();
+  const MeshOptions m;
+  double wall_max = 0, outer_min = 1e9;
+  for (const Edge& e : mesh.edges) {
+    double len = (mesh.vertices[e.vertices[1]] - mesh.vertices[e.vertices[0]]).norm();
+    if (e.tag == EdgeTag::wellbore_wall) wall_max = std::max(wall_max, len);
+    if (e.tag == EdgeTag::outer_boundary) outer_min = std::min(outer_min, len);
+  }
+  EXPECT_LE(wall_max, m.h_min * 1.0001);
+  EXPECT_GT(outer_min, 0.3 * m.h_max);
+  EXPECT_LE(outer_min, m.h_max * 1.0001);
+}
+
 TEST(WellboreMesh, WallVerticesStayOnTheChordsWhenAsked) {
   MeshOptions m = coarse_options();
   m.wall_on_circle = false;

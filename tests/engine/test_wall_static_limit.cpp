@@ -41,6 +41,7 @@ RealisationSpec wall_spec(double h_min, double h_max, int order, bool curved_wal
   spec.in_situ = {2.425e6, 1.5};
   spec.numerics.order = order;
   spec.numerics.curved_wall = curved_wall;
+  spec.mesh.wall_on_circle = curved_wall;  // false: the old engine, chords under -p n on the mesh of the time
   spec.loading.peak_pressure = pressure;
   const double transit = spec.geometry.wellbore_radius / sdg::ElasticMedium::from(spec.material).dilatational_speed();
   spec.loading.ramp_time = 20 * transit;  // a / c_p = 33.5 us: ramped over 0.67 ms, then held
@@ -251,9 +252,9 @@ TEST(WallStaticLimit, DefaultMeshOrder1IsStaticAt100TransitsAndConverges) {
   EXPECT_GT(rate, 1.8);
 }
 
-// About 5 minutes of one core: not in CI; figures in docs/verification-sdg.md (run with
-// --gtest_also_run_disabled_tests --gtest_filter=WallStaticLimit.DISABLED_DefaultMeshOrder2*).
-TEST(WallStaticLimit, DISABLED_DefaultMeshOrder2IsStaticAt100Transits) {
+// The slowest test of the suite (about 4 minutes of one core), kept in CI: it is
+// the p = 2 static limit on the default mesh.
+TEST(WallStaticLimit, DefaultMeshOrder2IsStaticAt100Transits) {
   expect_static(run_static_limit(0.0125, 0.1, 2, true, {100}), 0.02, 0.02);
 }
 

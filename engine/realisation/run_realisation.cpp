@@ -9,7 +9,9 @@
 #include <stdexcept>
 
 #include "sdgfrac/engine/field_recorder.hpp"
+#include "sdgfrac/engine/network_options.hpp"
 #include "sdgfrac/engine/quasi_static_start.hpp"
+#include "sdgfrac/engine/network_options.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
@@ -127,10 +129,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   watch.cracks = &cracks;
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
-  fracture::NetworkOptions network;  // DESIGN §6
-  network.activation_length = spec.activation_length;
-  network.wellbore_radius = spec.geometry.wellbore_radius;
-  network.process_zone_length = spec.near_tip_process_zone();
+  const fracture::NetworkOptions network = network_options(spec);  // DESIGN §6
   result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
   for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
     result.metrics.perforations[k].index = static_cast<int>(k);

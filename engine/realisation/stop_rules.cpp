@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sdgfrac/engine/network_options.hpp"
 #include "sdgfrac/fracture/crack_metrics.hpp"
 
 namespace sdgfrac {
@@ -38,9 +39,7 @@ std::vector<double> StopRules::check_times(double start, double end) const {
 }
 
 bool StopRules::should_stop(double t) {
-  fracture::NetworkOptions options;  // DESIGN §6, as run_realisation
-  options.activation_length = spec_.activation_length;
-  options.wellbore_radius = spec_.geometry.wellbore_radius;
+  const fracture::NetworkOptions options = network_options(spec_);  // DESIGN §6, as the final metrics
   const CrackNetwork network = cracks_.network();
   if (after_breakdown_ > 0) {
     if (!std::isfinite(record_.breakdown_time)) {

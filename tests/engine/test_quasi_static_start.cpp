@@ -2,6 +2,8 @@
 // (docs/quasi-static-start.md, "Stop rules") on a coarse mesh.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 
@@ -141,6 +143,25 @@ TEST(StopRules, StopAfterBreakdownEndsTheRunDeltaAfterTheFirstActivation) {
   EXPECT_GE(r.metrics.simulated_time, first + 20e-6);
   EXPECT_LE(r.metrics.simulated_time, first + 20e-6 + 10e-6 + 1e-12);  // checks every Delta / 2
   EXPECT_LT(r.metrics.simulated_time, spec.numerics.end_time);
+}
+
+TEST(StopRules, StopAfterBreakdownCountsCracksInTheNearTipProcessZone) {
+  // The breakdown the rule waits for is the one the metrics report, cracks of
+  // the near-tip process zone included (docs/fracture.md, "Activation"). Here
+  // the first activation is at 14.3 ms; a rule that counted connected cracks
+  // only ran on to 38.8 ms.
+  RealisationSpec spec = coarse_spec();
+  spec.loading.ramp_time = 100e-3;
+  spec.numerics.end_time = 120e-3;
+  spec.numerics.stop_after_breakdown = 1e-3;
+  const RealisationResult r = run_realisation(spec);
+  double first = INFINITY;
+  for (const PerforationMetrics& p : r.metrics.perforations)
+    if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);
+  ASSERT_TRUE(std::isfinite(first));
+  EXPECT_EQ(r.metrics.stop_reason, static_cast<int>(StopReason::breakdown));
+  EXPECT_GE(r.metrics.simulated_time, first + 1e-3);
+  EXPECT_LE(r.metrics.simulated_time, first + 1e-3 + 0.5e-3 + 1e-12);
 }
 
 TEST(StopRules, StopWhenQuietEndsTheRunDeltaAfterTheLastGrowthAtPeakPressure) {

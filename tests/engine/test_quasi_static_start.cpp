@@ -129,20 +129,30 @@ TEST(QuasiStaticStart, OpenPerforationFacesStartApartAndClosedOnesTouching) {
   EXPECT_GT(checked, 0);
 }
 
-TEST(StopRules, StopAfterBreakdownEndsTheRunDeltaAfterTheFirstActivation) {
-  RealisationSpec spec = coarse_spec();
-  spec.loading.ramp_time = 10e-6;
-  spec.numerics.end_time = 400e-6;
-  spec.numerics.stop_after_breakdown = 20e-6;
+namespace {
+
+/// Runs spec with stop_after_breakdown = delta and checks that it stopped
+/// delta after the first activation the metrics report, within the rule's
+/// check interval delta / 2.
+void expect_stop_after_breakdown(RealisationSpec spec, double ramp_time, double end_time, double delta) {
+  spec.loading.ramp_time = ramp_time;
+  spec.numerics.end_time = end_time;
+  spec.numerics.stop_after_breakdown = delta;
   const RealisationResult r = run_realisation(spec);
   double first = INFINITY;
   for (const PerforationMetrics& p : r.metrics.perforations)
     if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);
-  ASSERT_TRUE(std::isfinite(first)) << "the fast ramp breaks down";
+  ASSERT_TRUE(std::isfinite(first)) << "no breakdown";
   EXPECT_EQ(r.metrics.stop_reason, static_cast<int>(StopReason::breakdown));
-  EXPECT_GE(r.metrics.simulated_time, first + 20e-6);
-  EXPECT_LE(r.metrics.simulated_time, first + 20e-6 + 10e-6 + 1e-12);  // checks every Delta / 2
-  EXPECT_LT(r.metrics.simulated_time, spec.numerics.end_time);
+  EXPECT_GE(r.metrics.simulated_time, first + delta);
+  EXPECT_LE(r.metrics.simulated_time, first + 1.5 * delta + 1e-12);
+  EXPECT_LT(r.metrics.simulated_time, end_time);
+}
+
+}  // namespace
+
+TEST(StopRules, StopAfterBreakdownEndsTheRunDeltaAfterTheFirstActivation) {
+  expect_stop_after_breakdown(coarse_spec(), 10e-6, 400e-6, 20e-6);
 }
 
 TEST(StopRules, StopAfterBreakdownCountsCracksInTheNearTipProcessZone) {
@@ -150,18 +160,7 @@ TEST(StopRules, StopAfterBreakdownCountsCracksInTheNearTipProcessZone) {
   // the near-tip process zone included (docs/fracture.md, "Activation"). Here
   // the first activation is at 14.3 ms; a rule that counted connected cracks
   // only ran on to 38.8 ms.
-  RealisationSpec spec = coarse_spec();
-  spec.loading.ramp_time = 100e-3;
-  spec.numerics.end_time = 120e-3;
-  spec.numerics.stop_after_breakdown = 1e-3;
-  const RealisationResult r = run_realisation(spec);
-  double first = INFINITY;
-  for (const PerforationMetrics& p : r.metrics.perforations)
-    if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);
-  ASSERT_TRUE(std::isfinite(first));
-  EXPECT_EQ(r.metrics.stop_reason, static_cast<int>(StopReason::breakdown));
-  EXPECT_GE(r.metrics.simulated_time, first + 1e-3);
-  EXPECT_LE(r.metrics.simulated_time, first + 1e-3 + 0.5e-3 + 1e-12);
+  expect_stop_after_breakdown(coarse_spec(), 100e-3, 120e-3, 1e-3);
 }
 
 TEST(StopRules, StopWhenQuietEndsTheRunDeltaAfterTheLastGrowthAtPeakPressure) {

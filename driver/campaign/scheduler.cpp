@@ -31,27 +31,72 @@ RealisationPlan plan_for(const CampaignSpec& spec, const std::vector<DesignPoint
   return plan_realisation(spec, points.at(job.design_point_id), job.realisation_index);
 }
 
-/// Jobs handed out in order to whoever asks first (threads and ranks).
-class JobQueue {
+/// The source shared by the worker threads, the MPI feed and the
+/// coordinator, with the count of jobs in flight: the dispatch is over when
+/// the source has nothing and nothing is in flight (a source may release
+/// more jobs when one finishes).
+class SharedSource {
  public:
-  explicit JobQueue(const std::vector<Job>& jobs) : jobs_(jobs) {}
-  std::optional<Job> next() {
+  explicit SharedSource(JobSource& source) : source_(source) {}
+  /// A job, or nullopt when there is none now (`over` then says whether
+  /// there will never be one).
+  std::optional<Job> take(bool& over) {
     std::lock_guard lock(mutex_);
-    if (next_ >= jobs_.size()) return std::nullopt;
-    return jobs_[next_++];
+    return take_locked(over);
   }
+  /// Blocks until a job is available or the dispatch is over (or cancelled).
+  std::optional<Job> wait(const std::atomic<bool>& cancel) {
+    std::unique_lock lock(mutex_);
+    while (!cancel.load()) {
+      bool over = false;
+      if (auto job = take_locked(over)) return job;
+      if (over) return std::nullopt;
+      cv_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+    return std::nullopt;
+  }
+  void finished(const Job& job) {
+    {
+      std::lock_guard lock(mutex_);
+      --in_flight_;
+      source_.finished(job);
+    }
+    cv_.notify_all();
+  }
+  bool over() {
+    std::lock_guard lock(mutex_);
+    if (peeked_) return false;
+    if (in_flight_ > 0) return false;
+    peeked_ = source_.next();
+    return !peeked_;
+  }
+  void wake() { cv_.notify_all(); }
 
  private:
+  std::optional<Job> take_locked(bool& over) {
+    std::optional<Job> job;
+    if (peeked_) job.swap(peeked_);
+    else job = source_.next();
+    if (job) ++in_flight_;
+    over = !job && in_flight_ == 0;
+    return job;
+  }
   std::mutex mutex_;
-  const std::vector<Job>& jobs_;
-  std::size_t next_ = 0;
+  std::condition_variable cv_;
+  JobSource& source_;
+  std::optional<Job> peeked_;
+  long in_flight_ = 0;
 };
 
 struct Started {
   Job job;
   std::string started_at;
 };
-using Event = std::variant<Started, store::Outcome>;
+struct Finished {
+  Job job;
+  store::Outcome outcome;
+};
+using Event = std::variant<Started, Finished>;
 
 /// Events from the local worker threads to the coordinating thread.
 class EventQueue {
@@ -169,7 +214,13 @@ void MpiSession::abort(int status) const {
 
 void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, const std::vector<Job>& jobs,
               const DispatchOptions& options, Sink& sink) {
-  JobQueue queue(jobs);
+  JobList list(jobs);
+  run_jobs(spec, points, list, options, sink);
+}
+
+void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, JobSource& job_source,
+              const DispatchOptions& options, Sink& sink) {
+  SharedSource source(job_source);
   EventQueue events;
   std::atomic<bool> cancel{false};
   const std::string host = host_name();
@@ -180,38 +231,40 @@ void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, 
   for (int w = 0; w < threads; ++w)
     workers.emplace_back([&] {
       while (!cancel.load()) {
-        auto job = queue.next();
+        auto job = source.wait(cancel);
         if (!job) break;
         events.push(Started{*job, store::utc_now()});
         auto outcome = execute_realisation(plan_for(spec, points, *job), spec.bulk, host, options.rank, &cancel);
-        events.push(std::move(outcome));
+        events.push(Finished{*job, std::move(outcome)});
       }
     });
 
-  std::size_t finished = 0;
   try {
 #ifdef SDGFRAC_WITH_MPI
     int remote_active = world - 1;  // ranks not yet told to stop
     std::map<int, std::string> remote_host;
     std::map<int, Job> remote_job;
+    std::vector<int> idle;  // ranks waiting for a job the source holds back
+    // Gives rank r a job; parks it when the source has none now; stops it
+    // when there will be none.
     auto feed = [&](int r) {
-      if (auto job = queue.next()) {
+      bool over = false;
+      if (auto job = source.take(over)) {
         remote_job[r] = *job;
         send_job(r, *job);
         sink.started(*job, remote_host[r], r, store::utc_now());
-      } else {
+      } else if (over) {
         remote_job.erase(r);
         send_stop(r);
         --remote_active;
+      } else {
+        remote_job.erase(r);
+        idle.push_back(r);
       }
     };
 #endif
     auto last_tick = std::chrono::steady_clock::now();
-    while (finished < jobs.size()
-#ifdef SDGFRAC_WITH_MPI
-           || remote_active > 0
-#endif
-    ) {
+    while (true) {
       bool polled_mpi = false;
 #ifdef SDGFRAC_WITH_MPI
       if (world > 1) {
@@ -227,11 +280,15 @@ void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, 
             remote_host[r] = std::string(bytes.begin(), bytes.end());
           } else if (st.MPI_TAG == tag_result) {
             auto outcome = store::decode(bytes);
-            ++finished;
             sink.finished(std::move(outcome));
+            source.finished(remote_job.at(r));
           }
           feed(r);
         }
+        // Parked ranks: jobs the last results released, or the end.
+        std::vector<int> parked;
+        parked.swap(idle);
+        for (int r : parked) feed(r);
       }
 #endif
       // Local events; with remote ranks, wait briefly so MPI is polled often.
@@ -240,8 +297,9 @@ void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, 
         if (auto* s = std::get_if<Started>(&e)) {
           sink.started(s->job, host, options.rank, s->started_at);
         } else {
-          ++finished;
-          sink.finished(std::move(std::get<store::Outcome>(e)));
+          auto& f = std::get<Finished>(e);
+          sink.finished(std::move(f.outcome));
+          source.finished(f.job);
         }
       }
       const auto now = std::chrono::steady_clock::now();
@@ -249,12 +307,24 @@ void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, 
         sink.tick();
         last_tick = now;
       }
+      if (source.over()) {
+#ifdef SDGFRAC_WITH_MPI
+        if (remote_active > 0) {
+          for (int r : idle) feed(r);
+          idle.clear();
+          if (remote_active > 0) continue;
+        }
+#endif
+        break;
+      }
     }
   } catch (...) {
     cancel.store(true);
+    source.wake();
     for (auto& t : workers) t.join();
     throw;  // MPI ranks are aborted by the caller
   }
+  source.wake();
   for (auto& t : workers) t.join();
 }
 

@@ -12,7 +12,10 @@
 #include "sdgfrac/campaign/campaign_run.hpp"
 #include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/campaign/execute.hpp"
+#include "sdgfrac/campaign/precision_jobs.hpp"
 #include "sdgfrac/campaign/scheduler.hpp"
+#include "sdgfrac/campaign/shards.hpp"
+#include "sdgfrac/campaign/work_estimate.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/store/store.hpp"
 
@@ -27,7 +30,25 @@ struct CampaignArguments {
   bool start_new = false;
   bool retry_failed = false;
   bool quiet = false;
+  std::string shard;  // "i/n", empty: the whole campaign
 };
+
+/// A shard store runs its shard only: resuming it as another shard (or as
+/// the whole campaign) is refused. A new store records its shard.
+void check_shard(store::Store& store, const campaign::Shard& shard, bool resumed) {
+  const auto stored = store.shard();
+  const bool fresh = !resumed || (!stored && store.sessions().empty());
+  if (fresh) {
+    if (!shard.whole()) store.set_shard(shard.index, shard.count);
+    return;
+  }
+  const campaign::Shard was = stored ? campaign::Shard{stored->first, stored->second} : campaign::Shard{};
+  if (was.index != shard.index || was.count != shard.count)
+    throw InputError("--shard", "i/n", shard.whole() ? std::string("(none)") : shard.text(),
+                     "the store " + store.dir().string() + " runs " +
+                         (was.whole() ? std::string("the whole campaign") : "shard " + was.text()) +
+                         "; resume it with the same --shard, or merge shards with `sdgfrac merge`");
+}
 
 int default_workers(const campaign::CampaignSpec& spec, const CampaignArguments& args, bool mpi) {
   if (args.workers >= 0) return args.workers;
@@ -58,11 +79,13 @@ int run_campaign(const CampaignArguments& args) {
   }
 
   campaign::CampaignSpec spec;
+  campaign::Shard shard;
   std::optional<campaign::PreparedStore> prepared;
   std::optional<campaign::StoreLock> lock;
   try {
     // Everything that can be checked is checked before the disk is touched.
     if (args.workers < -1) throw InputError("--workers", "N", std::to_string(args.workers), "must be >= 0");
+    if (!args.shard.empty()) shard = campaign::parse_shard(args.shard);
     spec = campaign::load_campaign_spec(args.spec);
     if (std::filesystem::exists(args.store) && !std::filesystem::is_directory(args.store))
       throw InputError("--store", "DIR", args.store, "exists and is not a directory");
@@ -74,6 +97,7 @@ int run_campaign(const CampaignArguments& args) {
     try {
       lock.emplace(args.store);
       prepared = campaign::prepare_store(spec, args.spec, args.store, args.start_new, args.retry_failed);
+      check_shard(*prepared->store, shard, prepared->resumed);
     } catch (...) {
       // Refused or failed: leave DIR as it was. The lock file is removed
       // while still held (a process that opened it meanwhile fails to lock it).
@@ -102,14 +126,28 @@ int run_campaign(const CampaignArguments& args) {
   // Identical realisations run once (docs/campaigns.md, "Shared runs").
   const campaign::SharedRuns shared = campaign::shared_runs(spec, points);
   const int filled = campaign::record_finished_shared(store, shared);
-  const auto pending = campaign::pending_jobs(store);
-  const auto jobs = campaign::jobs_to_run(pending, shared);
-  const long total = static_cast<long>(spec.realisation_count());
+  // Without a precision target nothing is stopped (an extended campaign).
+  if (!spec.target.active())
+    for (const auto& [d, n] : store.stopped_points()) store.set_stopped(d, 0);
+  // Dearest design points first (docs/campaigns.md, "Order of the work").
+  const auto costs = campaign::design_point_costs(spec, points);
+  auto pending = campaign::pending_jobs(store);
+  long total = static_cast<long>(spec.realisation_count());
+  if (!shard.whole()) {
+    const auto members = campaign::shard_members(spec, points, shared, costs, shard);
+    std::erase_if(pending, [&](const campaign::Job& j) { return !members.count(j.id); });
+    total = static_cast<long>(members.size());
+  }
+  const auto jobs = campaign::longest_first(campaign::jobs_to_run(pending, shared), costs);
 
   if (!prepared->moved_aside.empty()) std::cerr << "sdgfrac: moved the old contents of the store to " << prepared->moved_aside << "\n";
   std::cerr << "campaign '" << spec.name << "': " << points.size() << " design points x " << spec.realisations_per_point
-            << " realisations = " << total << "; " << (prepared->resumed ? "resuming, " : "") << jobs.size()
-            << " to run";
+            << " realisations = " << spec.realisation_count();
+  if (!shard.whole()) std::cerr << "; shard " << shard.text() << ": " << total;
+  std::cerr << "; " << (prepared->resumed ? "resuming, " : "") << jobs.size() << " to run";
+  if (spec.target.active())
+    std::cerr << " at most (precision target: looks at " << spec.target.min_realisations << " + k x "
+              << spec.target.check_every << ")";
   if (prepared->requeued) std::cerr << " (" << prepared->requeued << " interrupted or failed, redone)";
   if (prepared->crashed)
     std::cerr << " (" << prepared->crashed << " failed: killed the last run with a signal, sdgfrac status)";
@@ -132,7 +170,12 @@ int run_campaign(const CampaignArguments& args) {
   options.local_workers = workers;
   options.use_mpi = use_mpi;
   try {
-    campaign::run_jobs(spec, points, jobs, options, sink);
+    if (spec.target.active()) {
+      campaign::PrecisionJobs source(spec, store, jobs);
+      campaign::run_jobs(spec, points, source, options, sink);
+    } else {
+      campaign::run_jobs(spec, points, jobs, options, sink);
+    }
   } catch (const std::exception& e) {
     std::cerr << "\nsdgfrac: failed: " << e.what() << "\n";
     mpi.abort(1);
@@ -160,6 +203,8 @@ void register_campaign_command(CLI::App& app, Action& action) {
                 "Start a new campaign even if DIR holds another one (its contents move to DIR/previous-<timestamp>)");
   cmd->add_flag("--retry-failed", args->retry_failed, "On resume, run the failed realisations again");
   cmd->add_flag("--quiet", args->quiet, "No progress display");
+  cmd->add_option("--shard", args->shard,
+                  "Run shard i of n (i/n) into this store: a deterministic subset; combine with `sdgfrac merge`");
   cmd->callback([&action, args] { action = [args] { return run_campaign(*args); }; });
 }
 

@@ -14,5 +14,8 @@ void register_campaign_command(CLI::App& app, Action& action);
 void register_status_command(CLI::App& app, Action& action);
 void register_rerun_command(CLI::App& app, Action& action);
 void register_report_command(CLI::App& app, Action& action);
+void register_merge_command(CLI::App& app, Action& action);
+void register_spec_command(CLI::App& app, Action& action);
+void register_export_command(CLI::App& app, Action& action);
 
 }  // namespace sdgfrac::cli

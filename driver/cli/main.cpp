@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   sdgfrac::cli::register_status_command(app, action);
   sdgfrac::cli::register_rerun_command(app, action);
   sdgfrac::cli::register_report_command(app, action);
+  sdgfrac::cli::register_merge_command(app, action);
+  sdgfrac::cli::register_spec_command(app, action);
+  sdgfrac::cli::register_export_command(app, action);
 
   try {
     app.parse(argc, argv);

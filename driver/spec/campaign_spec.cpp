@@ -204,9 +204,35 @@ Distribution parse_distribution(const std::string& file, const std::string& key,
   return d;
 }
 
+/// The stop rule's keys of [campaign] (docs/campaigns.md, "Stopping at a target precision").
+void parse_precision_target(const std::string& file, const toml::table& t, CampaignSpec& c) {
+  PrecisionTarget& p = c.target;
+  if (auto h = t.get("target_half_width")) {
+    p.half_width = quantity_value(file, *h, "campaign.target_half_width", Dimension::dimensionless);
+    if (!(p.half_width > 0 && p.half_width < 0.5)) refuse(file, *h, "campaign.target_half_width", "must be in (0, 0.5)");
+  }
+  if (auto h = t.get("target_length_half_width")) {
+    p.length_half_width = quantity_value(file, *h, "campaign.target_length_half_width", Dimension::length);
+    if (!(p.length_half_width > 0) || !std::isfinite(p.length_half_width))
+      refuse(file, *h, "campaign.target_length_half_width", "must be a positive length");
+  }
+  for (const char* key : {"min_realisations", "check_every"}) {
+    const toml::node* n = t.get(key);
+    if (!n) continue;
+    const std::string name = std::string("campaign.") + key;
+    if (!p.active()) refuse(file, *n, name, "needs target_half_width or target_length_half_width");
+    const auto v = integer_value(file, *n, name, key == std::string("check_every") ? 1 : 2);
+    if (v > c.realisations_per_point)
+      refuse(file, *n, name, "must be at most realisations_per_point (" + std::to_string(c.realisations_per_point) + ")");
+    (key == std::string("check_every") ? p.check_every : p.min_realisations) = static_cast<int>(v);
+  }
+  if (p.active()) p.min_realisations = std::min(p.min_realisations, c.realisations_per_point);
+}
+
 void parse_campaign_table(const std::string& file, const toml::table& t, CampaignSpec& c) {
   refuse_unknown(file, t, "campaign.",
-                 {"name", "master_seed", "realisations_per_point", "workers", "wall_time_limit", "perturb_mesh"});
+                 {"name", "master_seed", "realisations_per_point", "workers", "wall_time_limit", "perturb_mesh",
+                  "target_half_width", "target_length_half_width", "min_realisations", "check_every"});
   if (auto n = t.get("name")) {
     auto s = n->as_string();
     if (!s || s->get().empty()) refuse(file, *n, "campaign.name", "expected a non-empty string");
@@ -236,6 +262,7 @@ void parse_campaign_table(const std::string& file, const toml::table& t, Campaig
     if (!b) refuse(file, *p, "campaign.perturb_mesh", std::string("expected a boolean, got ") + type_name(*p));
     c.perturb_mesh = b->get();
   }
+  parse_precision_target(file, t, c);
 }
 
 void parse_store_table(const std::string& file, const toml::table& t, CampaignSpec& c) {

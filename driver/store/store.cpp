@@ -398,6 +398,14 @@ std::vector<RealisationRecord> Store::realisations() const {
   return out;
 }
 
+std::vector<RealisationRecord> Store::realisations_of(int design_point_id) const {
+  std::vector<RealisationRecord> out;
+  Statement s(db_, (std::string(realisation_columns) + " WHERE design_point_id = ? ORDER BY realisation_index").c_str());
+  s.bind(1, design_point_id);
+  while (s.step()) out.push_back(read_realisation(s));
+  return out;
+}
+
 std::optional<RealisationRecord> Store::realisation(std::int64_t id) const {
   Statement s(db_, (std::string(realisation_columns) + " WHERE id = ?").c_str());
   s.bind(1, id);
@@ -568,6 +576,51 @@ std::map<std::int64_t, std::int64_t> Store::shared_runs() const {
   Statement s(db_, "SELECT realisation_id, same_run_as FROM shared_runs ORDER BY realisation_id");
   while (s.step()) out[s.integer(0)] = s.integer(1);
   return out;
+}
+
+namespace {
+bool has_table(sqlite3* db, const char* name) {
+  Statement t(db, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  t.bind(1, std::string(name));
+  return t.step() && t.integer(0) > 0;
+}
+}  // namespace
+
+std::optional<std::pair<int, int>> Store::shard() const {
+  if (!has_table(db_, "shard")) return std::nullopt;
+  Statement s(db_, "SELECT shard_index, shard_count FROM shard WHERE id = 1");
+  if (!s.step()) return std::nullopt;
+  return std::pair{static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1))};
+}
+
+void Store::set_shard(int index, int count) {
+  exec(db_, "CREATE TABLE IF NOT EXISTS shard (id INTEGER PRIMARY KEY CHECK (id = 1), shard_index INTEGER NOT NULL, "
+            "shard_count INTEGER NOT NULL)");
+  Statement s(db_, "INSERT OR REPLACE INTO shard (id, shard_index, shard_count) VALUES (1, ?, ?)");
+  s.bind(1, index).bind(2, count);
+  s.run();
+}
+
+std::map<int, int> Store::stopped_points() const {
+  std::map<int, int> out;
+  if (!has_table(db_, "stopped_points")) return out;
+  Statement s(db_, "SELECT design_point_id, realisations FROM stopped_points ORDER BY design_point_id");
+  while (s.step()) out[static_cast<int>(s.integer(0))] = static_cast<int>(s.integer(1));
+  return out;
+}
+
+void Store::set_stopped(int design_point_id, int count) {
+  exec(db_, "CREATE TABLE IF NOT EXISTS stopped_points (design_point_id INTEGER PRIMARY KEY REFERENCES "
+            "design_points(id), realisations INTEGER NOT NULL)");
+  if (count <= 0) {
+    Statement s(db_, "DELETE FROM stopped_points WHERE design_point_id = ?");
+    s.bind(1, design_point_id);
+    s.run();
+    return;
+  }
+  Statement s(db_, "INSERT OR REPLACE INTO stopped_points (design_point_id, realisations) VALUES (?, ?)");
+  s.bind(1, design_point_id).bind(2, count);
+  s.run();
 }
 
 std::int64_t Store::begin_session(const SessionRecord& r) {

@@ -2,7 +2,8 @@
 // A campaign specification (docs/campaigns.md): a realisation spec file (the
 // fixed parameters, tables [geometry] ... [metrics]) plus the reserved tables
 //   [campaign]             name, master_seed, realisations_per_point, workers,
-//                          wall_time_limit, perturb_mesh
+//                          wall_time_limit, perturb_mesh, target_half_width,
+//                          target_length_half_width, min_realisations, check_every
 //   [grid]                 dotted key = [levels ...]  (full factorial, in the order written)
 //   [linked.NAME]          dotted keys = [levels ...] of equal length: one factor whose
 //                          levels are the columns (the keys vary together)
@@ -45,6 +46,19 @@ struct SampledParameter {
   std::string source;
 };
 
+/// Stop adding realisations to a design point once its estimates are precise
+/// enough ([campaign] target_half_width ..., docs/campaigns.md "Stopping at a
+/// target precision"). Not part of the spec hash: it decides how many
+/// realisations run, never what one of them gives.
+struct PrecisionTarget {
+  double half_width = 0.0;         ///< of every perforation's activation probability; 0: no stop rule
+  double length_half_width = 0.0;  ///< [m] of the mean fracture_length metric; 0: not used
+  int min_realisations = 10;       ///< first look
+  int check_every = 10;            ///< looks at min, min + k, min + 2k, ... and realisations_per_point
+  double confidence = 0.95;        ///< simultaneous over all looks (Bonferroni)
+  bool active() const { return half_width > 0 || length_half_width > 0; }
+};
+
 enum class BulkPolicy { none, cracks, fields };
 const char* bulk_policy_name(BulkPolicy p);
 
@@ -56,6 +70,7 @@ struct CampaignSpec {
   double wall_time_limit = 0.0;  ///< per realisation [s]; 0: none
   bool perturb_mesh = false;     ///< draw the "mesh" stream (Seeds::mesh, MeshOptions::perturbation_seed)
   BulkPolicy bulk = BulkPolicy::cracks;
+  PrecisionTarget target;        ///< not part of the hash
   RealisationSpec fixed;         ///< the fixed parameters
   std::vector<GridFactor> grid;  ///< [grid] keys and [linked.*] groups in the order written; the first varies slowest
   std::vector<SampledParameter> samples;  ///< in the order written

@@ -6,6 +6,7 @@
 // one realisation at a time and sends its Outcome to rank 0). All calls of
 // the Sink happen on the calling (coordinating) thread.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,32 @@ class Sink {
   virtual void tick() {}
 };
 
+/// Where the dispatcher takes its jobs from. next() is called under the
+/// dispatcher's lock (never concurrently); finished() on the coordinating
+/// thread after the sink recorded the outcome, under the same lock. A source
+/// may hold jobs back (a stop rule waiting for a look): the dispatch ends
+/// when next() has nothing and no job is in flight.
+class JobSource {
+ public:
+  virtual ~JobSource() = default;
+  virtual std::optional<Job> next() = 0;
+  virtual void finished(const Job& job) { (void)job; }
+};
+
+/// Every job of a list, in its order.
+class JobList : public JobSource {
+ public:
+  explicit JobList(std::vector<Job> jobs) : jobs_(std::move(jobs)) {}
+  std::optional<Job> next() override {
+    if (next_ >= jobs_.size()) return std::nullopt;
+    return jobs_[next_++];
+  }
+
+ private:
+  std::vector<Job> jobs_;
+  std::size_t next_ = 0;
+};
+
 struct DispatchOptions {
   int local_workers = 1;  ///< threads of this process running realisations (0 allowed under MPI)
   bool use_mpi = false;   ///< MPI_COMM_WORLD has other ranks: they work too
@@ -38,6 +65,9 @@ struct DispatchOptions {
 
 /// Runs every job and reports to the sink. If the sink throws, the running
 /// realisations are cancelled (not reported), workers stop, and it rethrows.
+void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, JobSource& source,
+              const DispatchOptions& options, Sink& sink);
+/// The same with every job of a list, in its order.
 void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, const std::vector<Job>& jobs,
               const DispatchOptions& options, Sink& sink);
 

@@ -114,6 +114,8 @@ class Store {
   std::vector<DesignPointRecord> design_points() const;
   std::vector<RealisationRecord> realisations() const;
   std::optional<RealisationRecord> realisation(std::int64_t id) const;
+  /// The realisations of one design point, by realisation index.
+  std::vector<RealisationRecord> realisations_of(int design_point_id) const;
   /// Metrics of a realisation in stored order; NULL read back as NaN.
   std::vector<std::pair<std::string, double>> metrics(std::int64_t id) const;
   std::vector<PerforationRow> perforations(std::int64_t id) const;
@@ -141,6 +143,17 @@ class Store {
   bool record_shared(std::int64_t id, std::int64_t same_as);
   /// The recorded pairs (id -> same_as); empty for a store without the table.
   std::map<std::int64_t, std::int64_t> shared_runs() const;
+
+  /// The shard this store runs (`sdgfrac campaign --shard i/n`): (i, n), or
+  /// nullopt for a whole campaign (additive table `shard`).
+  std::optional<std::pair<int, int>> shard() const;
+  void set_shard(int index, int count);
+
+  /// Design points the precision target stopped (docs/campaigns.md): id ->
+  /// the realisation count it stopped at (additive table `stopped_points`).
+  std::map<int, int> stopped_points() const;
+  /// Records (or, with count 0, removes) the stop of a design point.
+  void set_stopped(int design_point_id, int count);
 
   std::int64_t begin_session(const SessionRecord& session);
   void end_session(std::int64_t id, const std::string& finished_at);

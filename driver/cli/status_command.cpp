@@ -34,7 +34,18 @@ int run_status(const StatusArguments& args) {
   // ETA: the remaining realisations of each design point at that point's mean
   // wall time (the campaign mean where a point has none yet), divided by the
   // workers of the latest session.
-  const auto points = store.point_summaries();
+  auto points = store.point_summaries();
+  // A stopped design point's queued realisations are not needed (precision target met).
+  const auto stopped = store.stopped_points();
+  int not_needed = 0;
+  for (auto& p : points)
+    if (stopped.count(p.id)) not_needed += p.queued, p.queued = 0;
+  if (const auto shard = store.shard())
+    std::cout << "shard " << shard->first << "/" << shard->second
+              << " of the campaign (the other shards' realisations show as queued; combine with `sdgfrac merge`)\n";
+  if (!stopped.empty())
+    std::cout << "precision target met at " << stopped.size() << " design point(s): " << not_needed
+              << " queued realisations not needed\n";
   double work = 0, all_wall = 0;
   int all_done = 0;
   for (const auto& p : points)
@@ -44,7 +55,7 @@ int run_status(const StatusArguments& args) {
     work += (p.queued + p.running) * (std::isfinite(p.mean_wall_time) ? p.mean_wall_time : campaign_mean);
   const auto sessions = store.sessions();
   const int workers = sessions.empty() ? 1 : std::max(1, sessions.back().workers);
-  const int remaining = counts.at(store::Status::queued) + counts.at(store::Status::running);
+  const int remaining = counts.at(store::Status::queued) - not_needed + counts.at(store::Status::running);
   if (remaining == 0)
     std::cout << "complete\n";
   else

@@ -3,9 +3,10 @@
 // real engine run of a tiny problem: 103 triangles, no perforations, end time
 // 10 ns, ~50-100 ms each) and send their results; rank 0 only coordinates
 // (--workers 0) and records every result in the store. Prints results per
-// second and rank 0's CPU time per result, the figure that bounds the
-// largest job: rank 0 keeps up with P ranks of mean realisation time T while
-// P / T < 1 / (CPU per result).
+// second, rank 0's CPU time per result and its wall time recording one
+// (bulk file + transaction, serial on rank 0): the figure that bounds the
+// largest job, rank 0 keeps up with P ranks of mean realisation time T while
+// P / T < 1 / (recording time per result).
 //   mpirun --oversubscribe -np N bench/bench_coordinator [realisations] [none|cracks]
 #include <sys/resource.h>
 #include <unistd.h>
@@ -33,6 +34,19 @@ std::string tiny_campaign(int realisations, const std::string& bulk) {
          "quasi_static_start = \"off\"\n[nucleation]\nmodel = \"weibull\"\n";
 }
 
+/// The store sink, timing its own work (bulk file + transaction per result):
+/// rank 0's serial work per result, whatever the polling costs besides.
+class TimingSink : public campaign::StoreSink {
+ public:
+  using StoreSink::StoreSink;
+  void finished(store::Outcome&& o) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    StoreSink::finished(std::move(o));
+    busy += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  double busy = 0;
+};
+
 double cpu_seconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -55,7 +69,7 @@ int main(int argc, char** argv) {
   fs::remove_all(dir);
   auto prepared = campaign::prepare_store(spec, "bench_coordinator.toml", dir, false, false);
   const auto jobs = campaign::pending_jobs(*prepared.store);
-  campaign::StoreSink sink(*prepared.store, nullptr);
+  TimingSink sink(*prepared.store, nullptr);
   campaign::DispatchOptions options;
   options.local_workers = 0;  // rank 0 coordinates only
   options.use_mpi = mpi.size() > 1;
@@ -66,11 +80,11 @@ int main(int argc, char** argv) {
   const double cpu = cpu_seconds() - cpu0;
   double engine = 0;
   for (const auto& r : prepared.store->realisations()) engine += r.wall_time.value_or(0);
+  const int n = std::max(1, sink.done() + sink.failed());
   std::printf("ranks %d (1 coordinating + %d workers), bulk %s: %d results in %.2f s = %.1f results/s; rank 0 CPU "
-              "%.3f s = %.3f ms per result; mean realisation wall %.1f ms\n",
-              mpi.size(), mpi.size() - 1, bulk.c_str(), sink.done() + sink.failed(), wall,
-              (sink.done() + sink.failed()) / wall, cpu, 1e3 * cpu / std::max(1, sink.done() + sink.failed()),
-              1e3 * engine / std::max(1, sink.done() + sink.failed()));
+              "%.3f ms per result, recording %.3f ms per result (wall); mean realisation wall %.1f ms\n",
+              mpi.size(), mpi.size() - 1, bulk.c_str(), n, wall, n / wall, 1e3 * cpu / n, 1e3 * sink.busy / n,
+              1e3 * engine / n);
   fs::remove_all(dir);
   return 0;
 }

@@ -40,17 +40,11 @@ std::string first_non_finite(const V& values, const char* what) {
 }
 }  // namespace
 
-WallClockObserver::WallClockObserver(double wall_time_limit, const std::atomic<bool>* cancel)
-    : limit_(wall_time_limit), cancel_(cancel), start_(now_seconds()) {}
+CancelObserver::CancelObserver(const std::atomic<bool>* cancel) : cancel_(cancel), start_(now_seconds()) {}
 
-double WallClockObserver::elapsed() const { return now_seconds() - start_; }
+double CancelObserver::elapsed() const { return now_seconds() - start_; }
 
-bool WallClockObserver::limit_reached() const { return limit_ > 0 && elapsed() > limit_; }
-
-bool WallClockObserver::keep_going() {
-  if (cancel_ && cancel_->load(std::memory_order_relaxed)) return false;
-  return !limit_reached();
-}
+bool CancelObserver::keep_going() { return !(cancel_ && cancel_->load(std::memory_order_relaxed)); }
 
 std::string result_defect(const RealisationResult& r) {
   for (const auto& [name, value] : named_metrics(r.metrics))
@@ -75,14 +69,15 @@ store::Outcome execute_realisation(const RealisationPlan& plan, BulkPolicy bulk,
   o.rank = rank;
   o.started_at = store::utc_now();
   const double limit = plan.spec.numerics.wall_time_limit;
-  WallClockObserver observer(limit, cancel);
+  CancelObserver observer(cancel);
   const RunningRealisation running(plan.id);  // a trap in this thread is recorded for it (crash_record.hpp)
   try {
     inject_trap(plan.id);
     RealisationResult result = run_realisation(plan.spec, &observer);
     o.wall_time = observer.elapsed();
     if (limit > 0 && o.wall_time > limit) {
-      // The engine returned before asking the observer: the limit still holds.
+      // The engine polls the limit while it meshes and solves, not after its
+      // last poll: a run that returns past the limit is failed here.
       o.failure_reason = "wall-time limit of " + seconds_text(limit) + " exceeded (ran " + seconds_text(o.wall_time) + ")";
     } else if (auto defect = result_defect(result); !defect.empty()) {
       o.failure_reason = defect;

@@ -1,4 +1,5 @@
-// Failure capture around one realisation: the wall-clock observer, and which
+// Failure capture around one realisation: the cancel observer, the engine's
+// wall-time limit, and which
 // result values make a realisation failed (DESIGN §7, issue 5).
 #include <gtest/gtest.h>
 
@@ -13,22 +14,35 @@
 using namespace sdgfrac;
 using namespace sdgfrac::campaign;
 
-TEST(WallClockObserver, StopsTheRunOnceTheLimitHasPassed) {
-  WallClockObserver o(0.02, nullptr);
-  EXPECT_TRUE(o.keep_going());
-  std::this_thread::sleep_for(std::chrono::milliseconds(40));
-  EXPECT_FALSE(o.keep_going());
-  EXPECT_TRUE(o.limit_reached());
-  EXPECT_GE(o.elapsed(), 0.04);
-}
-
-TEST(WallClockObserver, ZeroLimitNeverStopsButCancellationDoes) {
+TEST(CancelObserver, StopsTheRunOnlyWhenCancelled) {
   std::atomic<bool> cancel{false};
-  WallClockObserver o(0.0, &cancel);
+  CancelObserver o(&cancel);
   EXPECT_TRUE(o.keep_going());
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(o.keep_going());
+  EXPECT_GE(o.elapsed(), 0.02);
   cancel = true;
   EXPECT_FALSE(o.keep_going());
-  EXPECT_FALSE(o.limit_reached());
+  EXPECT_TRUE(CancelObserver(nullptr).keep_going());
+}
+
+TEST(ExecuteRealisation, TheEnginesWallTimeLimitFailsTheRealisation) {
+  // The limit is enforced once, by run_realisation (it polls while meshing):
+  // a 1 ns limit fails the realisation with the engine's reason inside.
+  RealisationPlan plan;
+  plan.id = 3;
+  plan.spec.mesh.h_min = 0.075;
+  plan.spec.mesh.h_max = 0.4;
+  plan.spec.numerics.end_time = 1e-6;
+  plan.spec.numerics.wall_time_limit = 1e-9;
+  const auto o = execute_realisation(plan, BulkPolicy::none, "test", 0);
+  EXPECT_FALSE(o.ok);
+  EXPECT_NE(o.failure_reason.find("wall-time limit of 1e-09 s exceeded (wall-time limit of"), std::string::npos)
+      << o.failure_reason;
+  EXPECT_NE(o.failure_reason.find("reached while meshing"), std::string::npos) << o.failure_reason;
+  // Without the limit the same plan is done.
+  plan.spec.numerics.wall_time_limit = 0;
+  EXPECT_TRUE(execute_realisation(plan, BulkPolicy::none, "test", 0).ok);
 }
 
 TEST(ResultDefect, NaNMetricsMeanNotComputedAndAreNoFailure) {

@@ -12,17 +12,17 @@
 namespace sdgfrac::campaign {
 
 /// Stops a run (Observer::keep_going -> false, so run_realisation throws
-/// RunAborted) once `wall_time_limit` seconds have passed (0: never) or
-/// `cancel` is set.
-class WallClockObserver : public Observer {
+/// RunAborted) once `cancel` is set, and measures the wall time since it was
+/// made. The wall-time limit (numerics.wall_time_limit, set from [campaign]
+/// wall_time_limit by the plan) is the engine's: run_realisation polls it
+/// while meshing and per tent and throws RunAborted past it.
+class CancelObserver : public Observer {
  public:
-  WallClockObserver(double wall_time_limit, const std::atomic<bool>* cancel);
+  explicit CancelObserver(const std::atomic<bool>* cancel);
   bool keep_going() override;
-  bool limit_reached() const;
   double elapsed() const;
 
  private:
-  double limit_;
   const std::atomic<bool>* cancel_;
   double start_;
 };

@@ -259,7 +259,7 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
       tables.summarised_metrics.push_back("perforation_" + std::to_string(j) + "." + field);
 
   std::map<std::string, std::vector<std::int64_t>> failures;  // reason -> realisation ids
-  std::vector<std::int64_t> missing_bulk, unfinished;
+  std::vector<std::int64_t> missing_bulk, unfinished, not_needed;
   std::map<std::string, std::int64_t> metric_missing;
 
   for (const auto& record : store.design_points) {
@@ -277,6 +277,10 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
       } else if (r.status == "failed") {
         ++point.failed;
         failures[r.failure_reason.empty() ? "(no reason recorded)" : r.failure_reason].push_back(r.id);
+      } else if (const auto stop = store.stopped_points.find(record.id);
+                 r.status == "queued" && stop != store.stopped_points.end() && r.realisation_index >= stop->second) {
+        ++point.queued;
+        not_needed.push_back(r.id);
       } else {
         (r.status == "running" ? point.running : point.queued) += 1;
         unfinished.push_back(r.id);
@@ -448,6 +452,11 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
     tables.notes.push_back(std::to_string(unfinished.size()) +
                            " realisation(s) queued or running (campaign still running or interrupted): ids " +
                            join_ids(unfinished));
+  if (!not_needed.empty())
+    tables.notes.push_back(std::to_string(not_needed.size()) + " realisation(s) not run: the precision target stopped " +
+                           std::to_string(store.stopped_points.size()) +
+                           " design point(s) (docs/campaigns.md, \"Stopping at a target precision\"): ids " +
+                           join_ids(not_needed));
   if (!missing_bulk.empty())
     tables.notes.push_back("bulk HDF5 file missing for " + std::to_string(missing_bulk.size()) +
                            " finished realisation(s): ids " + join_ids(missing_bulk) +

@@ -228,6 +228,10 @@ StoreSnapshot read_store(const std::filesystem::path& directory) {
           {static_cast<int>(s.integer(1)), s.integer(2) != 0, s.real(3), s.real(4), s.real(5)});
     }
   }
+  if (tables.count("stopped_points")) {
+    Statement s(db.handle, "SELECT design_point_id, realisations FROM stopped_points");
+    while (s.step()) store.stopped_points[static_cast<int>(s.integer(0))] = s.integer(1);
+  }
   execute(db.handle, "COMMIT");
   return store;
 }

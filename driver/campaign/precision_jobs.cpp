@@ -43,11 +43,16 @@ std::optional<Job> PrecisionJobs::next() {
     const PrecisionState& s = states_.at(jobs_[k].design_point_id);
     if (s.complete || jobs_[k].realisation_index >= s.release_below) continue;
     taken_[k] = true;
+    ++outstanding_[jobs_[k].design_point_id];
     return jobs_[k];
   }
   return std::nullopt;
 }
 
-void PrecisionJobs::finished(const Job& job) { evaluate(job.design_point_id); }
+void PrecisionJobs::finished(const Job& job) {
+  // The look's realisations are all finished only once none is outstanding:
+  // evaluate then (a read of the design point's rows), not after every result.
+  if (--outstanding_[job.design_point_id] <= 0) evaluate(job.design_point_id);
+}
 
 }  // namespace sdgfrac::campaign

@@ -164,6 +164,20 @@ else
   echo "SKIP: no mpirun"
 fi
 
+# Two shards (whole design points each) merged: the same stops and rows.
+for i in 1 2; do
+  "$SDGFRAC" campaign "$WORK/stop.toml" --store "$WORK/sh$i" --shard $i/2 --workers 1 --quiet >/dev/null 2>&1 || bad "stopped shard $i failed"
+done
+"$SDGFRAC" merge "$WORK/shm" "$WORK/sh1" "$WORK/sh2" >/dev/null 2>&1 || bad "merging the stopped shards failed"
+[ "$(stops "$WORK/shm")" = "$expected" ] && dump_below "$WORK/shm" "$expected" | diff -q - "$WORK/one.txt" >/dev/null   && [ "$(count_where "$WORK/shm" done)" -eq "$n_done" ] && ok "2 shards merged: the same stops and rows"   || bad "2 shards merged stop at '$(stops "$WORK/shm")', $(count_where "$WORK/shm" done) done"
+"$SDGFRAC" status "$WORK/shm" >"$WORK/status.txt" 2>&1
+grep -q "precision target met at 2 design point(s): $((2 * R - n_done)) queued realisations not needed" "$WORK/status.txt"   && grep -q "^complete" "$WORK/status.txt" && ok "status: $(grep 'precision target' "$WORK/status.txt"), complete"   || bad "status of a stopped store: $(head -8 "$WORK/status.txt")"
+
+"$SDGFRAC" report "$WORK/shm" --no-figures >"$WORK/report.txt" 2>&1 || bad "report of a stopped store failed"
+grep -q "$((2 * R - n_done)) realisation(s) not run: the precision target stopped 2 design point(s)" "$WORK/report.txt" \
+  && ! grep -q "queued or running" "$WORK/report.txt" && ok "report: the stopped realisations noted as not run (not as pending)" \
+  || bad "report of a stopped store: $(grep -E 'not run|queued' "$WORK/report.txt")"
+
 # Extended without the target (the same spec hash): exactly the unstopped run.
 "$SDGFRAC" campaign "$WORK/full.toml" --store "$WORK/one" --workers 2 --quiet >"$WORK/ext.out" 2>&1 || bad "extension failed: $(head -3 "$WORK/ext.out")"
 dump_store "$WORK/full" | diff -q - <(dump_store "$WORK/one") >/dev/null && [ -z "$(stops "$WORK/one")" ] \

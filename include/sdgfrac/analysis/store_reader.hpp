@@ -70,6 +70,10 @@ struct StoreSnapshot {
   std::vector<std::string> factor_names;         ///< sorted, union over design points
   std::vector<std::string> metric_names;         ///< in the order the store lists them
   std::vector<std::string> missing_tables;       ///< optional tables absent from the file
+  /// Design points the precision target stopped: id -> the count it stopped
+  /// at (table stopped_points, docs/campaigns.md); their realisations from
+  /// that index on stay queued, not needed.
+  std::map<int, std::int64_t> stopped_points;
 
   const DesignPointRecord* design_point(int id) const;
 };

@@ -37,6 +37,7 @@ class PrecisionJobs : public JobSource {
   std::vector<bool> taken_;
   std::size_t first_open_ = 0;
   std::map<int, PrecisionState> states_;
+  std::map<int, int> outstanding_;  ///< handed out, not yet finished, per design point
 };
 
 }  // namespace sdgfrac::campaign

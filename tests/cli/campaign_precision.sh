@@ -2,7 +2,8 @@
 # Stopping at a target precision: the count each design point stops at equals
 # an independent evaluation of the rule (Clopper-Pearson and Student-t by
 # bisection in Python) on the rows of an unstopped run; it is the same with 1
-# and 2 threads, under mpirun, and after a SIGKILL + resume; the stopped rows
+# thread, 2 threads killed with SIGKILL and resumed, under mpirun, and in two
+# merged shards; the stopped rows
 # are the unstopped run's; running without the target extends the store to
 # exactly the unstopped run.
 # Usage: campaign_precision.sh <sdgfrac> <source-dir>
@@ -124,10 +125,6 @@ dump_below "$WORK/one" "$expected" >"$WORK/one.txt"
 dump_below "$WORK/full" "$expected" | diff -q - "$WORK/one.txt" >/dev/null && ok "the stopped run's rows are the unstopped run's" \
   || bad "the stopped run's rows differ from the unstopped run's"
 grep -q "stopped at" "$WORK/one.out" || bad "the summary does not show the stops"
-
-"$SDGFRAC" campaign "$WORK/stop.toml" --store "$WORK/two" --workers 2 --quiet >/dev/null 2>&1 || bad "2-thread stopped run failed"
-[ "$(stops "$WORK/two")" = "$expected" ] && dump_below "$WORK/two" "$expected" | diff -q - "$WORK/one.txt" >/dev/null \
-  && [ "$(count_where "$WORK/two" done)" -eq "$n_done" ] && ok "2 threads: the same stops and rows" || bad "2 threads stop at '$(stops "$WORK/two")'"
 
 # Killed with SIGKILL mid-way and resumed: the same stops.
 "$SDGFRAC" campaign "$WORK/stop.toml" --store "$WORK/killed" --workers 2 --quiet >/dev/null 2>&1 &

@@ -228,6 +228,16 @@ StoreSnapshot read_store(const std::filesystem::path& directory) {
           {static_cast<int>(s.integer(1)), s.integer(2) != 0, s.real(3), s.real(4), s.real(5)});
     }
   }
+  if (tables.count("sessions")) {
+    Statement s(db.handle, "SELECT started_at, finished_at, host, ranks, workers FROM sessions ORDER BY id");
+    while (s.step())
+      store.sessions.push_back(
+          {s.text(0), s.text(1), s.text(2), static_cast<int>(s.integer(3)), static_cast<int>(s.integer(4))});
+  }
+  if (tables.count("shard")) {
+    Statement s(db.handle, "SELECT shard_index, shard_count FROM shard WHERE id = 1");
+    if (s.step()) store.shard = std::pair{static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1))};
+  }
   if (tables.count("stopped_points")) {
     Statement s(db.handle, "SELECT design_point_id, realisations FROM stopped_points");
     while (s.step()) store.stopped_points[static_cast<int>(s.integer(0))] = s.integer(1);

@@ -238,42 +238,4 @@ void StoreSink::tick() {
   if (progress_) progress_->tick();
 }
 
-void print_summary(const store::Store& store, std::ostream& out, std::size_t max_failures) {
-  const auto points = store.point_summaries();
-  // Display only: the one metric the summary shows by name.
-  const auto active = store.metric_means("active_perforations");
-  const auto stopped = store.stopped_points();
-  std::size_t w = 11;
-  for (const auto& p : points) w = std::max(w, p.label.size());
-  char line[1024];
-  std::snprintf(line, sizeof line, "%4s  %-*s  %6s  %6s  %7s  %12s  %10s%s\n", "dp", static_cast<int>(w), "design point",
-                "done", "failed", "pending", "mean active", "mean wall", stopped.empty() ? "" : "  stopped at");
-  out << line;
-  for (const auto& p : points) {
-    const auto it = active.find(p.id);
-    char act[32] = "-", wall[32] = "-";
-    if (it != active.end()) std::snprintf(act, sizeof act, "%.3f", it->second);
-    if (std::isfinite(p.mean_wall_time)) std::snprintf(wall, sizeof wall, "%.3g s", p.mean_wall_time);
-    // A stopped design point's queued realisations are not needed (precision target met).
-    const auto st = stopped.find(p.id);
-    char stop[32] = "";
-    if (!stopped.empty()) std::snprintf(stop, sizeof stop, "  %10s", st == stopped.end() ? "-" : std::to_string(st->second).c_str());
-    std::snprintf(line, sizeof line, "%4d  %-*s  %6d  %6d  %7d  %12s  %10s%s\n", p.id, static_cast<int>(w),
-                  p.label.c_str(), p.done, p.failed, st == stopped.end() ? p.queued + p.running : p.running, act, wall,
-                  stop);
-    out << line;
-  }
-  std::size_t shown = 0, failures = 0;
-  for (const auto& r : store.realisations()) {
-    if (r.status != store::Status::failed) continue;
-    if (failures++ == 0) out << "failures:\n";
-    if (shown < max_failures) {
-      out << "  realisation " << r.id << " (design point " << r.design_point_id << ", index " << r.realisation_index
-          << "): " << r.failure_reason << "\n";
-      ++shown;
-    }
-  }
-  if (failures > shown) out << "  ... and " << failures - shown << " more (sdgfrac status)\n";
-}
-
 }  // namespace sdgfrac::campaign

@@ -15,6 +15,8 @@
 #include "sdgfrac/campaign/precision_jobs.hpp"
 #include "sdgfrac/campaign/scheduler.hpp"
 #include "sdgfrac/campaign/shards.hpp"
+#include "sdgfrac/campaign/summary.hpp"
+#include "sdgfrac/analysis/store_reader.hpp"
 #include "sdgfrac/campaign/work_estimate.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/store/store.hpp"
@@ -185,7 +187,7 @@ int run_campaign(const CampaignArguments& args) {
 
   std::cout << "campaign '" << spec.name << "' in " << args.store << ": " << sink.done() << " done and " << sink.failed()
             << " failed in this run\n";
-  campaign::print_summary(store, std::cout);
+  campaign::print_summary(analysis::read_store(args.store), std::cout);
   return 0;
 }
 

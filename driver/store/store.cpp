@@ -432,50 +432,12 @@ std::vector<PerforationRow> Store::perforations(std::int64_t id) const {
   return out;
 }
 
-std::map<Status, int> Store::status_counts() const {
-  std::map<Status, int> out{{Status::queued, 0}, {Status::running, 0}, {Status::done, 0}, {Status::failed, 0}};
-  Statement s(db_, "SELECT status, COUNT(*) FROM realisations GROUP BY status");
-  while (s.step()) out[status_from_name(s.text(0))] = static_cast<int>(s.integer(1));
-  return out;
-}
-
 std::vector<SessionRecord> Store::sessions() const {
   std::vector<SessionRecord> out;
   Statement s(db_, "SELECT id, started_at, finished_at, host, ranks, workers FROM sessions ORDER BY id");
   while (s.step())
     out.push_back({s.integer(0), s.text(1), s.text(2), s.text(3), static_cast<int>(s.integer(4)),
                    static_cast<int>(s.integer(5))});
-  return out;
-}
-
-std::vector<PointSummary> Store::point_summaries() const {
-  std::vector<PointSummary> out;
-  Statement s(db_,
-              "SELECT d.id, d.label, "
-              "SUM(r.status = 'queued'), SUM(r.status = 'running'), SUM(r.status = 'done'), SUM(r.status = 'failed'), "
-              "AVG(CASE WHEN r.status = 'done' THEN r.wall_time END) "
-              "FROM design_points d LEFT JOIN realisations r ON r.design_point_id = d.id GROUP BY d.id ORDER BY d.id");
-  while (s.step()) {
-    PointSummary p;
-    p.id = static_cast<int>(s.integer(0));
-    p.label = s.text(1);
-    p.queued = static_cast<int>(s.integer(2));
-    p.running = static_cast<int>(s.integer(3));
-    p.done = static_cast<int>(s.integer(4));
-    p.failed = static_cast<int>(s.integer(5));
-    p.mean_wall_time = s.real(6);
-    out.push_back(std::move(p));
-  }
-  return out;
-}
-
-std::map<int, double> Store::metric_means(const std::string& name) const {
-  std::map<int, double> out;
-  Statement s(db_,
-              "SELECT r.design_point_id, AVG(m.value) FROM realisations r JOIN metrics m ON m.realisation_id = r.id "
-              "WHERE r.status = 'done' AND m.name = ? AND m.value IS NOT NULL GROUP BY r.design_point_id");
-  s.bind(1, name);
-  while (s.step()) out[static_cast<int>(s.integer(0))] = s.real(1);
   return out;
 }
 

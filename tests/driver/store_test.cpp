@@ -6,7 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
+#include "sdgfrac/analysis/store_reader.hpp"
+#include "sdgfrac/campaign/summary.hpp"
 #include "sdgfrac/io/hdf5_file.hpp"
 #include "sdgfrac/store/bulk.hpp"
 #include "sdgfrac/store/outcome.hpp"
@@ -136,14 +139,15 @@ TEST(Store, InterruptedRealisationsGoBackToTheQueue) {
   }  // "killed" with 1 running
   auto store = Store::open(dir);
   EXPECT_EQ(store.requeue_running(), 1);
-  const auto counts = store.status_counts();
-  EXPECT_EQ(counts.at(Status::queued), 3);
-  EXPECT_EQ(counts.at(Status::done), 1);
-  EXPECT_EQ(counts.at(Status::running), 0);
+  std::map<Status, int> counts;
+  for (const auto& r : store.realisations()) ++counts[r.status];
+  EXPECT_EQ(counts[Status::queued], 3);
+  EXPECT_EQ(counts[Status::done], 1);
+  EXPECT_EQ(counts[Status::running], 0);
   fs::remove_all(dir);
 }
 
-TEST(Store, PointSummariesCountByStatus) {
+TEST(Store, PointSummariesCountByStatusFromTheReadOnlyReader) {
   const auto dir = fresh_dir("summary");
   auto store = make_store(dir);
   store.record(done_outcome(1), "");
@@ -153,13 +157,22 @@ TEST(Store, PointSummariesCountByStatus) {
   f.perforations.clear();
   f.failure_reason = "exception: boom";
   store.record(f, "");
-  const auto s = store.point_summaries();
+  // Read back by the one read-only reader (analysis::read_store), as status does.
+  const auto s = sdgfrac::campaign::point_summaries(sdgfrac::analysis::read_store(dir));
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].done, 1);
   EXPECT_EQ(s[0].failed, 1);
   EXPECT_EQ(s[1].queued, 2);
-  EXPECT_DOUBLE_EQ(store.metric_means("active_perforations").at(0), 2.0);
+  EXPECT_DOUBLE_EQ(s[0].mean_active, 2.0);
+  EXPECT_DOUBLE_EQ(s[0].mean_wall_time, 0.25);
+  EXPECT_TRUE(std::isnan(s[1].mean_active));
   EXPECT_EQ(store.realisation(2)->failure_reason, "exception: boom");
+  // A stop (precision target) at 1 makes design point 1's second realisation not needed.
+  store.set_stopped(1, 1);
+  const auto t = sdgfrac::campaign::point_summaries(sdgfrac::analysis::read_store(dir));
+  EXPECT_EQ(t[1].stopped_at, 1);
+  EXPECT_EQ(t[1].queued, 1);
+  EXPECT_EQ(t[1].not_needed, 1);
   fs::remove_all(dir);
 }
 

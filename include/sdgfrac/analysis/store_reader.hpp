@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sdgfrac::analysis {
@@ -62,6 +63,13 @@ struct RealisationRecord {
   bool done() const { return status == "done"; }
 };
 
+/// One `sdgfrac campaign` invocation on the store (table sessions).
+struct SessionInfo {
+  std::string started_at, finished_at, host;  ///< finished_at empty: running or killed
+  int ranks = 1;
+  int workers = 1;
+};
+
 struct StoreSnapshot {
   std::filesystem::path directory;
   CampaignInfo campaign;
@@ -74,6 +82,9 @@ struct StoreSnapshot {
   /// at (table stopped_points, docs/campaigns.md); their realisations from
   /// that index on stay queued, not needed.
   std::map<int, std::int64_t> stopped_points;
+  std::vector<SessionInfo> sessions;             ///< by id
+  /// The shard (i, n) of a `--shard i/n` store (table shard); none for a whole campaign.
+  std::optional<std::pair<int, int>> shard;
 
   const DesignPointRecord* design_point(int id) const;
 };

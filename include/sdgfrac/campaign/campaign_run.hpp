@@ -82,8 +82,5 @@ int record_finished_shared(store::Store& store, const SharedRuns& shared);
 /// The pending jobs without the realisations that share another's run.
 std::vector<Job> jobs_to_run(const std::vector<Job>& pending, const SharedRuns& shared);
 
-/// Per design point: n done / failed / pending, mean active perforations,
-/// mean wall time; then the failures with their reasons.
-void print_summary(const store::Store& store, std::ostream& out, std::size_t max_failures = 50);
 
 }  // namespace sdgfrac::campaign

@@ -78,14 +78,6 @@ struct SessionRecord {
   int workers = 1;  ///< concurrent realisations in total
 };
 
-/// Counts and mean wall time of one design point.
-struct PointSummary {
-  int id = 0;
-  std::string label;
-  int queued = 0, running = 0, done = 0, failed = 0;
-  double mean_wall_time = 0;  ///< over done realisations [s]; NaN if none
-};
-
 class Store {
  public:
   /// True when DIR holds a campaign database.
@@ -119,12 +111,7 @@ class Store {
   /// Metrics of a realisation in stored order; NULL read back as NaN.
   std::vector<std::pair<std::string, double>> metrics(std::int64_t id) const;
   std::vector<PerforationRow> perforations(std::int64_t id) const;
-  std::map<Status, int> status_counts() const;
   std::vector<SessionRecord> sessions() const;
-  std::vector<PointSummary> point_summaries() const;
-  /// Mean of metric `name` over the done realisations of each design point
-  /// (NULL values skipped; absent where there are none).
-  std::map<int, double> metric_means(const std::string& name) const;
 
   /// Realisations left 'running' by a killed run go back to 'queued'
   /// (their partial rows, if any, are removed). Returns how many.

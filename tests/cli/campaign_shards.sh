@@ -135,4 +135,12 @@ if shared_dump "$WORK/dstraight" | diff -q - <(shared_dump "$WORK/dmerged") >/de
 else
   bad "deterministic shards merged differ from the straight run"
 fi
+
+# Longest first: with one worker the dearer design point (the longer end time) starts first.
+small_campaign "$WORK/l.toml" 2
+sed -i 's/"loading.ramp_time" = \["10us", "100us", "1ms"\]/"numerics.end_time" = ["5us", "20us"]/; /^end_time = "20us"$/d' "$WORK/l.toml"
+"$SDGFRAC" campaign "$WORK/l.toml" --store "$WORK/l" --workers 1 --quiet >/dev/null 2>&1 || bad "longest-first campaign failed"
+order=$(sqlite3 "$WORK/l/campaign.sqlite" "SELECT group_concat(id, ' ') FROM (SELECT id FROM realisations ORDER BY started_at, id)")
+[ "$order" = "3 4 1 2" ] && ok "longest first: realisations started in the order $order (end time 20 us before 5 us)" \
+  || bad "start order '$order', expected '3 4 1 2'"
 exit $fail

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "sdgfrac/store/perforation_row.hpp"
+
 namespace sdgfrac::analysis {
 
 /// The store is unreadable or not a campaign store (missing file or tables).
@@ -39,11 +41,8 @@ struct DesignPointRecord {
   std::map<std::string, FactorLevel> factors;
 };
 
-struct PerforationRecord {
-  int perforation = 0;
-  bool active = false;
-  double fracture_length = 0.0, radial_reach = 0.0, activation_time = 0.0;  ///< NaN when NULL
-};
+/// A row of the perforations table; NaN where NULL. The store's own type.
+using PerforationRecord = store::PerforationRow;
 
 struct RealisationRecord {
   std::int64_t id = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/store/perforation_row.hpp"
 
 namespace sdgfrac::store {
 
@@ -38,12 +39,6 @@ struct BulkData {
 
 /// The bulk arrays of an engine result.
 BulkData bulk_from_result(const RealisationResult& result);
-
-struct PerforationRow {
-  int perforation = 0;
-  bool active = false;
-  double fracture_length = 0, radial_reach = 0, activation_time = 0;  ///< NaN = not computed (NULL)
-};
 
 struct Outcome {
   std::int64_t realisation_id = 0;

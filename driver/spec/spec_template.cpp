@@ -71,7 +71,11 @@ std::string commented_toml(const RealisationSpec& spec, const RealisationSpec& d
   for (const KeyInfo& info : realisation_keys()) {
     const std::string t = info.key.substr(0, info.key.find('.'));
     if (t != table) {
-      out += "\n[" + t + "]\n";
+      out += "\n";
+      if (t == "seeds")
+        out += "# For `sdgfrac simulate`: a campaign derives its seeds from campaign.master_seed\n"
+               "# (docs/campaigns.md, \"Seeds\"); delete this table in a campaign file.\n";
+      out += "[" + t + "]\n";
       table = t;
     }
     out += "# " + info.help + "; " + kind_text(info) + "; default " + value_text(info, defaults) + "\n";

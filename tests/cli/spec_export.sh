@@ -35,6 +35,14 @@ for line in text.splitlines():
         comment, n = None, n + 1
 assert n > 50, n
 PY
+# The printed defaults start a campaign file: drop [seeds], add [campaign] and a grid.
+sed '/^# For `sdgfrac simulate`/,/^mesh = /d' "$WORK/defaults.toml" >"$WORK/camp.toml"
+printf '\n[campaign]\nmaster_seed = 1\nrealisations_per_point = 3\n[grid]\n"loading.ramp_time" = ["10us", "1ms"]\n' >>"$WORK/camp.toml"
+if "$SDGFRAC" spec "$WORK/camp.toml" >"$WORK/camp.out" 2>"$WORK/camp.err" && [ "$(grep -c '^\[\[design_point\]\]' "$WORK/camp.out")" -eq 2 ]; then
+  ok "the printed defaults without [seeds] plus [campaign] and [grid] are a valid campaign (2 design points)"
+else
+  bad "campaign from the printed defaults: $(cat "$WORK/camp.err")"
+fi
 # A campaign's design points in run order: the paper study's 24, dearest first.
 "$SDGFRAC" spec "$SRC/campaigns/paper-study.toml" >"$WORK/paper.toml" || bad "sdgfrac spec paper-study.toml failed"
 "$PY" - "$WORK/paper.toml" <<'PY' && ok "sdgfrac spec paper-study.toml: 24 design points, ids 0-23, relative cost descending from 1" || bad "sdgfrac spec of a campaign"

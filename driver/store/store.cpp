@@ -398,6 +398,14 @@ std::vector<RealisationRecord> Store::realisations() const {
   return out;
 }
 
+std::vector<RealisationRecord> Store::realisations_of(int design_point_id) const {
+  std::vector<RealisationRecord> out;
+  Statement s(db_, (std::string(realisation_columns) + " WHERE design_point_id = ? ORDER BY realisation_index").c_str());
+  s.bind(1, design_point_id);
+  while (s.step()) out.push_back(read_realisation(s));
+  return out;
+}
+
 std::optional<RealisationRecord> Store::realisation(std::int64_t id) const {
   Statement s(db_, (std::string(realisation_columns) + " WHERE id = ?").c_str());
   s.bind(1, id);
@@ -424,50 +432,12 @@ std::vector<PerforationRow> Store::perforations(std::int64_t id) const {
   return out;
 }
 
-std::map<Status, int> Store::status_counts() const {
-  std::map<Status, int> out{{Status::queued, 0}, {Status::running, 0}, {Status::done, 0}, {Status::failed, 0}};
-  Statement s(db_, "SELECT status, COUNT(*) FROM realisations GROUP BY status");
-  while (s.step()) out[status_from_name(s.text(0))] = static_cast<int>(s.integer(1));
-  return out;
-}
-
 std::vector<SessionRecord> Store::sessions() const {
   std::vector<SessionRecord> out;
   Statement s(db_, "SELECT id, started_at, finished_at, host, ranks, workers FROM sessions ORDER BY id");
   while (s.step())
     out.push_back({s.integer(0), s.text(1), s.text(2), s.text(3), static_cast<int>(s.integer(4)),
                    static_cast<int>(s.integer(5))});
-  return out;
-}
-
-std::vector<PointSummary> Store::point_summaries() const {
-  std::vector<PointSummary> out;
-  Statement s(db_,
-              "SELECT d.id, d.label, "
-              "SUM(r.status = 'queued'), SUM(r.status = 'running'), SUM(r.status = 'done'), SUM(r.status = 'failed'), "
-              "AVG(CASE WHEN r.status = 'done' THEN r.wall_time END) "
-              "FROM design_points d LEFT JOIN realisations r ON r.design_point_id = d.id GROUP BY d.id ORDER BY d.id");
-  while (s.step()) {
-    PointSummary p;
-    p.id = static_cast<int>(s.integer(0));
-    p.label = s.text(1);
-    p.queued = static_cast<int>(s.integer(2));
-    p.running = static_cast<int>(s.integer(3));
-    p.done = static_cast<int>(s.integer(4));
-    p.failed = static_cast<int>(s.integer(5));
-    p.mean_wall_time = s.real(6);
-    out.push_back(std::move(p));
-  }
-  return out;
-}
-
-std::map<int, double> Store::metric_means(const std::string& name) const {
-  std::map<int, double> out;
-  Statement s(db_,
-              "SELECT r.design_point_id, AVG(m.value) FROM realisations r JOIN metrics m ON m.realisation_id = r.id "
-              "WHERE r.status = 'done' AND m.name = ? AND m.value IS NOT NULL GROUP BY r.design_point_id");
-  s.bind(1, name);
-  while (s.step()) out[static_cast<int>(s.integer(0))] = s.real(1);
   return out;
 }
 
@@ -568,6 +538,51 @@ std::map<std::int64_t, std::int64_t> Store::shared_runs() const {
   Statement s(db_, "SELECT realisation_id, same_run_as FROM shared_runs ORDER BY realisation_id");
   while (s.step()) out[s.integer(0)] = s.integer(1);
   return out;
+}
+
+namespace {
+bool has_table(sqlite3* db, const char* name) {
+  Statement t(db, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = ?");
+  t.bind(1, std::string(name));
+  return t.step() && t.integer(0) > 0;
+}
+}  // namespace
+
+std::optional<std::pair<int, int>> Store::shard() const {
+  if (!has_table(db_, "shard")) return std::nullopt;
+  Statement s(db_, "SELECT shard_index, shard_count FROM shard WHERE id = 1");
+  if (!s.step()) return std::nullopt;
+  return std::pair{static_cast<int>(s.integer(0)), static_cast<int>(s.integer(1))};
+}
+
+void Store::set_shard(int index, int count) {
+  exec(db_, "CREATE TABLE IF NOT EXISTS shard (id INTEGER PRIMARY KEY CHECK (id = 1), shard_index INTEGER NOT NULL, "
+            "shard_count INTEGER NOT NULL)");
+  Statement s(db_, "INSERT OR REPLACE INTO shard (id, shard_index, shard_count) VALUES (1, ?, ?)");
+  s.bind(1, index).bind(2, count);
+  s.run();
+}
+
+std::map<int, int> Store::stopped_points() const {
+  std::map<int, int> out;
+  if (!has_table(db_, "stopped_points")) return out;
+  Statement s(db_, "SELECT design_point_id, realisations FROM stopped_points ORDER BY design_point_id");
+  while (s.step()) out[static_cast<int>(s.integer(0))] = static_cast<int>(s.integer(1));
+  return out;
+}
+
+void Store::set_stopped(int design_point_id, int count) {
+  exec(db_, "CREATE TABLE IF NOT EXISTS stopped_points (design_point_id INTEGER PRIMARY KEY REFERENCES "
+            "design_points(id), realisations INTEGER NOT NULL)");
+  if (count <= 0) {
+    Statement s(db_, "DELETE FROM stopped_points WHERE design_point_id = ?");
+    s.bind(1, design_point_id);
+    s.run();
+    return;
+  }
+  Statement s(db_, "INSERT OR REPLACE INTO stopped_points (design_point_id, realisations) VALUES (?, ?)");
+  s.bind(1, design_point_id).bind(2, count);
+  s.run();
 }
 
 std::int64_t Store::begin_session(const SessionRecord& r) {

@@ -10,7 +10,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "sdgfrac/store/perforation_row.hpp"
 
 namespace sdgfrac::analysis {
 
@@ -38,11 +41,8 @@ struct DesignPointRecord {
   std::map<std::string, FactorLevel> factors;
 };
 
-struct PerforationRecord {
-  int perforation = 0;
-  bool active = false;
-  double fracture_length = 0.0, radial_reach = 0.0, activation_time = 0.0;  ///< NaN when NULL
-};
+/// A row of the perforations table; NaN where NULL. The store's own type.
+using PerforationRecord = store::PerforationRow;
 
 struct RealisationRecord {
   std::int64_t id = 0;
@@ -62,6 +62,13 @@ struct RealisationRecord {
   bool done() const { return status == "done"; }
 };
 
+/// One `sdgfrac campaign` invocation on the store (table sessions).
+struct SessionInfo {
+  std::string started_at, finished_at, host;  ///< finished_at empty: running or killed
+  int ranks = 1;
+  int workers = 1;
+};
+
 struct StoreSnapshot {
   std::filesystem::path directory;
   CampaignInfo campaign;
@@ -70,6 +77,13 @@ struct StoreSnapshot {
   std::vector<std::string> factor_names;         ///< sorted, union over design points
   std::vector<std::string> metric_names;         ///< in the order the store lists them
   std::vector<std::string> missing_tables;       ///< optional tables absent from the file
+  /// Design points the precision target stopped: id -> the count it stopped
+  /// at (table stopped_points, docs/campaigns.md); their realisations from
+  /// that index on stay queued, not needed.
+  std::map<int, std::int64_t> stopped_points;
+  std::vector<SessionInfo> sessions;             ///< by id
+  /// The shard (i, n) of a `--shard i/n` store (table shard); none for a whole campaign.
+  std::optional<std::pair<int, int>> shard;
 
   const DesignPointRecord* design_point(int id) const;
 };

@@ -12,8 +12,9 @@ jobs=$(nproc 2>/dev/null || echo 2)
 steps=("$@")
 [ ${#steps[@]} -eq 0 ] && steps=(fuzz sanitize)
 
-# The fast subset: input checking, the store and its faults, the mesh limits.
-subset='^(cli\.(input_limits|campaign_errors|mesh_command|store_faults)|fuzz\.spec_short|(Units|Errors|MeshLimits|CampaignSpec|RealisationSpec|Store|StoreLock|PrepareStore|ResultDefect|Seeds|Distribution)\..*)$'
+# The fast subset: input checking, the store and its faults, the mesh limits,
+# the precision stop rule, the spec template and the work estimate.
+subset='^(cli\.(input_limits|campaign_errors|mesh_command|store_faults)|fuzz\.spec_short|(Units|Errors|MeshLimits|CampaignSpec|RealisationSpec|Store|StoreLock|PrepareStore|ResultDefect|Seeds|Distribution|StopRule|SpecTemplate|WorkEstimate)\..*)$'
 
 for step in "${steps[@]}"; do
   case "$step" in

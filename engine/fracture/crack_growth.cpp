@@ -214,7 +214,7 @@ double rayleigh_speed_ratio(double nu) {
   return std::sqrt(0.5 * (lo + hi));
 }
 
-double rayleigh_speed(const Material& material) {
+double rayleigh_speed(const sdg::Material& material) {
   return rayleigh_speed_ratio(material.poisson_ratio) * material.shear_speed();
 }
 

@@ -12,7 +12,7 @@
 
 namespace sdgfrac::fracture {
 
-CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const Loading& loading,
+CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const sdg::Loading& loading,
                                std::vector<double> vertex_strength, int points_per_edge)
     : mesh_(&mesh), model_(model), loading_(loading), strength_(std::move(vertex_strength)),
       rule_(gauss_legendre(points_per_edge)) {

@@ -156,7 +156,7 @@ void assign_perforations(const mesh::Mesh& mesh, CrackNetwork& net, const Networ
   }
 }
 
-void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& net, const NetworkOptions& opt, Metrics& m) {
+void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& net, const NetworkOptions& opt, NetworkMetrics& m) {
   const CrackGraph g = build_graph(mesh, net, opt);
   const std::size_t n = net.edges.size();
   const int P = perforation_count(mesh);
@@ -249,7 +249,7 @@ CrackNetwork network_at(const CrackNetwork& net, double t) {
 }
 
 void activation_from_damage_times(const mesh::Mesh& mesh, const CrackNetwork& net, const NetworkOptions& opt,
-                                  const std::function<double(double)>& pressure, Metrics& m) {
+                                  const std::function<double(double)>& pressure, NetworkMetrics& m) {
   if (net.damaged_at.size() != net.edges.size())
     throw std::invalid_argument("activation_from_damage_times: the network has no damaged_at times");
   std::vector<double> times;

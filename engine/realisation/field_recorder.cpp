@@ -9,7 +9,7 @@ FieldSnapshot field_snapshot(const sdg::ElastodynamicsRun& run, const fracture::
   FieldSnapshot s;
   s.time = t;
   s.fields = sdg::front_fields(run.mesh(), run.front(), run.medium());
-  CrackNetwork net = cracks.network();  // on a flat front every crack point is at t
+  fracture::CrackNetwork net = cracks.network();  // on a flat front every crack point is at t
   s.crack_edges = std::move(net.edges);
   s.crack_damage = std::move(net.damage);
   s.crack_opening = std::move(net.opening);

@@ -23,7 +23,7 @@ int local_vertex(const mesh::Mesh& m, int t, int v) {
 }  // namespace
 
 StaticField::StaticField(std::shared_ptr<const LagrangeSpace> space, std::shared_ptr<const TriangleLocator> locator,
-                         const Material& material, Eigen::VectorXd nodal_displacement, double load_imbalance)
+                         const sdg::Material& material, Eigen::VectorXd nodal_displacement, double load_imbalance)
     : space_(std::move(space)),
       locator_(std::move(locator)),
       D_(plane_strain_elasticity(material)),

@@ -89,7 +89,7 @@ struct StaticProblem::Factorisation {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
 };
 
-Eigen::Matrix3d plane_strain_elasticity(const Material& material) {
+Eigen::Matrix3d plane_strain_elasticity(const sdg::Material& material) {
   const double lambda = material.lambda(), mu = material.mu();
   Eigen::Matrix3d D;
   D << lambda + 2 * mu, lambda, 0, lambda, lambda + 2 * mu, 0, 0, 0, mu;
@@ -137,7 +137,7 @@ Eigen::VectorXd load_vector(const LagrangeSpace& space, const StaticLoad& load) 
   return f;
 }
 
-StaticProblem::StaticProblem(const mesh::Mesh& m, const Material& material, int order, std::vector<bool> slit)
+StaticProblem::StaticProblem(const mesh::Mesh& m, const sdg::Material& material, int order, std::vector<bool> slit)
     : space_(std::make_shared<LagrangeSpace>(m, order, std::move(slit))),
       locator_(std::make_shared<TriangleLocator>(m)),
       material_(material),

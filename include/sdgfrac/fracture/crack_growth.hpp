@@ -69,9 +69,6 @@ struct GrowthOptions {
   bool requests_on_outer_boundary = true;
 };
 
-/// One crack edge made by a request (realisation.hpp: the result lists them).
-using sdgfrac::GrowthEvent;
-
 /// What V's own last tent knew of the crack at V.
 struct CrackArrival {
   double time = std::numeric_limits<double>::infinity();  ///< t_V: earliest making of V's crack edges; inf: none
@@ -141,6 +138,6 @@ std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, in
 double rayleigh_speed_ratio(double poisson_ratio);
 
 /// c_R of an isotropic material [m/s]: the limiting speed of a mode I crack.
-double rayleigh_speed(const Material& material);
+double rayleigh_speed(const sdg::Material& material);
 
 }  // namespace sdgfrac::fracture

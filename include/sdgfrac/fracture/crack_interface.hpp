@@ -32,7 +32,7 @@
 #include <utility>
 #include <vector>
 
-#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/crack_network.hpp"
 #include "sdgfrac/fracture/interface_state.hpp"
 
 namespace sdgfrac::fracture {
@@ -59,7 +59,7 @@ class CrackInterface {
   /// stick contact (the initial state is the closed in-situ state).
   /// `vertex_strength` is s_bar per vertex (strength.hpp). Throws InputError
   /// for an invalid damage model, std::invalid_argument for sizes.
-  CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const Loading& loading,
+  CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const sdg::Loading& loading,
                  std::vector<double> vertex_strength, int points_per_edge = 3);
   CrackInterface(const CrackInterface&) = delete;
   CrackInterface& operator=(const CrackInterface&) = delete;
@@ -184,7 +184,7 @@ class CrackInterface {
   std::vector<bool> cracked_edges_unlocked() const;
   const mesh::Mesh* mesh_;
   DamageModel model_;
-  Loading loading_;
+  sdg::Loading loading_;
   std::vector<double> strength_;
   EdgeQuadrature rule_;
   std::vector<CrackEdge> slots_;         ///< one per mesh edge; edge = -1 when not a crack

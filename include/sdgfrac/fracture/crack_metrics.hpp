@@ -28,7 +28,7 @@
 #include <functional>
 #include <vector>
 
-#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/crack_network.hpp"
 #include "sdgfrac/fracture/interface_state.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 
@@ -60,7 +60,7 @@ void assign_perforations(const mesh::Mesh& mesh, CrackNetwork& network, const Ne
 /// microcracks, branching_events, fracture_length, damage_weighted_length,
 /// radial_reach and perforations[k] except activation_time). Other fields untouched.
 void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
-                     Metrics& metrics);
+                     NetworkMetrics& metrics);
 
 /// The network as it was at time t: new crack edges whose damaged_at is
 /// later than t get D = 0 (D never decreases, so an edge was in the crack
@@ -76,6 +76,6 @@ CrackNetwork network_at(const CrackNetwork& network, double t);
 /// (NaN if inactive) and breakdown_pressure (NaN if none is active).
 /// Throws std::invalid_argument without damaged_at.
 void activation_from_damage_times(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
-                                  const std::function<double(double)>& pressure, Metrics& metrics);
+                                  const std::function<double(double)>& pressure, NetworkMetrics& metrics);
 
 }  // namespace sdgfrac::fracture

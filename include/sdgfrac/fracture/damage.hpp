@@ -6,7 +6,7 @@
 // (from side + to side -), component 1 along the tangent.
 #include <Eigen/Core>
 
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/fracture/fracture_model.hpp"
 
 namespace sdgfrac::fracture {
 

@@ -12,7 +12,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/fracture/fracture_model.hpp"
+#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/fracture/contact.hpp"
 #include "sdgfrac/fracture/energy.hpp"
 #include "sdgfrac/mesh/mesh.hpp"

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/fracture/fracture_model.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 
 namespace sdgfrac::fracture {

@@ -10,7 +10,7 @@
 // Energy density e = (sigma : S sigma + rho |v|^2) / 2.
 #include <Eigen/Core>
 
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/sdg/material.hpp"
 
 namespace sdgfrac::sdg {
 

@@ -27,7 +27,7 @@
 #include <memory>
 #include <vector>
 
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/statics/lagrange_space.hpp"
 #include "sdgfrac/statics/static_load.hpp"
 #include "sdgfrac/statics/triangle_locator.hpp"
@@ -40,7 +40,7 @@ enum class RigidBodyGauge { outer_impedance, zero_momentum };
 class StaticField {
  public:
   StaticField(std::shared_ptr<const LagrangeSpace> space, std::shared_ptr<const TriangleLocator> locator,
-              const Material& material, Eigen::VectorXd nodal_displacement, double load_imbalance);
+              const sdg::Material& material, Eigen::VectorXd nodal_displacement, double load_imbalance);
 
   const LagrangeSpace& space() const { return *space_; }
   /// Nodal displacements (u_x, u_y) of node n at entries 2 n, 2 n + 1 [m].
@@ -82,7 +82,7 @@ class StaticField {
 class StaticProblem {
  public:
   /// `slit`: the cut edges (empty: the perforation edges), see LagrangeSpace.
-  StaticProblem(const mesh::Mesh& mesh, const Material& material, int order, std::vector<bool> slit = {});
+  StaticProblem(const mesh::Mesh& mesh, const sdg::Material& material, int order, std::vector<bool> slit = {});
   ~StaticProblem();
   StaticProblem(const StaticProblem&) = delete;
   StaticProblem& operator=(const StaticProblem&) = delete;
@@ -96,13 +96,13 @@ class StaticProblem {
   struct Factorisation;
   std::shared_ptr<const LagrangeSpace> space_;
   std::shared_ptr<const TriangleLocator> locator_;
-  Material material_;
+  sdg::Material material_;
   std::vector<int> free_index_;  ///< dof -> row of the reduced system, -1 for a pinned dof
   std::unique_ptr<Factorisation> factorisation_;
 };
 
 /// Plane-strain elasticity matrix D (Voigt, engineering shear).
-Eigen::Matrix3d plane_strain_elasticity(const Material& material);
+Eigen::Matrix3d plane_strain_elasticity(const sdg::Material& material);
 
 /// Element stiffness int_T B^T D B dA of triangle t (2 local_nodes square,
 /// dofs ordered u_x, u_y per local node), by the degree-2 three-point rule.

@@ -239,9 +239,6 @@ TentPitcher::Step TentPitcher::next(Tent& tent) {
   for (std::size_t n = 0; n < star.neighbours.size(); ++n) tent.neighbour_times[n] = front_.time(star.neighbours[n]);
   tent.triangles.assign(star.triangles.begin(), star.triangles.end());
   tent.edges.assign(star.edges.begin(), star.edges.end());
-  tent.edge_triangles.assign(star.edge_triangles.begin(), star.edge_triangles.end());
-  tent.vertex_slot.assign(star.vertex_slot.begin(), star.vertex_slot.end());
-  tent.closed_star = star.closed;
 
   front_.set_time(v, t_new);
   queue_.emplace(t_new, v);

@@ -43,6 +43,11 @@ double EdgeLedger::total_interface_work() const {
 
 namespace {
 
+// The phases of a tent solve are inlined into solve(), as when they were one
+// function: the same code, so the same floating-point contractions and the
+// same numbers.
+#define INLINE_PHASE [[gnu::always_inline]] inline
+
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Vector8 = Eigen::Matrix<double, 8, 1>;
 using Affine = Eigen::Matrix<double, 6, 8>;  ///< (s*, v*+, v*-) against (s+, v+, s-, v-)
@@ -104,9 +109,31 @@ class TentKernel final : public TentSolver {
 
  private:
   struct Geometry;
+  struct Facet;
+  using Block = typename System::Block;
+  using Vector = typename System::Vector;
+  // The phases of solve(), in order.
+  /// Tetrahedron k of the tent: its vertices, gradients and classified vertical facets.
+  INLINE_PHASE void build_geometry(const Tent& tent, int k, Geometry& g, System& system) const;
+  INLINE_PHASE void assemble_volume(const Geometry& g, Block& diag) const;
+  INLINE_PHASE void assemble_inflow(const Geometry& g, const FrontSolution& front, Block& diag, Vector& rhs) const;
+  /// Vertical facet j of tetrahedron k: one of the three kinds below.
+  INLINE_PHASE void assemble_facet(const Geometry& g, int k, int j, System& system) const;
+  INLINE_PHASE void assemble_curved_facet(const Geometry& g, const Facet& f, const FluxMatrix& phin, Block& diag,
+                             Vector& rhs) const;
+  INLINE_PHASE void assemble_constant_facet(const Geometry& g, const Facet& f, int k, int j, const FluxMatrix& phin,
+                               System& system) const;
+  INLINE_PHASE void assemble_model_facet(const Geometry& g, const Facet& f, int k, int j, const FluxMatrix& phin,
+                            System& system) const;
+  INLINE_PHASE void write_top(const std::vector<Geometry>& geo, const System& system, FrontSolution& front) const;
   /// The energy audit of a solved tent (EdgeLedger), from the front still holding the tent's inflow.
   void audit_energy(const std::vector<Geometry>& geo, const System& system, const FrontSolution& front,
                     EdgeLedger& ledger) const;
+  INLINE_PHASE void add_boundary_work(const std::vector<Geometry>& geo, const System& system, EdgeLedger& ledger) const;
+  /// Hands the model what this tent did on each of its edges (EdgeTargetModel::advance).
+  INLINE_PHASE void report_sweeps(const Tent& tent, const std::vector<Geometry>& geo, const System& system) const;
+  INLINE_PHASE EdgeSweep edge_sweep(const Tent& tent, const Geometry& g, const Facet& f, const Vector& plus_side,
+                       const Vector& minus_side) const;
   struct Facet {
     int face = -1;       ///< 2 (edge VA) or 1 (edge VB)
     int edge = -1;
@@ -483,280 +510,331 @@ void TentKernel<P>::audit_energy(const std::vector<Geometry>& geo, const System&
   }
 }
 
+// The phases of a tent solve, in order (solve() below): geometry, then per
+// tetrahedron the volume, inflow and vertical-facet terms, the solve, the new
+// front, and the bookkeeping (energy audit, boundary work, interface sweeps).
+
 template <int P>
 void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* ledger) const {
   const int n = static_cast<int>(tent.triangles.size());
+  if (!(tent.t_top - tent.t_bottom > 0)) throw std::logic_error("tent: non-positive height");
+
+  thread_local std::vector<Geometry> geo;
+  thread_local System system;
+  geo.resize(n);
+  system.reset(n);
+  for (int k = 0; k < n; ++k) build_geometry(tent, k, geo[k], system);
+
+  for (int k = 0; k < n; ++k) {
+    const Geometry& g = geo[k];
+    system.rhs(k).setZero();  // (the volume term writes every block of the diagonal)
+    assemble_volume(g, system.diagonal(k));
+    assemble_inflow(g, front, system.diagonal(k), system.rhs(k));
+    for (int j = 0; j < 2; ++j) assemble_facet(g, k, j, system);
+  }
+
+  if (dense_) system.solve_dense(); else system.solve();
+  if (ledger && ledger->audit()) audit_energy(geo, system, front, *ledger);  // before the front is overwritten
+
+  write_top(geo, system, front);
+  if (ledger) add_boundary_work(geo, system, *ledger);
+  if (model_advance_) report_sweeps(tent, geo, system);
+}
+
+template <int P>
+void TentKernel<P>::build_geometry(const Tent& tent, int k, Geometry& g, System& system) const {
   const int v = tent.vertex;
   auto time_of = [&](int w) {
     for (std::size_t i = 0; i < tent.neighbours.size(); ++i)
       if (tent.neighbours[i] == w) return tent.neighbour_times[i];
     throw std::logic_error("tent: vertex " + std::to_string(w) + " is not a neighbour of " + std::to_string(v));
   };
-  const double height = tent.t_top - tent.t_bottom;
-  if (!(height > 0)) throw std::logic_error("tent: non-positive height");
-
-  thread_local std::vector<Geometry> geo;
-  thread_local System system;
-  geo.resize(n);
-  system.reset(n);
-
-  // Geometry and facet classification.
-  for (int k = 0; k < n; ++k) {
-    Geometry& g = geo[k];
-    g.triangle = tent.triangles[k];
-    const auto& tri = mesh_.triangles[g.triangle];
-    g.r = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-    const int a = tri[(g.r + 1) % 3], b = tri[(g.r + 2) % 3];
-    const mesh::Point& xv = mesh_.vertices[v];
-    g.p[0] << xv, tent.t_bottom;
-    g.p[1] << mesh_.vertices[a], time_of(a);
-    g.p[2] << mesh_.vertices[b], time_of(b);
-    g.p[3] << xv, tent.t_top;
-    Eigen::Matrix3d jac;
-    jac << g.p[1] - g.p[0], g.p[2] - g.p[0], g.p[3] - g.p[0];
-    g.det = jac.determinant();
-    if (!(g.det > 0)) throw std::logic_error("tent: degenerate or inverted tetrahedron");
-    const Eigen::Matrix3d inv = jac.inverse();
-    for (int m = 0; m < 3; ++m) g.grad[m + 1] = inv.row(m).transpose();
-    g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
-    const std::array<int, 2> faces{2, 1};
-    const std::array<int, 2> edges{mesh_.triangle_edges[g.triangle][(g.r + 2) % 3],   // VA, opposite B
-                                   mesh_.triangle_edges[g.triangle][(g.r + 1) % 3]};  // VB, opposite A
-    for (int j = 0; j < 2; ++j) {
-      Facet& f = g.facets[j];
-      f.face = faces[j];
-      f.edge = edges[j];
-      const auto& ed = mesh_.edges[f.edge];
-      f.plus = ed.triangles[0] == g.triangle;
-      f.kind = kind_of(f.edge);
-      f.frame = frames_[f.edge];
-      f.area = 0.5 * g.det * g.grad[f.face].norm();  // |a_k| = 3 |K| |grad lambda_k|
-      f.neighbour = -1;
-      const int other = f.plus ? ed.triangles[1] : ed.triangles[0];
-      if (other >= 0)
-        for (int m = 0; m < n; ++m)
-          if (tent.triangles[m] == other) f.neighbour = m;
-      system.set_neighbour(k, j, f.neighbour);
-      if (ed.triangles[1] >= 0 && f.neighbour < 0) throw std::logic_error("tent: star is missing a triangle");
-    }
+  g.triangle = tent.triangles[k];
+  const auto& tri = mesh_.triangles[g.triangle];
+  g.r = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+  const int a = tri[(g.r + 1) % 3], b = tri[(g.r + 2) % 3];
+  const mesh::Point& xv = mesh_.vertices[v];
+  g.p[0] << xv, tent.t_bottom;
+  g.p[1] << mesh_.vertices[a], time_of(a);
+  g.p[2] << mesh_.vertices[b], time_of(b);
+  g.p[3] << xv, tent.t_top;
+  Eigen::Matrix3d jac;
+  jac << g.p[1] - g.p[0], g.p[2] - g.p[0], g.p[3] - g.p[0];
+  g.det = jac.determinant();
+  if (!(g.det > 0)) throw std::logic_error("tent: degenerate or inverted tetrahedron");
+  const Eigen::Matrix3d inv = jac.inverse();
+  for (int m = 0; m < 3; ++m) g.grad[m + 1] = inv.row(m).transpose();
+  g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
+  const std::array<int, 2> faces{2, 1};
+  const std::array<int, 2> edges{mesh_.triangle_edges[g.triangle][(g.r + 2) % 3],   // VA, opposite B
+                                 mesh_.triangle_edges[g.triangle][(g.r + 1) % 3]};  // VB, opposite A
+  const int n = static_cast<int>(tent.triangles.size());
+  for (int j = 0; j < 2; ++j) {
+    Facet& f = g.facets[j];
+    f.face = faces[j];
+    f.edge = edges[j];
+    const auto& ed = mesh_.edges[f.edge];
+    f.plus = ed.triangles[0] == g.triangle;
+    f.kind = kind_of(f.edge);
+    f.frame = frames_[f.edge];
+    f.area = 0.5 * g.det * g.grad[f.face].norm();  // |a_k| = 3 |K| |grad lambda_k|
+    f.neighbour = -1;
+    const int other = f.plus ? ed.triangles[1] : ed.triangles[0];
+    if (other >= 0)
+      for (int m = 0; m < n; ++m)
+        if (tent.triangles[m] == other) f.neighbour = m;
+    system.set_neighbour(k, j, f.neighbour);
+    if (ed.triangles[1] >= 0 && f.neighbour < 0) throw std::logic_error("tent: star is missing a triangle");
   }
+}
 
-  // Element blocks.
-  for (int k = 0; k < n; ++k) {
-    const Geometry& g = geo[k];
-    auto& diag = system.diagonal(k);
-    auto& rhs = system.rhs(k);
-    rhs.setZero();  // (the volume term below writes every block of diag)
-    const double volume = g.det / 6.0;
-    // Volume term: int phi_i (A dq/dt + F_x dq/dx + F_y dq/dy).
-    typename Ref::BasisMatrix cx = Ref::BasisMatrix::Zero(), cy = cx, ct = cx;
-    for (int m = 0; m < 3; ++m) {
-      cx += g.grad[m + 1].x() * ref_.derivative[m];
-      cy += g.grad[m + 1].y() * ref_.derivative[m];
-      ct += g.grad[m + 1].z() * ref_.derivative[m];
+template <int P>
+void TentKernel<P>::assemble_volume(const Geometry& g, Block& diag) const {
+  const double volume = g.det / 6.0;
+  // Volume term: int phi_i (A dq/dt + F_x dq/dx + F_y dq/dy).
+  typename Ref::BasisMatrix cx = Ref::BasisMatrix::Zero(), cy = cx, ct = cx;
+  for (int m = 0; m < 3; ++m) {
+    cx += g.grad[m + 1].x() * ref_.derivative[m];
+    cy += g.grad[m + 1].y() * ref_.derivative[m];
+    ct += g.grad[m + 1].z() * ref_.derivative[m];
+  }
+  // c_x F_x + c_y F_y + c_t A = Phi((c_x, c_y, c_t)): Phi is linear in N.
+  for (int j = 0; j < nb; ++j)
+    for (int i = 0; i < nb; ++i) set_flux(diag, 5 * i, 5 * j, volume * cx(i, j), volume * cy(i, j), volume * ct(i, j));
+}
+
+template <int P>
+void TentKernel<P>::assemble_inflow(const Geometry& g, const FrontSolution& front, Block& diag, Vector& rhs) const {
+  // Inflow facet (face 3, the old front): int phi (F_N(q_below) - F_N(q)).
+  const FluxMatrix phi3 = flux(-0.5 * g.det * g.grad[3]);
+  const double* below = front.coefficients(g.triangle);
+  const auto& ff3 = ref_.face_functions[3];
+  for (int l = 0; l < nf; ++l) {
+    State inflow = State::Zero();  // sum_m (psi_l, psi_m) q_below,m
+    for (int m = 0; m < nf; ++m) {
+      const double w = ref_.face_mass(l, m);
+      diag.template block<5, 5>(5 * ff3[l], 5 * ff3[m]) -= w * phi3;
+      inflow += w * Eigen::Map<const State>(below + 5 * ref_.bottom_to_mesh[g.r][m]);
     }
-    // c_x F_x + c_y F_y + c_t A = Phi((c_x, c_y, c_t)): Phi is linear in N.
-    for (int j = 0; j < nb; ++j)
-      for (int i = 0; i < nb; ++i)
-        set_flux(diag, 5 * i, 5 * j, volume * cx(i, j), volume * cy(i, j), volume * ct(i, j));
-    // Inflow facet (face 3, the old front): int phi (F_N(q_below) - F_N(q)).
-    const FluxMatrix phi3 = flux(-0.5 * g.det * g.grad[3]);
-    const double* below = front.coefficients(g.triangle);
-    const auto& ff3 = ref_.face_functions[3];
+    rhs.template segment<5>(5 * ff3[l]) -= phi3 * inflow;
+  }
+}
+
+template <int P>
+void TentKernel<P>::assemble_facet(const Geometry& g, int k, int j, System& system) const {
+  // Vertical facets: int phi (F_hat - F_N(q)), F_hat = (-sym(v* ⊗ n), -s*).
+  const Facet& f = g.facets[j];
+  const FluxMatrix phin = flux({f.plus ? f.frame.n.x() : -f.frame.n.x(), f.plus ? f.frame.n.y() : -f.frame.n.y(), 0.0});
+  if (curved(f))
+    assemble_curved_facet(g, f, phin, system.diagonal(k), system.rhs(k));
+  else if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge))
+    assemble_constant_facet(g, f, k, j, phin, system);
+  else
+    assemble_model_facet(g, f, k, j, phin, system);
+}
+
+template <int P>
+void TentKernel<P>::assemble_curved_facet(const Geometry& g, const Facet& f, const FluxMatrix& phin, Block& diag,
+                                          Vector& rhs) const {
+  // The targets depend on the full interior stress (its component along
+  // the true wall) and on the point: quadrature of the facet operators.
+  const auto& ffk = ref_.face_functions[f.face];
+  const auto& rule = ref_.face_rules[f.face];
+  const int nq = static_cast<int>(rule.points.size());
+  FluxMatrix own;
+  State data;
+  for (int l = 0; l < nf; ++l)
+    for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+  for (int q = 0; q < nq; ++q) {
+    curved_operators(f, point_on(g, f, rule.points[q]), own, data);
+    const double wq = rule.weights[q] * f.area;
     for (int l = 0; l < nf; ++l) {
-      State inflow = State::Zero();  // sum_m (psi_l, psi_m) q_below,m
+      const double wl = wq * rule.face_basis(l, q);
+      rhs.template segment<5>(5 * ffk[l]) -= wl * data;
+      for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += wl * rule.face_basis(m, q) * own;
+    }
+  }
+}
+
+template <int P>
+void TentKernel<P>::assemble_constant_facet(const Geometry& g, const Facet& f, int k, int j, const FluxMatrix& phin,
+                                            System& system) const {
+  // Constant affine map along the facet (same impedances everywhere, or a
+  // model that says so: a crack edge with one D and one mode at all its
+  // points); data (loads, exterior states, the offset of the model's map)
+  // vary and are integrated by quadrature.
+  const auto& ffk = ref_.face_functions[f.face];
+  const auto& ffn = ref_.face_functions[f.face == 2 ? 1 : 2];
+  const auto& rule = ref_.face_rules[f.face];
+  const int nq = static_cast<int>(rule.points.size());
+  auto& diag = system.diagonal(k);
+  auto& rhs = system.rhs(k);
+  Vector6 offset;
+  FluxMatrix own;
+  Eigen::Matrix<double, 5, 4> nbr, e;
+  Characteristic ft;
+  State data;
+  Affine model_jac;
+  if (f.kind == FacetKind::model) global_affine(f, point_on(g, f, rule.points[0]), model_jac, offset);
+  const Affine& djac = f.kind == FacetKind::model ? model_jac : default_jacobian_[f.edge];
+  offset.setZero();
+  facet_operators(f, djac, offset, own, nbr, data);
+  const FluxMatrix jump = f.area * (own - phin);
+  for (int l = 0; l < nf; ++l)
+    for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += ref_.face_mass(l, m) * jump;
+  if (f.neighbour >= 0) {
+    const int rank = factor_across(f, nbr, e, ft);
+    if (rank > 0) {
+      auto& c = system.begin_coupling(k, j, f.neighbour, rank, ft, ffn);
+      const Eigen::Matrix<double, 5, 4> ea = f.area * e;
+      for (int l = 0; l < nf; ++l)
+        for (int m = 0; m < nf; ++m) {
+          const double w = ref_.face_mass(l, m);
+          if (rank == 2)
+            c.u.template block<5, 2>(5 * ffk[l], 2 * m) = w * ea.template leftCols<2>();
+          else
+            c.u.template block<5, 4>(5 * ffk[l], 4 * m) = w * ea;
+        }
+    }
+  }
+  if (has_data(f.kind))
+    for (int q = 0; q < nq; ++q) {
+      data = facet_data(f, global_offset(f, point_on(g, f, rule.points[q])));
+      for (int l = 0; l < nf; ++l)
+        rhs.template segment<5>(5 * ffk[l]) -= rule.weights[q] * f.area * rule.face_basis(l, q) * data;
+    }
+}
+
+template <int P>
+void TentKernel<P>::assemble_model_facet(const Geometry& g, const Facet& f, int k, int j, const FluxMatrix& phin,
+                                         System& system) const {
+  const auto& ffk = ref_.face_functions[f.face];
+  const auto& ffn = ref_.face_functions[f.face == 2 ? 1 : 2];
+  const auto& rule = ref_.face_rules[f.face];
+  const int nq = static_cast<int>(rule.points.size());
+  auto& diag = system.diagonal(k);
+  auto& rhs = system.rhs(k);
+  for (int l = 0; l < nf; ++l)
+    for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+  // The model's affine map at every quadrature point; the coupling has
+  // rank 2 when every point hears the neighbour through the same
+  // characteristic (always, for crack targets), so the tent keeps the
+  // fixed-size capacitance blocks; rank 4 otherwise.
+  thread_local std::vector<ModelPoint> points;
+  points.resize(nq);
+  Affine jac;
+  Vector6 offset;
+  int sign = 0;
+  for (int q = 0; q < nq; ++q) {
+    ModelPoint& pt = points[q];
+    global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
+    facet_operators(f, jac, offset, pt.own, pt.across, pt.data);
+    const int sq = characteristic_sign(f, pt.across);
+    if (sq != 0) sign = (sign == 0 || sign == sq) ? sq : 2;
+  }
+  const int rank = sign == 0 ? 0 : (sign == 2 ? 4 : 2);
+  auto* c = rank > 0 ? &system.begin_coupling(k, j, f.neighbour, rank,
+                                              rank == 2 ? characteristic_rows(f, sign) : trace_map(f.frame.n), ffn)
+                     : nullptr;
+  for (int q = 0; q < nq; ++q) {
+    const ModelPoint& pt = points[q];
+    const double wq = rule.weights[q] * f.area;
+    for (int l = 0; l < nf; ++l) {
+      const double wl = wq * rule.face_basis(l, q);
+      rhs.template segment<5>(5 * ffk[l]) -= wl * pt.data;
       for (int m = 0; m < nf; ++m) {
-        const double w = ref_.face_mass(l, m);
-        diag.template block<5, 5>(5 * ff3[l], 5 * ff3[m]) -= w * phi3;
-        inflow += w * Eigen::Map<const State>(below + 5 * ref_.bottom_to_mesh[g.r][m]);
-      }
-      rhs.template segment<5>(5 * ff3[l]) -= phi3 * inflow;
-    }
-    // Vertical facets: int phi (F_hat - F_N(q)), F_hat = (-sym(v* ⊗ n), -s*).
-    for (int j = 0; j < 2; ++j) {
-      const Facet& f = g.facets[j];
-      const auto& ffk = ref_.face_functions[f.face];
-      const auto& rule = ref_.face_rules[f.face];
-      const FluxMatrix phin = flux({f.plus ? f.frame.n.x() : -f.frame.n.x(), f.plus ? f.frame.n.y() : -f.frame.n.y(), 0.0});
-      const auto& ffn = ref_.face_functions[f.face == 2 ? 1 : 2];
-      const int nq = static_cast<int>(rule.points.size());
-      Affine jac;
-      Vector6 offset;
-      FluxMatrix own;
-      Eigen::Matrix<double, 5, 4> nbr, e;
-      Characteristic ft;
-      State data;
-      if (curved(f)) {
-        // The targets depend on the full interior stress (its component along
-        // the true wall) and on the point: quadrature of the facet operators.
-        for (int l = 0; l < nf; ++l)
-          for (int m = 0; m < nf; ++m)
-            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
-        for (int q = 0; q < nq; ++q) {
-          curved_operators(f, point_on(g, f, rule.points[q]), own, data);
-          const double wq = rule.weights[q] * f.area;
-          for (int l = 0; l < nf; ++l) {
-            const double wl = wq * rule.face_basis(l, q);
-            rhs.template segment<5>(5 * ffk[l]) -= wl * data;
-            for (int m = 0; m < nf; ++m)
-              diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += wl * rule.face_basis(m, q) * own;
-          }
-        }
-      } else if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge)) {
-        // Constant affine map along the facet (same impedances everywhere,
-        // or a model that says so: a crack edge with one D and one mode at
-        // all its points); data (loads, exterior states, the offset of the
-        // model's map) vary and are integrated by quadrature.
-        Affine model_jac;
-        if (f.kind == FacetKind::model) global_affine(f, point_on(g, f, rule.points[0]), model_jac, offset);
-        const Affine& djac = f.kind == FacetKind::model ? model_jac : default_jacobian_[f.edge];
-        offset.setZero();
-        facet_operators(f, djac, offset, own, nbr, data);
-        const FluxMatrix jump = f.area * (own - phin);
-        for (int l = 0; l < nf; ++l)
-          for (int m = 0; m < nf; ++m)
-            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += ref_.face_mass(l, m) * jump;
-        if (f.neighbour >= 0) {
-          const int rank = factor_across(f, nbr, e, ft);
-          if (rank > 0) {
-            auto& c = system.begin_coupling(k, j, f.neighbour, rank, ft, ffn);
-            const Eigen::Matrix<double, 5, 4> ea = f.area * e;
-            for (int l = 0; l < nf; ++l)
-              for (int m = 0; m < nf; ++m) {
-                const double w = ref_.face_mass(l, m);
-                if (rank == 2)
-                  c.u.template block<5, 2>(5 * ffk[l], 2 * m) = w * ea.template leftCols<2>();
-                else
-                  c.u.template block<5, 4>(5 * ffk[l], 4 * m) = w * ea;
-              }
-          }
-        }
-        if (has_data(f.kind))
-          for (int q = 0; q < nq; ++q) {
-            data = facet_data(f, global_offset(f, point_on(g, f, rule.points[q])));
-            for (int l = 0; l < nf; ++l)
-              rhs.template segment<5>(5 * ffk[l]) -= rule.weights[q] * f.area * rule.face_basis(l, q) * data;
-          }
-      } else {
-        for (int l = 0; l < nf; ++l)
-          for (int m = 0; m < nf; ++m)
-            diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
-        // The model's affine map at every quadrature point; the coupling has
-        // rank 2 when every point hears the neighbour through the same
-        // characteristic (always, for crack targets), so the tent keeps the
-        // fixed-size capacitance blocks; rank 4 otherwise.
-        thread_local std::vector<ModelPoint> points;
-        points.resize(nq);
-        int sign = 0;
-        for (int q = 0; q < nq; ++q) {
-          ModelPoint& pt = points[q];
-          global_affine(f, point_on(g, f, rule.points[q]), jac, offset);
-          facet_operators(f, jac, offset, pt.own, pt.across, pt.data);
-          const int sq = characteristic_sign(f, pt.across);
-          if (sq != 0) sign = (sign == 0 || sign == sq) ? sq : 2;
-        }
-        const int rank = sign == 0 ? 0 : (sign == 2 ? 4 : 2);
-        auto* c = rank > 0 ? &system.begin_coupling(k, j, f.neighbour, rank,
-                                                    rank == 2 ? characteristic_rows(f, sign) : trace_map(f.frame.n), ffn)
-                           : nullptr;
-        for (int q = 0; q < nq; ++q) {
-          const ModelPoint& pt = points[q];
-          const double wq = rule.weights[q] * f.area;
-          for (int l = 0; l < nf; ++l) {
-            const double wl = wq * rule.face_basis(l, q);
-            rhs.template segment<5>(5 * ffk[l]) -= wl * pt.data;
-            for (int m = 0; m < nf; ++m) {
-              const double w = wl * rule.face_basis(m, q);
-              diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * pt.own;
-              if (rank == 2)
-                c->u.template block<5, 2>(5 * ffk[l], 2 * m) += w * pt.across.template leftCols<2>();
-              else if (rank == 4)
-                c->u.template block<5, 4>(5 * ffk[l], 4 * m) += w * pt.across;
-            }
-          }
-        }
+        const double w = wl * rule.face_basis(m, q);
+        diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += w * pt.own;
+        if (rank == 2)
+          c->u.template block<5, 2>(5 * ffk[l], 2 * m) += w * pt.across.template leftCols<2>();
+        else if (rank == 4)
+          c->u.template block<5, 4>(5 * ffk[l], 4 * m) += w * pt.across;
       }
     }
   }
+}
 
-  if (dense_) system.solve_dense(); else system.solve();
-  if (ledger && ledger->audit()) audit_energy(geo, system, front, *ledger);  // before the front is overwritten
-
+template <int P>
+void TentKernel<P>::write_top(const std::vector<Geometry>& geo, const System& system, FrontSolution& front) const {
   // New front: the traces of the new tetrahedra on their top faces (face 0).
-  for (int k = 0; k < n; ++k) {
+  const auto& ff0 = ref_.face_functions[0];
+  for (std::size_t k = 0; k < geo.size(); ++k) {
     const Geometry& g = geo[k];
-    const auto& c = system.solution(k);
+    const auto& c = system.solution(static_cast<int>(k));
     double* top = front.coefficients(g.triangle);
-    const auto& ff0 = ref_.face_functions[0];
-    for (int l = 0; l < nf; ++l)
-      Eigen::Map<State>(top + 5 * ref_.top_to_mesh[g.r][l]) = c.template segment<5>(5 * ff0[l]);
+    for (int l = 0; l < nf; ++l) Eigen::Map<State>(top + 5 * ref_.top_to_mesh[g.r][l]) = c.template segment<5>(5 * ff0[l]);
   }
+}
 
+template <int P>
+void TentKernel<P>::add_boundary_work(const std::vector<Geometry>& geo, const System& system, EdgeLedger& ledger) const {
   // Boundary work int s*.v* on boundary facets (outward n, so s* acts on the body).
-  if (ledger)
-    for (int k = 0; k < n; ++k) {
-      const Geometry& g = geo[k];
-      const auto& c = system.solution(k);
-      for (const Facet& f : g.facets) {
-        if (f.neighbour >= 0 || mesh_.edges[f.edge].triangles[1] >= 0) continue;
-        const auto& rule = ref_.face_rules[f.face];
-        const auto& ffk = ref_.face_functions[f.face];
-        double work = 0;
-        for (std::size_t q = 0; q < rule.points.size(); ++q) {
-          State qk = State::Zero();
-          for (int l = 0; l < nf; ++l) qk += rule.face_basis(l, q) * c.template segment<5>(5 * ffk[l]);
-          const Vector6 y = boundary_targets(f, point_on(g, f, rule.points[q]), qk);
-          work += rule.weights[q] * f.area * y.template segment<2>(0).dot(y.template segment<2>(2));
-        }
-        ledger->boundary_work[f.edge] += work;
+  for (std::size_t k = 0; k < geo.size(); ++k) {
+    const Geometry& g = geo[k];
+    const auto& c = system.solution(static_cast<int>(k));
+    for (const Facet& f : g.facets) {
+      if (f.neighbour >= 0 || mesh_.edges[f.edge].triangles[1] >= 0) continue;
+      const auto& rule = ref_.face_rules[f.face];
+      const auto& ffk = ref_.face_functions[f.face];
+      double work = 0;
+      for (std::size_t q = 0; q < rule.points.size(); ++q) {
+        State qk = State::Zero();
+        for (int l = 0; l < nf; ++l) qk += rule.face_basis(l, q) * c.template segment<5>(5 * ffk[l]);
+        const Vector6 y = boundary_targets(f, point_on(g, f, rule.points[q]), qk);
+        work += rule.weights[q] * f.area * y.template segment<2>(0).dot(y.template segment<2>(2));
       }
+      ledger.boundary_work[f.edge] += work;
     }
+  }
+}
 
+template <int P>
+void TentKernel<P>::report_sweeps(const Tent& tent, const std::vector<Geometry>& geo, const System& system) const {
   // Interface physics: report what this tent did on each overridden edge.
-  if (model_advance_)
-    for (int k = 0; k < n; ++k) {
-      const Geometry& g = geo[k];
-      for (const Facet& f : g.facets) {
-        if (f.kind != FacetKind::model || !f.plus) continue;  // once per edge: from its side +
-        const int nface = f.face == 2 ? 1 : 2;
-        EdgeSweep sweep;
-        sweep.edge = f.edge;
-        sweep.tent = &tent;
-        const bool v_first = mesh_.edges[f.edge].vertices[0] == v;
-        const double t_far = g.p[f.face == 2 ? 1 : 2][2];
-        sweep.lower_at_0 = v_first ? tent.t_bottom : t_far;
-        sweep.upper_at_0 = v_first ? tent.t_top : t_far;
-        sweep.lower_at_1 = v_first ? t_far : tent.t_bottom;
-        sweep.upper_at_1 = v_first ? t_far : tent.t_top;
-        const Eigen::Matrix<double, 5 * nf, 1> cp = [&] {
-          Eigen::Matrix<double, 5 * nf, 1> out;
-          for (int l = 0; l < nf; ++l) out.template segment<5>(5 * l) = system.solution(k).template segment<5>(5 * ref_.face_functions[f.face][l]);
-          return out;
-        }();
-        const Eigen::Matrix<double, 5 * nf, 1> cm = [&] {
-          Eigen::Matrix<double, 5 * nf, 1> out;
-          for (int l = 0; l < nf; ++l) out.template segment<5>(5 * l) = system.solution(f.neighbour).template segment<5>(5 * ref_.face_functions[nface][l]);
-          return out;
-        }();
-        const EdgeFrame frame = f.frame;
-        const Eigen::Vector2d z = z_;
-        const double tb = tent.t_bottom, tt = tent.t_top;
-        sweep.traces = [cp, cm, frame, z, v_first, tb, tt, t_far](double s, double t, RiemannSide& plus, RiemannSide& minus) {
-          const double sigma = v_first ? s : 1 - s;  // fraction from V to the far vertex
-          const double l3 = (t - (1 - sigma) * tb - sigma * t_far) / (tt - tb);
-          const Eigen::Vector3d mu(1 - sigma - l3, sigma, l3);  // over (V_old, far, V_new)
-          const Eigen::VectorXd psi = triangle_bernstein(P, mu);
-          State qp = State::Zero(), qm = State::Zero();
-          for (int l = 0; l < nf; ++l) {
-            qp += psi[l] * cp.template segment<5>(5 * l);
-            qm += psi[l] * cm.template segment<5>(5 * l);
-          }
-          plus = {frame.R.transpose() * traction(qp, frame.n), frame.R.transpose() * velocity(qp), z};
-          minus = {frame.R.transpose() * traction(qm, frame.n), frame.R.transpose() * velocity(qm), z};
-        };
-        model_advance_->advance(sweep);
-      }
+  for (std::size_t k = 0; k < geo.size(); ++k) {
+    const Geometry& g = geo[k];
+    for (const Facet& f : g.facets) {
+      if (f.kind != FacetKind::model || !f.plus) continue;  // once per edge: from its side +
+      model_advance_->advance(edge_sweep(tent, g, f, system.solution(static_cast<int>(k)), system.solution(f.neighbour)));
     }
+  }
+}
+
+template <int P>
+EdgeSweep TentKernel<P>::edge_sweep(const Tent& tent, const Geometry& g, const Facet& f,
+                                    const Vector& plus_side, const Vector& minus_side) const {
+  const int nface = f.face == 2 ? 1 : 2;
+  EdgeSweep sweep;
+  sweep.edge = f.edge;
+  sweep.tent = &tent;
+  const bool v_first = mesh_.edges[f.edge].vertices[0] == tent.vertex;
+  const double t_far = g.p[f.face == 2 ? 1 : 2][2];
+  sweep.lower_at_0 = v_first ? tent.t_bottom : t_far;
+  sweep.upper_at_0 = v_first ? tent.t_top : t_far;
+  sweep.lower_at_1 = v_first ? t_far : tent.t_bottom;
+  sweep.upper_at_1 = v_first ? t_far : tent.t_top;
+  Eigen::Matrix<double, 5 * nf, 1> cp, cm;  // the facet's Bernstein coefficients on sides + and -
+  for (int l = 0; l < nf; ++l) {
+    cp.template segment<5>(5 * l) = plus_side.template segment<5>(5 * ref_.face_functions[f.face][l]);
+    cm.template segment<5>(5 * l) = minus_side.template segment<5>(5 * ref_.face_functions[nface][l]);
+  }
+  const EdgeFrame frame = f.frame;
+  const Eigen::Vector2d z = z_;
+  const double tb = tent.t_bottom, tt = tent.t_top;
+  sweep.traces = [cp, cm, frame, z, v_first, tb, tt, t_far](double s, double t, RiemannSide& plus, RiemannSide& minus) {
+    const double sigma = v_first ? s : 1 - s;  // fraction from V to the far vertex
+    const double l3 = (t - (1 - sigma) * tb - sigma * t_far) / (tt - tb);
+    const Eigen::Vector3d mu(1 - sigma - l3, sigma, l3);  // over (V_old, far, V_new)
+    const Eigen::VectorXd psi = triangle_bernstein(P, mu);
+    State qp = State::Zero(), qm = State::Zero();
+    for (int l = 0; l < nf; ++l) {
+      qp += psi[l] * cp.template segment<5>(5 * l);
+      qm += psi[l] * cm.template segment<5>(5 * l);
+    }
+    plus = {frame.R.transpose() * traction(qp, frame.n), frame.R.transpose() * velocity(qp), z};
+    minus = {frame.R.transpose() * traction(qm, frame.n), frame.R.transpose() * velocity(qm), z};
+  };
+  return sweep;
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 # include "sdgfrac/M/..." in it must have rank(M) <= rank(L). The driver's
 # folders (spec, store, campaign, analysis, cli) and the generated
 # sdgfrac/version.hpp are above the engine: no engine file may include them.
-# engine/realisation holds the sources of the `engine` layer.
+# Sources live in engine/L (the io sources in engine/io, the engine layer's in engine/engine).
 # Usage: scripts/check_layering.sh [source dir]   (exit 1 on a violation)
 set -euo pipefail
 root="${1:-$(dirname "$0")/..}"
@@ -28,7 +28,6 @@ checked=0
 for layer in "${layers[@]}"; do
   own=$(rank_of "$layer")
   src_dir="engine/$layer"
-  [ "$layer" = engine ] && src_dir="engine/realisation"
   for dir in "$src_dir" "include/sdgfrac/$layer"; do
     [ -d "$dir" ] || continue
     while IFS= read -r file; do

@@ -30,6 +30,10 @@ foreach(script ${_cli_tests})
   set_tests_properties(cli.${_name} PROPERTIES TIMEOUT 900 ENVIRONMENT "SDGFRAC_PYTHON=${SDGFRAC_PYTHON}")
 endforeach()
 
+# Source checks: the engine's include graph points downwards (scripts/check_layering.sh).
+add_test(NAME lint.layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.layering PROPERTIES TIMEOUT 120)
+
 # The seeded mutation fuzzer of the spec front end (tests/fuzz/spec_fuzz.cpp):
 # a short run in the suite; CI runs it longer (scripts/ci_checks.sh).
 add_executable(spec_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/spec_fuzz.cpp)

@@ -1,4 +1,4 @@
-// run_realisation (DESIGN §1): one realisation of the wellbore problem, from
+// run_realisation (docs/design.md, "Entry point"): one realisation of the wellbore problem, from
 // the spec to the metrics. Mesh -> strength field (12) -> crack interfaces
 // (perforations: pressurised, debonded, with contact) -> causal SDG run from
 // the Kirsch state -> crack-network metrics and energies.
@@ -127,7 +127,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   watch.cracks = &cracks;
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
-  fracture::NetworkOptions network;  // DESIGN §6
+  fracture::NetworkOptions network;  // docs/design.md, "Metrics"
   network.activation_length = spec.activation_length;
   network.wellbore_radius = spec.geometry.wellbore_radius;
   network.process_zone_length = spec.near_tip_process_zone();

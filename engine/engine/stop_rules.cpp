@@ -38,7 +38,7 @@ std::vector<double> StopRules::check_times(double start, double end) const {
 }
 
 bool StopRules::should_stop(double t) {
-  fracture::NetworkOptions options;  // DESIGN §6, as run_realisation
+  fracture::NetworkOptions options;  // docs/design.md, "Metrics", as run_realisation
   options.activation_length = spec_.activation_length;
   options.wellbore_radius = spec_.geometry.wellbore_radius;
   const CrackNetwork network = cracks_.network();

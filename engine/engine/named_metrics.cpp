@@ -1,4 +1,4 @@
-// The scalar metrics of DESIGN §6 by name, in a fixed order (stores, JSON).
+// The scalar metrics of docs/design.md, "Metrics" by name, in a fixed order (stores, JSON).
 #include "sdgfrac/engine/realisation.hpp"
 
 namespace sdgfrac {

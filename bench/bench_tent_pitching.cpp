@@ -15,7 +15,7 @@ namespace {
 
 using namespace sdgfrac;
 
-constexpr double c_d = 2981.0;      // m/s, DESIGN §2
+constexpr double c_d = 2981.0;      // m/s, docs/design.md, "Problem and defaults"
 constexpr double end_time = 50e-6;  // s of simulated time per iteration
 
 const mesh::Mesh& default_mesh() {

@@ -39,7 +39,7 @@ import h5py
 import numpy as np
 
 TAG_WELLBORE, TAG_PERFORATION = 2, 3
-FULL_DAMAGE = 0.99  # as the fracture_length metric (DESIGN.md section 6)
+FULL_DAMAGE = 0.99  # as the fracture_length metric (docs/design.md, "Metrics")
 BANDS = (0.1, 0.3)  # distance from the wall [m] separating near | mid | far
 BAND_NAMES = ("near", "mid", "far")
 SECTOR_HALF_ANGLE = np.radians(10.0)  # half-width of the sector around a perforation's direction

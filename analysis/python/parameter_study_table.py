@@ -6,7 +6,7 @@ For each case reads OUT_DIR/NAME/metrics.json (the `sdgfrac simulate --json`
 output) and measures OUT_DIR/NAME/bulk/realisation_0.h5 with
 crack_geometry.py (bands of distance from the wellbore wall: near < 0.1 m,
 mid 0.1-0.3 m, far >= 0.3 m). Prints two tables: the engine's metrics
-(DESIGN.md section 6; "unbalanced" is input work - kinetic - strain -
+(docs/design.md, "Metrics"; "unbalanced" is input work - kinetic - strain -
 dissipated, the numerator of energy_balance_error, per metre of thickness) and where the cracks are
 and nucleated.
 """

@@ -1,4 +1,4 @@
-// sdgfrac: the command line (DESIGN §9). Exit status: 0 success, 2 bad input
+// sdgfrac: the command line (docs/design.md, "Command line"). Exit status: 0 success, 2 bad input
 // (one line naming file / option, key and value), 1 anything else.
 #include <iostream>
 #include <string>

@@ -1,5 +1,5 @@
 // `sdgfrac simulate [SPEC.toml] [--set key=value ...] [--out DIR] [--json]`:
-// one realisation; prints the metrics of DESIGN §6 (one JSON object with
+// one realisation; prints the metrics of docs/design.md, "Metrics" (one JSON object with
 // --json) and writes its bulk data (mesh, strength field, crack network,
 // energy history) as HDF5 + XDMF under DIR.
 #include <cmath>

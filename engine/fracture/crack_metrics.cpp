@@ -1,4 +1,4 @@
-// Crack-network metrics (DESIGN §6).
+// Crack-network metrics (docs/design.md, "Metrics").
 #include "sdgfrac/fracture/crack_metrics.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Interface point update over a swept facet interval (DESIGN §8).
+// Interface point update over a swept facet interval (docs/design.md, "Formulation").
 #include "sdgfrac/fracture/interface_state.hpp"
 
 #include <algorithm>

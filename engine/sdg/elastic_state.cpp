@@ -1,4 +1,4 @@
-// Plane-strain elastic medium: compliance, flux matrix Phi(N), energy (DESIGN §8).
+// Plane-strain elastic medium: compliance, flux matrix Phi(N), energy (docs/design.md, "Formulation").
 #include "sdgfrac/sdg/elastic_state.hpp"
 
 #include <cmath>

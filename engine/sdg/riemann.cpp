@@ -1,4 +1,4 @@
-// Riemann solutions on an edge (paper §2.1.1, DESIGN §8). All formulas act
+// Riemann solutions on an edge (paper §2.1.1, docs/design.md, "Formulation"). All formulas act
 // per component i of the local frame (i = 0 normal, i = 1 tangent), with the
 // characteristic values s - Z v carried into the edge from side + and s + Z v
 // from side - (n points from + to -).
@@ -13,7 +13,7 @@ RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus) {
   for (int i = 0; i < 2; ++i) {
     const double zp = plus.impedance[i], zm = minus.impedance[i];
     const double sum = zp + zm;
-    // s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-): eq. (3a), corrected (DESIGN §8)
+    // s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-): eq. (3a), corrected (docs/design.md, "Formulation")
     target.traction[i] = (zm * plus.traction[i] + zp * minus.traction[i]) / sum +
                          zp * zm * (minus.velocity[i] - plus.velocity[i]) / sum;
     // v* = (s- - s+)/(Z+ + Z-) + (Z+ v+ + Z- v-)/(Z+ + Z-): eq. (3b)
@@ -72,7 +72,7 @@ RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const Riema
 }
 
 double interface_dissipation(const RiemannSide& plus, const RiemannSide& minus, const RiemannTarget& target) {
-  // Energy the DG facet terms remove per unit area and time (DESIGN §8):
+  // Energy the DG facet terms remove per unit area and time (docs/design.md, "Formulation"):
   // (s* - s+).(v*+ - v+) on side + and -(s* - s-).(v*- - v-) on side -.
   return (target.traction - plus.traction).dot(target.velocity_plus - plus.velocity) -
          (target.traction - minus.traction).dot(target.velocity_minus - minus.velocity);

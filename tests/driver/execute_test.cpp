@@ -1,5 +1,5 @@
 // Failure capture around one realisation: the wall-clock observer, and which
-// result values make a realisation failed (DESIGN §7, issue 5).
+// result values make a realisation failed (docs/design.md, "Campaigns and store", issue 5).
 #include <gtest/gtest.h>
 
 #include <atomic>

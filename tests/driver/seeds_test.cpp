@@ -1,4 +1,4 @@
-// Seed derivation (DESIGN §7): counter-based, per (master, design point,
+// Seed derivation (docs/design.md, "Campaigns and store"): counter-based, per (master, design point,
 // realisation, stream); no collisions; independent of how many are derived.
 #include <gtest/gtest.h>
 

@@ -33,7 +33,7 @@ InputError expect_input_error(F&& f) {
 
 TEST(RealisationSpec, DefaultMaterialGivesThePapersWaveSpeeds) {
   // E = 20 GPa, nu = 0.2, rho = 2500: lambda = 5.556 GPa, mu = 8.333 GPa,
-  // c_d = 2981 m/s, c_s = 1826 m/s (DESIGN §2, eq. (1)).
+  // c_d = 2981 m/s, c_s = 1826 m/s (docs/design.md, "Problem and defaults", eq. (1)).
   Material m;
   EXPECT_NEAR(m.lambda(), 5.556e9, 0.001e9);
   EXPECT_NEAR(m.mu(), 8.333e9, 0.001e9);

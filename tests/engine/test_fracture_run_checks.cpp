@@ -453,7 +453,7 @@ TEST(FractureRunChecks, EnergyBalanceOfAFracturingRun) {
   EXPECT_NEAR(f.energy_balance_error, std::abs(imbalance(f)), 1e-12);
 }
 
-// Activation times from the edges' damage times (DESIGN §6; crack_metrics.hpp):
+// Activation times from the edges' damage times (docs/design.md, "Metrics"; crack_metrics.hpp):
 // an edge has a damage time exactly when it ended fully damaged, no earlier
 // than the growth event that made it and no later than the run; active
 // perforations have an activation time in the run, inactive ones none, and

@@ -38,7 +38,7 @@ inline mesh::Mesh crack_line_mesh(int n, bool tag_as_perforation, std::vector<in
 
 /// The reference material, its incident pulse and the n x n crack-line mesh.
 struct CrackLine {
-  Material material;
+  sdg::Material material;
   sdg::ElasticMedium medium = sdg::ElasticMedium::from(material);
   sdg::PlaneWave incident{medium, sdg::WaveType::pressure, 0.0, pulse};
   mesh::Mesh mesh;

@@ -18,6 +18,8 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using sdg::Loading;
+using sdg::Material;
 using sdg::State;
 
 namespace {
@@ -104,7 +106,7 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
 }
 
 TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
-  // DESIGN §1: same spec, same numbers, whatever the scheduling. Damaging
+  // docs/design.md, "Entry point": same spec, same numbers, whatever the scheduling. Damaging
   // crack line (finite strength) so that D, jump, energies and modes all move.
   CrackLine s(false);
   auto run_on = [&](int threads) {

@@ -9,6 +9,8 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using sdg::Loading;
+using sdg::Material;
 
 namespace {
 constexpr double pi = 3.14159265358979323846;

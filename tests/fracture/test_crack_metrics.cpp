@@ -45,7 +45,7 @@ NetworkOptions options() {
 
 TEST(CrackMetrics, UngrownPerforationsGiveNoCracksAndTheirOwnReach) {
   Builder b;
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, options(), m);
   EXPECT_EQ(m.active_perforations, 0);
   EXPECT_EQ(m.crack_count, 0);
@@ -65,7 +65,7 @@ TEST(CrackMetrics, HandBuiltNetworkWithGrowthBranchingMicrocrackAndPartialDamage
   b.path(6, 9, 1, 0, 2);          // ... and right: a T at (6,9)
   b.path(1, 1, 1, 0, 2);          // a microcrack far from everything
   b.path(4, 6, -1, 0, 1, 0.5);    // half-damaged edge at perforation 2's tip (4,6)
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, options(), m);
   EXPECT_EQ(m.active_perforations, 2);
   EXPECT_TRUE(m.perforations[0].active);
@@ -100,7 +100,7 @@ TEST(CrackMetrics, ActivationNeedsGrowthOfAtLeastTheActivationLength) {
   b.path(8, 6, 1, 0, 1);  // one cell, h = 0.1667 m
   NetworkOptions o = options();
   o.activation_length = 0.2;
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, o, m);
   EXPECT_EQ(m.active_perforations, 0);
   o.activation_length = h;  // exactly reached
@@ -117,7 +117,7 @@ TEST(CrackMetrics, BranchAtThePerforationTipAndLoopsCountOnce) {
   // A loop hanging off perforation 0's tip: stem (8,6)-(9,6), loop (9,6)-(10,6)-(10,7)-(9,7)-(9,6).
   b.path(8, 6, 1, 0, 1);
   b.path(9, 6, 1, 0, 1), b.path(10, 6, 0, 1, 1), b.path(10, 7, -1, 0, 1), b.path(9, 7, 0, -1, 1);
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, options(), m);
   EXPECT_EQ(m.branching_events, 2);  // tip (6,4) has degree 3; (9,6) has degree 3
   EXPECT_EQ(m.crack_count, 2 + 2);   // two branches at the tip; stem + loop
@@ -145,7 +145,7 @@ TEST(CrackMetrics, ActivationTimesComeFromTheEdgesDamageTimes) {
   auto pressure = [](double t) { return 1e11 * t; };  // 10 MPa at 1e-4 s
   NetworkOptions o = options();
   o.activation_length = 0.25;
-  Metrics m;
+  NetworkMetrics m;
   activation_from_damage_times(b.g.mesh, b.net, o, pressure, m);
   ASSERT_EQ(m.perforations.size(), 4u);
   EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 5e-4);
@@ -165,7 +165,7 @@ TEST(CrackMetrics, ActivationTimesComeFromTheEdgesDamageTimes) {
 TEST(CrackMetrics, NoGrowthMeansNoActivationAndNoBreakdown) {
   Builder b;
   b.net.damaged_at.assign(b.net.edges.size(), 0.0);
-  Metrics m;
+  NetworkMetrics m;
   activation_from_damage_times(b.g.mesh, b.net, options(), [](double) { return 1.0; }, m);
   EXPECT_TRUE(std::isnan(m.breakdown_pressure));
   for (const auto& p : m.perforations) EXPECT_TRUE(std::isnan(p.activation_time));
@@ -178,7 +178,7 @@ TEST(CrackMetrics, NetworkEdgeThatIsNoMeshEdgeIsRejected) {
   Builder b;
   b.net.edges.push_back({0, 100});
   b.net.damage.push_back(1.0);
-  Metrics m;
+  NetworkMetrics m;
   EXPECT_THROW(network_metrics(b.g.mesh, b.net, options(), m), std::invalid_argument);
 }
 
@@ -198,7 +198,7 @@ NetworkOptions with_process_zone() {
 TEST(CrackMetrics, ProcessZoneConnectedCrackCountsAsBefore) {
   Builder b;
   b.path(8, 6, 1, 0, 2);  // perforation 0 (+x, tip (8,6)) grows 2 cells from its tip
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, with_process_zone(), m);
   EXPECT_TRUE(m.perforations[0].active);
   EXPECT_EQ(m.active_perforations, 1);
@@ -210,7 +210,7 @@ TEST(CrackMetrics, CrackStartingOneElementAheadOfTheTipActivatesThePerforation) 
   Builder b;
   b.path(9, 6, 1, 0, 2);  // (9,6) -> (11,6): the edge (8,6)-(9,6) at the tip is not cracked
   NetworkOptions o = with_process_zone();
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, o, m);
   EXPECT_TRUE(m.perforations[0].active);  // its nearest vertex is h ahead, on the axis
   EXPECT_EQ(m.microcracks, 0);
@@ -239,7 +239,7 @@ TEST(CrackMetrics, OffAxisMicrocrackNextToTheTipDoesNotCount) {
   // away: no vertex in the zone, although the crack is longer than L_act and next to the tip.
   b.path(8, 7, 1, 0, 2);
   b.path(10, 7, 0, 1, 1);
-  Metrics m;
+  NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, with_process_zone(), m);
   EXPECT_FALSE(m.perforations[0].active);
   EXPECT_EQ(m.active_perforations, 0);
@@ -252,7 +252,7 @@ TEST(CrackMetrics, BranchJoiningTwoPerforationsGrowsBoth) {
   // From perforation 0's tip (8,6) up to (8,8) and across to perforation 1's tip (6,8): 4 cells.
   b.path(8, 6, 0, 1, 2);
   b.path(8, 8, -1, 0, 2);
-  Metrics m;
+  NetworkMetrics m;
   NetworkOptions o = with_process_zone();
   o.activation_length = 0.5;  // 3 h: reached only by counting the whole 4 h branch for each
   network_metrics(b.g.mesh, b.net, o, m);
@@ -270,7 +270,7 @@ TEST(CrackMetrics, ActivationTimeOfACrackStartedAheadOfTheTip) {
   b.net.damaged_at.assign(b.net.edges.size(), 0.0);
   b.path(9, 6, 1, 0, 1), b.net.damaged_at.push_back(2e-4);  // one element ahead of tip 0
   b.path(10, 6, 1, 0, 1), b.net.damaged_at.push_back(3e-4);
-  Metrics m;
+  NetworkMetrics m;
   activation_from_damage_times(b.g.mesh, b.net, with_process_zone(), [](double t) { return 1e11 * t; }, m);
   EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 3e-4);  // growth h at 2e-4, 2 h >= 1.5 h at 3e-4
   EXPECT_DOUBLE_EQ(m.breakdown_pressure, 30e6);

@@ -54,7 +54,7 @@ TEST(Damage, ClosedFormComposesOverSubsteps) {
 }
 
 TEST(Damage, RateNeverExceedsInverseRelaxationTime) {
-  // dD/dt <= 1/tau_r (DESIGN §4): over dt the increase is at most dt/tau_r.
+  // dD/dt <= 1/tau_r (docs/design.md, "Fracture"): over dt the increase is at most dt/tau_r.
   const double tau = 30e-6, a = 10.0;
   for (double dt : {1e-7, 1e-6, 1e-5}) EXPECT_LE(advance_damage(0.0, 1.0, dt, tau, a), dt / tau);
   EXPECT_DOUBLE_EQ(damage_rate(0.2, 0.2, tau, a), 0.0);

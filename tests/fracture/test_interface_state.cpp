@@ -1,4 +1,4 @@
-// Crack interface state: quadrature, frames, the swept intervals of DESIGN §8,
+// Crack interface state: quadrature, frames, the swept intervals of docs/design.md, "Formulation",
 // the point update, perforations and pressure in new cracks.
 #include <gtest/gtest.h>
 
@@ -10,6 +10,8 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using sdg::Loading;
+using sdg::Material;
 using Eigen::Vector2d;
 
 namespace {

@@ -4,7 +4,7 @@
 // tensile P pulse:
 //  - with nothing to correct it is the plain solve, bit for bit;
 //  - the damage it computes converges in time at second order where the
-//    lagged single solve converges at first order (DESIGN §8: the lag errs
+//    lagged single solve converges at first order (docs/design.md, "Formulation": the lag errs
 //    by (tent duration)/tau_r per tent);
 //  - the energy balance of a fracturing run is no worse;
 //  - 1 and 2 threads give the same bits.
@@ -25,6 +25,8 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using sdg::Loading;
+using sdg::Material;
 using sdg::State;
 
 namespace {

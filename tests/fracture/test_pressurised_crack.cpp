@@ -14,6 +14,8 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using sdg::Loading;
+using sdg::Material;
 
 namespace {
 

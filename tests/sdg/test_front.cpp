@@ -1,4 +1,4 @@
-// The front and the per-triangle pitch bound (DESIGN §3).
+// The front and the per-triangle pitch bound (docs/design.md, "Spacetime DG").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Riemann solutions of paper §2.1.1 / DESIGN §8 against their defining properties.
+// Riemann solutions of paper §2.1.1 / docs/design.md, "Formulation" against their defining properties.
 #include <gtest/gtest.h>
 
 #include <random>

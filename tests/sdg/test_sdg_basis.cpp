@@ -98,7 +98,7 @@ TEST(BernsteinBasis, ReferenceDerivativeMatricesGiveTheMeanGradients) {
 }
 
 TEST(ElasticState, FluxMatrixIsSymmetricInTheEnergyInnerProductAndTimeBlockIsTheCompliance) {
-  sdgfrac::Material mat;
+  sdgfrac::sdg::Material mat;
   const ElasticMedium m = ElasticMedium::from(mat);
   // Weighted inner product: sigma:tau counts the xy component twice.
   Eigen::Matrix<double, 5, 5> w = Eigen::Matrix<double, 5, 5>::Identity();
@@ -118,7 +118,7 @@ TEST(ElasticState, FluxMatrixIsSymmetricInTheEnergyInnerProductAndTimeBlockIsThe
 
 TEST(ElasticState, SpacelikeFluxIsPositiveDefinite) {
   // |n| < n_t / c_d: all characteristics cross the facet one way.
-  sdgfrac::Material mat;
+  sdgfrac::sdg::Material mat;
   const ElasticMedium m = ElasticMedium::from(mat);
   Eigen::Matrix<double, 5, 5> w = Eigen::Matrix<double, 5, 5>::Identity();
   w(2, 2) = 2;
@@ -130,7 +130,7 @@ TEST(ElasticState, SpacelikeFluxIsPositiveDefinite) {
 }
 
 TEST(PlaneWave, ExactSolutionsSatisfyTheEquationsByFiniteDifferences) {
-  sdgfrac::Material mat;
+  sdgfrac::sdg::Material mat;
   const ElasticMedium m = ElasticMedium::from(mat);
   for (WaveType type : {WaveType::pressure, WaveType::shear}) {
     PlaneWave wave{m, type, 0.4, [](double xi) { return 1e-4 * std::sin(2 * M_PI * xi); }};

@@ -137,7 +137,7 @@ double capacitance_vs_dense_difference(const Mesh& mesh, int order, const EdgeTa
   bc.outer = BoundaryCondition::pressure([](double t) { return 1e6 * t * 1e4; });
   TentSolverSetup fast, dense;
   fast.mesh = dense.mesh = &mesh;
-  fast.medium = dense.medium = ElasticMedium::from(sdgfrac::Material{});
+  fast.medium = dense.medium = ElasticMedium::from(sdgfrac::sdg::Material{});
   fast.boundary = dense.boundary = &bc;
   fast.edge_model = dense.edge_model = model;
   dense.dense_reference = true;

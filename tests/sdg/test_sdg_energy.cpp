@@ -97,7 +97,7 @@ TEST(EnergyBalance, EnergyGainIsTheBoundaryWorkLessANonNegativeSmallDissipation)
   const sdgfrac::mesh::Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 12, 12);
   RunSetup setup;
   setup.mesh = &mesh;
-  const double cd = sdgfrac::Material{}.dilatational_speed();
+  const double cd = sdgfrac::sdg::Material{}.dilatational_speed();
   const double ramp = 0.5 / cd;
   setup.boundary.outer = BoundaryCondition::pressure([=](double t) { return 1e6 * std::min(t / ramp, 1.0); });
   ElastodynamicsRun run(setup);

@@ -8,7 +8,7 @@
 using namespace sdgfrac::sdg;
 
 namespace {
-const sdgfrac::InSituStress anisotropic{2.425e6, 1.5};
+const sdgfrac::sdg::InSituStress anisotropic{2.425e6, 1.5};
 constexpr double a = 0.1;
 }  // namespace
 

@@ -20,7 +20,7 @@ using namespace sdgfrac::sdg;
 namespace {
 
 double plane_wave_error(WaveType type, int order, int cells, double safety, double* relative = nullptr) {
-  sdgfrac::Material material;
+  sdgfrac::sdg::Material material;
   const ElasticMedium medium = ElasticMedium::from(material);
   // One wavelength of 1 m across the unit square, oblique to the mesh.
   PlaneWave wave{medium, type, 0.5, [](double xi) { return 1e-5 * std::sin(2 * M_PI * xi); }};

@@ -48,7 +48,7 @@ double top_error(const Mesh& mesh, const FrontSolution& front, const Tent& tent,
 }
 
 void check_polynomial_wave(int order, WaveType type, bool boundary_vertex) {
-  sdgfrac::Material material;
+  sdgfrac::sdg::Material material;
   const ElasticMedium medium = ElasticMedium::from(material);
   // Degree-p profile: w(xi) = a + b xi + c xi^2 (c = 0 for p = 1).
   const double c2 = order >= 2 ? 3e-4 : 0.0;
@@ -91,7 +91,7 @@ TEST(SingleTent, ReproducesPlaneWavesAtAnAbsorbingBoundaryWithExactExteriorState
 
 TEST(SingleTent, QuadraticWaveIsNotReproducedByOrderOne) {
   // The checks above can fail: a degree-1 basis cannot hold a quadratic wave.
-  sdgfrac::Material material;
+  sdgfrac::sdg::Material material;
   const ElasticMedium medium = ElasticMedium::from(material);
   PlaneWave wave{medium, WaveType::pressure, 0.3, [](double xi) { return 1e-5 + 2e-4 * xi + 3e-3 * xi * xi; }};
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 4, 4);

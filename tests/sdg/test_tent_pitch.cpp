@@ -18,7 +18,7 @@
 namespace sdgfrac::sdg {
 namespace {
 
-constexpr double c_d = 2981.0;  // m/s, DESIGN §2
+constexpr double c_d = 2981.0;  // m/s, docs/design.md, "Problem and defaults"
 
 /// Keeps its own copy of the front and checks every tent against it:
 /// causality of every star triangle (independent slope formula), the

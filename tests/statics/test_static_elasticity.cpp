@@ -6,11 +6,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
 #include "sdgfrac/statics/static_elasticity.hpp"
 
 using namespace sdgfrac;
 using namespace sdgfrac::statics;
+using sdg::InSituStress;
+using sdg::Material;
 
 namespace {
 

@@ -129,7 +129,7 @@ FactorRoles recognise_factors(const std::vector<std::string>& factor_names);
 /// Throws std::invalid_argument for invalid options (confidence, half-widths, gallery < 0).
 CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& options);
 
-/// Metrics every report shows first (DESIGN §6): crack_count, microcracks,
+/// Metrics every report shows first (docs/design.md, "Metrics"): crack_count, microcracks,
 /// branching_events, fracture_length, radial_reach.
 const std::vector<std::string>& key_metrics();
 

@@ -1,5 +1,5 @@
 #pragma once
-// Monte Carlo statistics of a campaign (DESIGN §7 "Reports"): binomial
+// Monte Carlo statistics of a campaign (docs/design.md, "Campaigns and store"; docs/reports.md): binomial
 // proportions with Wilson and Clopper-Pearson intervals, sample moments and
 // quantiles with standard errors, and the number of realisations a design
 // point needs for a requested interval half-width. The driver's end-of-

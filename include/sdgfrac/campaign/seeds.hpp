@@ -1,5 +1,5 @@
 #pragma once
-// Seeds of a campaign's random streams (DESIGN §7). Every stream of a
+// Seeds of a campaign's random streams (docs/design.md, "Campaigns and store"). Every stream of a
 // realisation is a pure function of (master seed, design point, realisation
 // index, stream name): a hash chain of SplitMix64 finalisers over the tuple.
 // No sequential generator is shared between realisations, so a realisation's

@@ -1,5 +1,5 @@
 #pragma once
-// The engine's one entry point (DESIGN §1): a pure function of its inputs.
+// The engine's one entry point (docs/design.md, "Entry point"): a pure function of its inputs.
 // Same spec => bit-identical result, whatever the scheduling around it.
 #include <array>
 #include <cstdint>
@@ -17,7 +17,7 @@ namespace sdgfrac {
 
 using fracture::PerforationMetrics;
 
-/// Metrics of DESIGN §6. Values the engine does not compute (yet) are NaN.
+/// The metrics of docs/design.md, "Metrics". Values the engine does not compute (yet) are NaN.
 /// The network metrics (active_perforations ... breakdown_pressure, perforations)
 /// are the fracture layer's (fracture/crack_network.hpp).
 struct Metrics : fracture::NetworkMetrics {

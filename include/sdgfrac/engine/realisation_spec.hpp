@@ -1,7 +1,7 @@
 #pragma once
-// Everything one engine run depends on (DESIGN §1): geometry, material,
+// Everything one engine run depends on (docs/design.md, "Entry point"): geometry, material,
 // loading, damage and nucleation models, numerics, output and seeds. The
-// defaults are the paper's problem (§3) with the values DESIGN §2/§4 chose
+// defaults are the paper's problem (§3) with the values docs/design.md, "Problem and defaults", "Fracture" chose
 // where the paper is silent. All quantities SI.
 #include <cstdint>
 #include <string>
@@ -70,7 +70,7 @@ struct RealisationSpec {
   Numerics numerics;
   Output output;
   Seeds seeds;
-  double activation_length = 0.05;  ///< L_act: growth that makes a perforation active [m] (DESIGN §6)
+  double activation_length = 0.05;  ///< L_act: growth that makes a perforation active [m] (docs/design.md, "Metrics")
   double process_zone_length = 0.0;  ///< l_pz of the near-tip process zone [m]; 0 = 2 mesh.h_min
 
   /// l_pz in use: the key, or 2 h_min when it is 0 (docs/fracture.md, "Crack-network metrics").

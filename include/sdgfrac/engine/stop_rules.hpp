@@ -2,7 +2,7 @@
 // Stop rules of a realisation (docs/quasi-static-start.md, "Stop rules"): besides the
 // hard limit numerics.end_time,
 //  - numerics.stop_after_breakdown = Delta_b: stop once t >= t_b + Delta_b,
-//    t_b the breakdown (the first perforation activation, DESIGN §6);
+//    t_b the breakdown (the first perforation activation, docs/design.md, "Metrics");
 //  - numerics.stop_when_quiet = Delta_q: stop once t >= max(t_r, t_g) + Delta_q,
 //    t_g the last growth (a new crack edge, or an edge becoming fully
 //    damaged): nothing has grown for Delta_q while p = p_max.

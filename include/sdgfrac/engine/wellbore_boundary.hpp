@@ -1,5 +1,5 @@
 #pragma once
-// Boundary conditions of the paper's wellbore problem (DESIGN §2, issue 3):
+// Boundary conditions of the paper's wellbore problem (docs/design.md, "Problem and defaults", issue 3):
 // pressure p(t) = p_max min(t / t_r, 1) on the wall and on the perforation
 // faces; the far field absorbing against the Kirsch state (or carrying its
 // traction). Shared by run_realisation and the benchmarks, so that the runs

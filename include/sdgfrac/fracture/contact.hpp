@@ -6,7 +6,7 @@
 // sdg::bonded_target and sdg::separation_target; this file adds contact-slip
 // with Coulomb friction, the choice of the debonded mode and the blend (5).
 //
-// Characteristics (DESIGN §8, consistent with (4b)): per component i,
+// Characteristics (docs/design.md, "Formulation", consistent with (4b)): per component i,
 //   s*^i = s^{i+} + Z^{i+} (v*^{i+} - v^{i+})   (carried from side +)
 //   s*^i = s^{i-} - Z^{i-} (v*^{i-} - v^{i-})   (carried from side -)
 // The jump rate of delta = u- - u+ is w = v*- - v*+, and the power the

@@ -3,7 +3,7 @@
 // (sdg::EdgeTargetModel): crack edges of a CrackInterface get the interface
 // targets (5) with lagged damage and lagged debonded mode (affine in the
 // traces, as the kernel requires), and after each tent their points are
-// advanced over exactly the swept intervals (DESIGN §8).
+// advanced over exactly the swept intervals (docs/design.md, "Formulation").
 //
 //   CrackInterface cracks(mesh, spec.damage, spec.loading, strength);
 //   CrackEdgeModel model(cracks);

@@ -1,5 +1,5 @@
 #pragma once
-// Nucleation and propagation after a tent (paper §2.2, Fig. 2; DESIGN §4):
+// Nucleation and propagation after a tent (paper §2.2, Fig. 2; docs/design.md, "Fracture"):
 // when vertex V has been pitched to t_top, its stress there gives the
 // effective stress s(theta) over all planes (nucleation.hpp); every local
 // maximum above s_bar(V) requests a crack along its plane; a request takes

@@ -3,7 +3,7 @@
 // quadrature-point state (interface_state.hpp), the traction their open faces
 // carry, and the Riemann targets the tent solve uses on their vertical facets.
 //
-// Use from the tent solve (DESIGN §3, §8), for a crack edge of a tent's star:
+// Use from the tent solve (docs/design.md, "Spacetime DG", "Formulation"), for a crack edge of a tent's star:
 //  1. at every facet quadrature point (xi, t): targets(edge, xi, t, plus, minus)
 //     gives s*, v*± of (5) with the lagged damage and lagged debonded mode
 //     (affine in the traces, as sdg::EdgeTargetModel requires);
@@ -172,7 +172,7 @@ class CrackInterface {
   double dissipated_energy() const;
   double fluid_work() const;
 
-  /// The crack network for the result (DESIGN §6): edges, mean D, mean normal
+  /// The crack network for the result (docs/design.md, "Metrics"): edges, mean D, mean normal
   /// jump, perforation index of perforation edges (-1 otherwise; crack_metrics.hpp's
   /// assign_perforations fills the rest).
   CrackNetwork network() const;

@@ -1,5 +1,5 @@
 #pragma once
-// Crack-network metrics of DESIGN §6, pure functions of the mesh and the
+// Crack-network metrics of docs/design.md, "Metrics", pure functions of the mesh and the
 // crack network (edges, per-edge damage; perforations from the mesh tags).
 //
 // Definitions (docs/fracture.md has the reasoning):
@@ -67,7 +67,7 @@ void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& network, const 
 /// graph at t exactly when damaged_at <= t). Needs network.damaged_at.
 CrackNetwork network_at(const CrackNetwork& network, double t);
 
-/// Activation time of each perforation active at the end (DESIGN §6): the
+/// Activation time of each perforation active at the end (docs/design.md, "Metrics"): the
 /// earliest damaged_at at which its network's growth reached L_act
 /// (perforation_growth of network_at(t) is non-decreasing in t, so a
 /// bisection over the edges' damaged_at times), and the breakdown pressure

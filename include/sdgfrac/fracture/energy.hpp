@@ -1,5 +1,5 @@
 #pragma once
-// Energy bookkeeping on crack interfaces (for the energy balance of DESIGN §6).
+// Energy bookkeeping on crack interfaces (for the energy balance of docs/design.md, "Metrics").
 //
 // Power per unit length that the interface takes from the bulk: P = s* . w,
 // with w = v*- - v*+ the rate of the jump delta = u- - u+ (the bulk on side +

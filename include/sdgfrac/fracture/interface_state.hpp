@@ -1,6 +1,6 @@
 #pragma once
 // State of crack interfaces on mesh edges and its update over the vertical
-// facets of tents (DESIGN §8). Each crack edge carries fixed Gauss-Legendre
+// facets of tents (docs/design.md, "Formulation"). Each crack edge carries fixed Gauss-Legendre
 // points along it; each point holds the damage D, the displacement jump
 // delta = u- - u+ (local frame), the time up to which it has been advanced and
 // the energies of energy.hpp.

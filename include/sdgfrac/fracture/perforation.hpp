@@ -1,5 +1,5 @@
 #pragma once
-// Perforations (DESIGN §2, paper §3): pre-existing, fully debonded (D = 1)
+// Perforations (docs/design.md, "Problem and defaults", paper §3): pre-existing, fully debonded (D = 1)
 // straight cracks from the wellbore wall whose faces carry the wellbore
 // pressure p(t). In the local frame of a crack edge the faces then carry
 // S = (-p(t), 0) (S^1 = -p: a compressive normal traction). The contact

@@ -1,5 +1,5 @@
 #pragma once
-// Riemann targets as affine maps of the traces (DESIGN §8). For a fixed
+// Riemann targets as affine maps of the traces (docs/design.md, "Formulation"). For a fixed
 // contact mode (and fixed D in (5)) every target of paper §2.1.1 is affine
 // in the traces of the two sides,
 //     y = J x + y0,  x = (s+, v+, s-, v-),  y = (s*, v*+, v*-),

@@ -3,7 +3,7 @@
 // coordinates: B_alpha = p! / (alpha_0! ... alpha_d!) lambda^alpha, |alpha| = p.
 // On a tetrahedron they span P_p(x, y, t); the ones with alpha_k = 0 restrict
 // on the face opposite vertex k to the face's own Bernstein basis and all
-// others vanish there, which makes facet traces (the front data, DESIGN §3)
+// others vanish there, which makes facet traces (the front data, docs/design.md, "Spacetime DG")
 // plain sub-vectors of the coefficients.
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Boundary conditions of the tent solve, all through boundary Riemann
-// solutions (paper §2.1.1, DESIGN §2/§8), chosen per edge tag:
+// solutions (paper §2.1.1, docs/design.md, "Problem and defaults", "Formulation"), chosen per edge tag:
 //  - traction: prescribed traction S (eq. (4) for one side): the wellbore
 //    wall under p(t) (S = -p n), a traction-free boundary (S = 0), or the
 //    in-situ traction on the outer boundary (OuterBoundary::traction);

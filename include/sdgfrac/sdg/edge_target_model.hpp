@@ -38,7 +38,7 @@ struct EdgePoint {
   double t = 0;        ///< time
 };
 
-/// What one tent did to one overridden edge (DESIGN §8 "damage along an
+/// What one tent did to one overridden edge (docs/design.md, "Formulation" "damage along an
 /// edge"): the vertical facet (V_old, V_new, A) sweeps, at edge parameter s,
 /// the time interval [t_old(s), t_new(s)] (length zero at A's end), and the
 /// solved traces and targets are known everywhere on it.

@@ -1,5 +1,5 @@
 #pragma once
-// The elastodynamic state and its spacetime flux (DESIGN §8).
+// The elastodynamic state and its spacetime flux (docs/design.md, "Formulation").
 //
 // q = (sigma_xx, sigma_yy, sigma_xy, v_x, v_y): plane strain, isotropic.
 // Symmetric hyperbolic form with the compliance S = C^-1:

@@ -1,5 +1,5 @@
 #pragma once
-// One elastodynamic simulation on a space mesh (DESIGN §3): owns the material,
+// One elastodynamic simulation on a space mesh (docs/design.md, "Spacetime DG"): owns the material,
 // boundary conditions, the front solution store and the tent solver, drives
 // the causal front with advance_front(), and measures on flat fronts:
 // evaluation, energy, boundary work, L2 / energy-norm errors against exact

@@ -1,10 +1,10 @@
 #pragma once
-// The front (DESIGN §3): one time tau per mesh vertex. Its piecewise-linear
+// The front (docs/design.md, "Spacetime DG"): one time tau per mesh vertex. Its piecewise-linear
 // interpolant t = tau(x) is the spacetime surface below which the solution is
 // known. The front must stay causal (spacelike): on every triangle K
 //     |grad tau|_K <= safety / c_max,
 // with c_max the fastest characteristic speed (c_d). Only then is the upwind
-// state the exact numerical flux on the front (DESIGN §8).
+// state the exact numerical flux on the front (docs/design.md, "Formulation").
 //
 // The small pure functions below are the geometry of one triangle; `Front`
 // owns the times and caches the barycentric gradients of every triangle.
@@ -33,7 +33,7 @@ Eigen::Vector2d time_gradient(const std::array<Eigen::Vector2d, 3>& grad_lambda,
 /// Throws std::invalid_argument unless c_max > 0 and 0 < safety <= 1.
 double causal_slope(double c_max, double safety);
 
-/// Pitch bound of one triangle (DESIGN §3): the largest time t at which
+/// Pitch bound of one triangle (docs/design.md, "Spacetime DG"): the largest time t at which
 /// vertex `i` of the triangle can stand, the other two fixed at their times,
 /// with |grad tau| <= slope. On the triangle grad tau(t) = (t - t_i) grad
 /// lambda_i + grad tau(t_i) is affine in t, so |grad tau|^2 = slope^2 is a

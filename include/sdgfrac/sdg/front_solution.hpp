@@ -1,5 +1,5 @@
 #pragma once
-// Data on the front (DESIGN §3): every front triangle keeps the solution of
+// Data on the front (docs/design.md, "Spacetime DG"): every front triangle keeps the solution of
 // the spacetime tetrahedron right below it, as the trace of that tetrahedron's
 // polynomial on the front triangle (a polynomial of total degree p on the
 // triangle, Bernstein coefficients over the mesh triangle's vertices

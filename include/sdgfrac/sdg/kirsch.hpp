@@ -1,5 +1,5 @@
 #pragma once
-// Kirsch solution (DESIGN §2): plane-strain static stress around an unloaded,
+// Kirsch solution (docs/design.md, "Problem and defaults"): plane-strain static stress around an unloaded,
 // traction-free circular hole of radius a at the origin, under far-field
 // compression sigma_xx = -sigma_H, sigma_yy = -sigma_h. With
 // S1 = -sigma_H, S2 = -sigma_h, P = (S1 + S2)/2, Q = (S1 - S2)/2 and theta

@@ -1,5 +1,5 @@
 #pragma once
-// Predictor-corrector tent solve (DESIGN §8, docs/predictor-corrector.md):
+// Predictor-corrector tent solve (docs/design.md, "Formulation", docs/predictor-corrector.md):
 // a TentSolver that solves every tent whose star has an overridden edge
 // twice, so that the interface state an edge model holds fixed during one
 // solve (the damage D in the targets (5)) can be taken at mid-tent instead

@@ -1,5 +1,5 @@
 #pragma once
-// Riemann solutions on an edge (paper §2.1.1, DESIGN §8), in the edge's local
+// Riemann solutions on an edge (paper §2.1.1, docs/design.md, "Formulation"), in the edge's local
 // frame: component 0 along the spatial normal n (pointing from side + to
 // side -), component 1 along the tangent. Pure functions of the traces.
 #include <Eigen/Core>
@@ -21,7 +21,7 @@ struct RiemannTarget {
 };
 
 /// Bonded / contact-stick solution, eq. (3), with (3a) in its dimensionally
-/// correct form (DESIGN §8): s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-),
+/// correct form (docs/design.md, "Formulation"): s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-),
 /// v* = (s- - s+)/(Z+ + Z-) + (Z+ v+ + Z- v-)/(Z+ + Z-), per component.
 RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus);
 

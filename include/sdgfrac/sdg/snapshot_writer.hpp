@@ -1,5 +1,5 @@
 #pragma once
-// Flat-front output (DESIGN §3, §7): field snapshots in one HDF5 file plus an
+// Flat-front output (docs/design.md, "Spacetime DG", "Campaigns and store"): field snapshots in one HDF5 file plus an
 // XDMF temporal collection beside it (ParaView), and the energy history.
 //
 // The DG fields are discontinuous across every edge, so snapshots hold CELL

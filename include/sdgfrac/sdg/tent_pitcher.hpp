@@ -1,5 +1,5 @@
 #pragma once
-// Causal tent pitching (DESIGN §3; docs/tent-pitching.md has the argument).
+// Causal tent pitching (docs/design.md, "Spacetime DG"; docs/tent-pitching.md has the argument).
 //
 // Order: always pitch the lowest vertex of the whole front (ties broken by the
 // smaller vertex index). It is a local minimum of tau, and the order is a

@@ -1,6 +1,6 @@
 #pragma once
 // Advancing the front from the flat front t = 0 to the flat front t = end_time
-// (DESIGN §3): tents are pitched in one deterministic order (tent_pitcher.hpp)
+// (docs/design.md, "Spacetime DG"): tents are pitched in one deterministic order (tent_pitcher.hpp)
 // and handed to a solve callback, on one or more threads, along the tent
 // dependency graph. The sequence of tents (ids, vertices, times) depends only
 // on the mesh, wave speed, safety, end time and flat times, never on the

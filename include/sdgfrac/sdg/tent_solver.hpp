@@ -1,5 +1,5 @@
 #pragma once
-// The spacetime DG solve of one tent (DESIGN §3, §8; docs/formulation.md):
+// The spacetime DG solve of one tent (docs/design.md, "Spacetime DG", "Formulation"; docs/formulation.md):
 // all tetrahedra of the tent together, inflow from the front solution store,
 // Riemann targets on the vertical facets, new traces written back to the
 // store. A pure function of (tent, inflow traces, boundary data): tents

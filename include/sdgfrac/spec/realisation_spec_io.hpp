@@ -1,5 +1,5 @@
 #pragma once
-// The one TOML schema of a realisation (DESIGN §9): every field of
+// The one TOML schema of a realisation (docs/design.md, "Command line"): every field of
 // RealisationSpec has a dotted key ("loading.ramp_time") with a kind and a
 // physical dimension. `simulate` specs, the fixed part of campaign specs,
 // grid factors, sampled parameters and `--set key=value` all go through it.

@@ -1,5 +1,5 @@
 #pragma once
-// The campaign store (DESIGN §7, schema in docs/store.md): DIR/campaign.sqlite
+// The campaign store (docs/design.md, "Campaigns and store", schema in docs/store.md): DIR/campaign.sqlite
 // in WAL mode and DIR/bulk/realisation_<id>.{h5,xdmf}. Every change is one
 // SQLite transaction, and a realisation's results (status, metrics,
 // perforation rows, bulk file name) are committed together, so a killed run

@@ -96,7 +96,6 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     growth.check_tent(tent, front);
   };
   setup.edge_model = &crack_model;
-  setup.edge_model_advance = &crack_model;
   setup.predictor_corrector = spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
   setup.keep_going = keep_going;
 

@@ -20,14 +20,15 @@ CrackInterface::TraceFunction traces_of(const sdg::EdgeSweep& sweep) {
 }  // namespace
 
 sdg::RiemannTarget CrackEdgeModel::target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
-                                          const sdg::RiemannSide& minus) const {
+                                          const sdg::RiemannSide& minus, sdg::DamageView view) const {
   // Both layers use the same frame: n from triangles[0] to triangles[1],
   // tangent = n rotated by +90 deg = vertices[0] -> vertices[1], s = xi.
-  return cracks_->targets(at.edge, at.s, at.t, plus, minus).macroscopic;
+  return cracks_->targets(at.edge, at.s, at.t, plus, minus, view).macroscopic;
 }
 
-sdg::AffineTarget CrackEdgeModel::affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance) const {
-  return cracks_->affine_targets(at.edge, at.s, at.t, impedance);
+sdg::AffineTarget CrackEdgeModel::affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance,
+                                                sdg::DamageView view) const {
+  return cracks_->affine_targets(at.edge, at.s, at.t, impedance, view);
 }
 
 void CrackEdgeModel::advance(const sdg::EdgeSweep& sweep) {
@@ -36,16 +37,6 @@ void CrackEdgeModel::advance(const sdg::EdgeSweep& sweep) {
 
 void CrackEdgeModel::predict(const sdg::EdgeSweep& sweep) {
   cracks_->predict(sweep.edge, interval_of(sweep), traces_of(sweep));
-}
-
-sdg::RiemannTarget CrackEdgeModel::corrected_target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
-                                                    const sdg::RiemannSide& minus) const {
-  return cracks_->corrected_targets(at.edge, at.s, at.t, plus, minus).macroscopic;
-}
-
-sdg::AffineTarget CrackEdgeModel::corrected_affine_target(const sdg::EdgePoint& at,
-                                                          const Eigen::Vector2d& impedance) const {
-  return cracks_->corrected_affine_targets(at.edge, at.s, at.t, impedance);
 }
 
 void CrackEdgeModel::correct(const sdg::EdgeSweep& sweep) {

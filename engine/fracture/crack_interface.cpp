@@ -111,7 +111,11 @@ Eigen::Vector2d CrackInterface::open_traction(int edge, double t) const {
   return pressurised(edge) ? pressurised_face_traction(loading_.pressure(t)) : Eigen::Vector2d::Zero();
 }
 
-double CrackInterface::damage_at(int edge, double xi) const {
+double CrackInterface::damage_at(int edge, double xi, sdg::DamageView view) const {
+  if (view == sdg::DamageView::predicted) {
+    const Prediction& p = predictions_.at(static_cast<std::size_t>(edge));
+    if (!p.predicted.empty()) return interpolate_damage(rule_, p.corrected, xi);
+  }
   return interpolate_damage(rule_, crack(edge).points, xi);
 }
 
@@ -124,8 +128,8 @@ DebondedMode CrackInterface::mode_at(int edge, double xi) const {
 }
 
 InterfaceTargets CrackInterface::targets(int edge, double xi, double t, const RiemannSide& plus,
-                                         const RiemannSide& minus) const {
-  return targets_with_damage(edge, xi, t, plus, minus, damage_at(edge, xi));
+                                         const RiemannSide& minus, sdg::DamageView view) const {
+  return targets_with_damage(edge, xi, t, plus, minus, damage_at(edge, xi, view));
 }
 
 InterfaceTargets CrackInterface::targets_with_damage(int edge, double xi, double t, const RiemannSide& plus,
@@ -146,33 +150,28 @@ bool same_mode(const DebondedMode& a, const DebondedMode& b) {
 }
 }  // namespace
 
-bool CrackInterface::uniform_state(int edge) const {
+bool CrackInterface::uniform_state(int edge, sdg::DamageView view) const {
   const std::vector<InterfacePoint>& p = crack(edge).points;
+  if (view == sdg::DamageView::predicted && has_prediction(edge)) {
+    const std::vector<double>& corrected = predictions_.at(static_cast<std::size_t>(edge)).corrected;
+    return all_equal(corrected.size(), [&](std::size_t i) { return corrected[i]; }) &&
+           all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
+  }
   return all_equal(p.size(), [&](std::size_t i) { return p[i].damage; }) &&
          all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
 }
 
-bool CrackInterface::uniform_corrected_state(int edge) const {
-  if (!has_prediction(edge)) return uniform_state(edge);
-  const std::vector<InterfacePoint>& p = crack(edge).points;
-  const std::vector<double>& corrected = predictions_.at(static_cast<std::size_t>(edge)).corrected;
-  return all_equal(corrected.size(), [&](std::size_t i) { return corrected[i]; }) &&
-         all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
-}
 
 sdg::AffineTarget CrackInterface::affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
                                                              double damage) const {
   return interface_affine_in_mode(z, z, damage, open_traction(edge, t), model_.friction, mode_at(edge, xi));
 }
 
-sdg::AffineTarget CrackInterface::affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const {
-  return affine_targets_with_damage(edge, xi, t, z, damage_at(edge, xi));
+sdg::AffineTarget CrackInterface::affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z,
+                                                 sdg::DamageView view) const {
+  return affine_targets_with_damage(edge, xi, t, z, damage_at(edge, xi, view));
 }
 
-sdg::AffineTarget CrackInterface::corrected_affine_targets(int edge, double xi, double t,
-                                                           const Eigen::Vector2d& z) const {
-  return affine_targets_with_damage(edge, xi, t, z, corrected_damage_at(edge, xi));
-}
 
 std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const IntervalFunction& interval,
                                                             const TraceFunction& traces, DamageTargetRule rule,
@@ -259,15 +258,7 @@ void CrackInterface::predict(int edge, const IntervalFunction& interval, const T
   }
 }
 
-double CrackInterface::corrected_damage_at(int edge, double xi) const {
-  const Prediction& p = predictions_.at(static_cast<std::size_t>(edge));
-  return p.predicted.empty() ? damage_at(edge, xi) : interpolate_damage(rule_, p.corrected, xi);
-}
 
-InterfaceTargets CrackInterface::corrected_targets(int edge, double xi, double t, const RiemannSide& plus,
-                                                   const RiemannSide& minus) const {
-  return targets_with_damage(edge, xi, t, plus, minus, corrected_damage_at(edge, xi));
-}
 
 void CrackInterface::correct(int edge, const IntervalFunction& interval, const TraceFunction& traces) {
   Prediction& p = predictions_.at(static_cast<std::size_t>(edge));

@@ -23,14 +23,10 @@ ElastodynamicsRun::ElastodynamicsRun(RunSetup setup)
   ts.medium = medium_;
   ts.boundary = &setup_.boundary;
   ts.edge_model = setup_.edge_model;
-  ts.edge_model_advance = setup_.edge_model_advance;
   if (setup_.predictor_corrector && setup_.edge_model) {
-    auto* model = dynamic_cast<PredictorCorrectorModel*>(setup_.edge_model_advance);
-    if (!model || static_cast<const EdgeTargetModel*>(model) != setup_.edge_model)
-      throw std::invalid_argument(
-          "ElastodynamicsRun: predictor_corrector needs edge_model and edge_model_advance to be one "
-          "PredictorCorrectorModel");
-    solver_ = make_predictor_corrector_solver(setup_.order, ts, *model);
+    if (!setup_.edge_model->can_predict())
+      throw std::invalid_argument("ElastodynamicsRun: predictor_corrector needs an edge model that can predict");
+    solver_ = make_predictor_corrector_solver(setup_.order, ts);
   } else {
     solver_ = make_tent_solver(setup_.order, ts);
   }

@@ -9,38 +9,14 @@ namespace sdgfrac::sdg {
 
 namespace {
 
-/// One pass's view of the model: pass 1 (predictor) sees the lagged
-/// targets and advance() = predict(); pass 2 (corrector) the corrected
-/// targets and advance() = correct().
-class PassView final : public EdgeTargetModel {
- public:
-  PassView(PredictorCorrectorModel& model, bool corrector) : model_(model), corrector_(corrector) {}
-  bool overrides(int edge) const override { return model_.overrides(edge); }
-  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
-    return corrector_ ? model_.corrected_target(at, plus, minus) : model_.target(at, plus, minus);
-  }
-  AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const override {
-    return corrector_ ? model_.corrected_affine_target(at, impedance) : model_.affine_target(at, impedance);
-  }
-  bool uniform_jacobian(int edge) const override {
-    return corrector_ ? model_.corrected_uniform_jacobian(edge) : model_.uniform_jacobian(edge);
-  }
-  void advance(const EdgeSweep& sweep) override { corrector_ ? model_.correct(sweep) : model_.predict(sweep); }
-
- private:
-  PredictorCorrectorModel& model_;
-  bool corrector_;
-};
-
 class PredictorCorrectorSolver final : public TentSolver {
  public:
-  PredictorCorrectorSolver(int order, const TentSolverSetup& setup, PredictorCorrectorModel& model)
-      : mesh_(*setup.mesh), model_(model), predictor_pass_(model, false), corrector_pass_(model, true) {
+  PredictorCorrectorSolver(int order, const TentSolverSetup& setup) : mesh_(*setup.mesh), model_(*setup.edge_model) {
     TentSolverSetup first = setup, second = setup;
-    first.edge_model = &predictor_pass_;
-    first.edge_model_advance = &predictor_pass_;
-    second.edge_model = &corrector_pass_;
-    second.edge_model_advance = &corrector_pass_;
+    first.damage_view = DamageView::committed;
+    first.report = SweepReport::predict;
+    second.damage_view = DamageView::predicted;
+    second.report = SweepReport::correct;
     predictor_ = make_tent_solver(order, first);
     corrector_ = make_tent_solver(order, second);
   }
@@ -80,19 +56,18 @@ class PredictorCorrectorSolver final : public TentSolver {
   }
 
   const mesh::Mesh& mesh_;
-  PredictorCorrectorModel& model_;
-  PassView predictor_pass_;
-  PassView corrector_pass_;
+  const EdgeTargetModel& model_;
   std::unique_ptr<TentSolver> predictor_, corrector_;
 };
 
 }  // namespace
 
-std::unique_ptr<TentSolver> make_predictor_corrector_solver(int order, const TentSolverSetup& setup,
-                                                            PredictorCorrectorModel& model) {
+std::unique_ptr<TentSolver> make_predictor_corrector_solver(int order, const TentSolverSetup& setup) {
   if (!setup.mesh || !setup.boundary)
     throw std::invalid_argument("make_predictor_corrector_solver: mesh and boundary are required");
-  return std::make_unique<PredictorCorrectorSolver>(order, setup, model);
+  if (!setup.edge_model || !setup.edge_model->can_predict())
+    throw std::invalid_argument("make_predictor_corrector_solver: the edge model cannot predict and correct");
+  return std::make_unique<PredictorCorrectorSolver>(order, setup);
 }
 
 }  // namespace sdgfrac::sdg

@@ -16,6 +16,22 @@
 
 namespace sdgfrac::sdg {
 
+void EdgeTargetModel::predict(const EdgeSweep&) {
+  throw std::logic_error("EdgeTargetModel: this model cannot predict (no predictor-corrector)");
+}
+
+void EdgeTargetModel::correct(const EdgeSweep&) {
+  throw std::logic_error("EdgeTargetModel: this model cannot correct (no predictor-corrector)");
+}
+
+void EdgeTargetModel::report(SweepReport report, const EdgeSweep& sweep) {
+  switch (report) {
+    case SweepReport::advance: advance(sweep); break;
+    case SweepReport::predict: predict(sweep); break;
+    case SweepReport::correct: correct(sweep); break;
+  }
+}
+
 double EdgeLedger::total_boundary_work() const {
   double sum = 0;
   for (double w : boundary_work) sum += w;
@@ -83,7 +99,7 @@ class TentKernel final : public TentSolver {
  public:
   explicit TentKernel(const TentSolverSetup& setup)
       : ref_(Ref::get()), mesh_(*setup.mesh), medium_(setup.medium), bc_(*setup.boundary),
-        model_(setup.edge_model), model_advance_(setup.edge_model_advance), dense_(setup.dense_reference) {
+        model_(setup.edge_model), view_(setup.damage_view), report_(setup.report), dense_(setup.dense_reference) {
     a_ = medium_.time_matrix();
     z_ = medium_.impedance();
     // Edge frames and the (constant) affine maps of the default targets.
@@ -197,7 +213,7 @@ class TentKernel final : public TentSolver {
         break;
       }
       case FacetKind::model:
-        t = model_->target(at, plus, minus);
+        t = model_->target(at, plus, minus, view_);
         break;
     }
     return t;
@@ -208,7 +224,7 @@ class TentKernel final : public TentSolver {
   void global_affine(const Facet& f, const EdgePoint& at, Affine& jac, Vector6& offset) const {
     const AffineTarget local =
         f.kind == FacetKind::model
-            ? model_->affine_target(at, z_)
+            ? model_->affine_target(at, z_, view_)
             : probe_affine([&](const RiemannSide& plus, const RiemannSide& minus) { return local_target(f, at, plus, minus); },
                            z_);
     to_global(local, f.frame.R, jac, offset);
@@ -438,8 +454,9 @@ class TentKernel final : public TentSolver {
   const mesh::Mesh& mesh_;
   ElasticMedium medium_;
   const BoundaryConditions& bc_;
-  const EdgeTargetModel* model_;
-  EdgeTargetModel* model_advance_;
+  EdgeTargetModel* model_;
+  DamageView view_;
+  SweepReport report_;
   bool dense_;
   FluxMatrix a_;  ///< A, the time matrix
   Eigen::Vector2d z_;
@@ -538,7 +555,7 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
 
   write_top(geo, system, front);
   if (ledger) add_boundary_work(geo, system, *ledger);
-  if (model_advance_) report_sweeps(tent, geo, system);
+  if (model_) report_sweeps(tent, geo, system);
 }
 
 template <int P>
@@ -627,7 +644,7 @@ void TentKernel<P>::assemble_facet(const Geometry& g, int k, int j, System& syst
   const FluxMatrix phin = flux({f.plus ? f.frame.n.x() : -f.frame.n.x(), f.plus ? f.frame.n.y() : -f.frame.n.y(), 0.0});
   if (curved(f))
     assemble_curved_facet(g, f, phin, system.diagonal(k), system.rhs(k));
-  else if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge))
+  else if (f.kind != FacetKind::model || model_->uniform_jacobian(f.edge, view_))
     assemble_constant_facet(g, f, k, j, phin, system);
   else
     assemble_model_facet(g, f, k, j, phin, system);
@@ -795,7 +812,7 @@ void TentKernel<P>::report_sweeps(const Tent& tent, const std::vector<Geometry>&
     const Geometry& g = geo[k];
     for (const Facet& f : g.facets) {
       if (f.kind != FacetKind::model || !f.plus) continue;  // once per edge: from its side +
-      model_advance_->advance(edge_sweep(tent, g, f, system.solution(static_cast<int>(k)), system.solution(f.neighbour)));
+      model_->report(report_, edge_sweep(tent, g, f, system.solution(static_cast<int>(k)), system.solution(f.neighbour)));
     }
   }
 }

@@ -48,7 +48,7 @@ TEST(CrackEdgeModelInKernel, UndamagedCrackLineIsInvisibleToAPlaneWave) {
     setup.material = s.material;
     setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
     setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
-    if (with_cracks) setup.edge_model = &model, setup.edge_model_advance = &model;
+    if (with_cracks) setup.edge_model = &model;
     sdg::ElastodynamicsRun run(setup);
     run.run(s.end_time());
     for (int e : s.line) EXPECT_EQ(cracks.damage_at(e, 0.5), 0.0);  // strength infinite strength: never damaged
@@ -75,7 +75,6 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
   setup.boundary.outer = sdg::BoundaryCondition::absorbing(exact);
   setup.initial = [&](const mesh::Point& x) { return exact(x, 0.0); };
   setup.edge_model = &model;
-  setup.edge_model_advance = &model;
   sdg::ElastodynamicsRun run(setup);
   run.run(s.end_time());
   const double rel = run.energy_norm_error(exact, s.end_time()) / run.energy_norm(exact, s.end_time());
@@ -121,7 +120,6 @@ TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
     setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
     setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
     setup.edge_model = &model;
-    setup.edge_model_advance = &model;
     sdg::ElastodynamicsRun run(setup);
     run.run(s.end_time());
     std::vector<double> state;

@@ -88,7 +88,6 @@ LineRun run_line(const LineOptions& o) {
   setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
   setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
   setup.edge_model = &model;
-  setup.edge_model_advance = &model;
   setup.predictor_corrector = o.predictor_corrector;
   sdg::ElastodynamicsRun run(setup);
   const double e0 = run.energy().total();
@@ -168,7 +167,7 @@ TEST(PredictorCorrectorInterface, PredictionChangesNothingCommittedAndCorrectorU
     EXPECT_DOUBLE_EQ(predicted[q], advance_damage(0.0, 1.0, dt, damage.relaxation_time, damage.h_decay));
   }
   EXPECT_GT(predicted[0], 0.1);
-  EXPECT_DOUBLE_EQ(cracks.corrected_damage_at(e, 0.3), 0.5 * predicted[0]);  // (D_old + D_pred)/2, D_old = 0
+  EXPECT_DOUBLE_EQ(cracks.damage_at(e, 0.3, sdg::DamageView::predicted), 0.5 * predicted[0]);  // (D_old + D_pred)/2, D_old = 0
   EXPECT_EQ(cracks.damage_at(e, 0.3), 0.0);                                 // the lagged damage is untouched
   cracks.correct(e, interval, traces);
   EXPECT_FALSE(cracks.has_prediction(e));
@@ -322,12 +321,12 @@ TEST(PredictorCorrectorSolve, OneAndTwoThreadsGiveTheSameBits) {
 
 
 TEST(PredictorCorrectorSolve, RunRefusesAnEdgeModelThatCannotPredict) {
-  // A model with only the single-solve interface (EdgeTargetModel): the run
-  // cannot re-solve with it and says so instead of silently solving once.
+  // A model with only the single-solve interface (can_predict() false): the
+  // run cannot re-solve with it and says so instead of silently solving once.
   struct BondedOnly : sdg::EdgeTargetModel {
     bool overrides(int) const override { return true; }
-    sdg::RiemannTarget target(const sdg::EdgePoint&, const sdg::RiemannSide& plus,
-                              const sdg::RiemannSide& minus) const override {
+    sdg::RiemannTarget target(const sdg::EdgePoint&, const sdg::RiemannSide& plus, const sdg::RiemannSide& minus,
+                              sdg::DamageView) const override {
       return sdg::bonded_target(plus, minus);
     }
   } bonded;
@@ -335,15 +334,11 @@ TEST(PredictorCorrectorSolve, RunRefusesAnEdgeModelThatCannotPredict) {
   sdg::RunSetup setup;
   setup.mesh = &s.mesh;
   setup.edge_model = &bonded;
-  setup.edge_model_advance = &bonded;
   setup.predictor_corrector = true;
   EXPECT_THROW(sdg::ElastodynamicsRun run(setup), std::invalid_argument);
-  // A predictor-corrector model given only as the target source, not as the advance: refused too.
+  // The crack model can: accepted.
   CrackInterface cracks(s.mesh, DamageModel{}, Loading{}, std::vector<double>(s.mesh.vertex_count(), 1e6));
   CrackEdgeModel model(cracks);
   setup.edge_model = &model;
-  setup.edge_model_advance = nullptr;
-  EXPECT_THROW(sdg::ElastodynamicsRun run(setup), std::invalid_argument);
-  setup.edge_model_advance = &model;
   EXPECT_NO_THROW(sdg::ElastodynamicsRun run(setup));
 }

@@ -52,7 +52,6 @@ CrackRun run_crack(const CrackedSquare& geo, const Loading& loading, double end_
   setup.material = material;
   setup.boundary.outer = sdg::BoundaryCondition::absorbing({});  // exterior at rest
   setup.edge_model = &model;
-  setup.edge_model_advance = &model;
   sdg::ElastodynamicsRun run(setup);
   run.run(end_time);
   const auto e = run.energy();
@@ -109,7 +108,6 @@ TEST(PressurisedCrack, SlowRampOpensToSneddonsStaticProfile) {
   setup.material = material;
   setup.boundary.outer = sdg::BoundaryCondition::absorbing({});
   setup.edge_model = &model;
-  setup.edge_model_advance = &model;
   sdg::ElastodynamicsRun run(setup);
   run.run(0.9e-3);
   const double nu = material.poisson_ratio, E = material.youngs_modulus;

@@ -33,7 +33,7 @@ class MidlineCrack : public EdgeTargetModel {
   MidlineCrack(const Mesh& m, bool separated, double normal_traction)
       : mesh_(m), separated_(separated), s_(normal_traction) {}
   bool overrides(int e) const override { return on_midline(mesh_, e); }
-  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus) const override {
+  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus, DamageView) const override {
     return separated_ ? separation_target(plus, minus, Eigen::Vector2d(s_, 0.0)) : bonded_target(plus, minus);
   }
   void advance(const EdgeSweep& sweep) override {
@@ -41,8 +41,8 @@ class MidlineCrack : public EdgeTargetModel {
     swept[sweep.edge] += 0.5 * ((sweep.upper_at_0 - sweep.lower_at_0) + (sweep.upper_at_1 - sweep.lower_at_1));
     RiemannSide p, m;
     sweep.traces(0.5, 0.5 * (sweep.t_old(0.5) + sweep.t_new(0.5)), p, m);
-    max_opening_rate = std::max(max_opening_rate, std::abs(target(EdgePoint{}, p, m).velocity_minus[0] -
-                                                           target(EdgePoint{}, p, m).velocity_plus[0]));
+    max_opening_rate = std::max(max_opening_rate, std::abs(target(EdgePoint{}, p, m, DamageView::committed).velocity_minus[0] -
+                                                           target(EdgePoint{}, p, m, DamageView::committed).velocity_plus[0]));
   }
   std::map<int, double> swept;
   double max_opening_rate = 0;
@@ -60,7 +60,6 @@ std::vector<double> run_with(const Mesh& mesh, EdgeTargetModel* model, std::func
   setup.initial = std::move(init);
   setup.boundary.outer = std::move(outer);
   setup.edge_model = model;
-  setup.edge_model_advance = model;
   ElastodynamicsRun run(setup);
   run.run(end_time);
   return run.front().data();
@@ -132,7 +131,7 @@ class TwoSolvers : public TentSolveCallback {
 /// Largest relative difference between the capacitance (fast) and the dense
 /// reference tent solves over 0.2 / c_d of a pressurised square, with an
 /// optional edge model on both.
-double capacitance_vs_dense_difference(const Mesh& mesh, int order, const EdgeTargetModel* model) {
+double capacitance_vs_dense_difference(const Mesh& mesh, int order, EdgeTargetModel* model) {
   BoundaryConditions bc;
   bc.outer = BoundaryCondition::pressure([](double t) { return 1e6 * t * 1e4; });
   TentSolverSetup fast, dense;
@@ -181,7 +180,7 @@ class CrossCoupledCrack : public EdgeTargetModel {
  public:
   explicit CrossCoupledCrack(const Mesh& m) : mesh_(m) {}
   bool overrides(int e) const override { return on_midline(mesh_, e); }
-  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus) const override {
+  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus, DamageView) const override {
     RiemannTarget t = bonded_target(plus, minus);
     t.traction += 0.1 * (minus.traction - plus.traction);
     return t;
@@ -206,8 +205,8 @@ class BlendedCrack : public EdgeTargetModel {
  public:
   BlendedCrack(const Mesh& m, bool uniform) : mesh_(m), uniform_(uniform) {}
   bool overrides(int e) const override { return on_midline(mesh_, e); }
-  bool uniform_jacobian(int) const override { return uniform_; }
-  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const override {
+  bool uniform_jacobian(int, DamageView) const override { return uniform_; }
+  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus, DamageView) const override {
     const RiemannTarget b = bonded_target(plus, minus);
     const RiemannTarget s = separation_target(plus, minus, Eigen::Vector2d(-2e5 * (1 + 1e4 * at.t), 0.0));
     RiemannTarget t;  // (5) with D = 0.4

@@ -125,7 +125,7 @@ class SeparatedMidline : public EdgeTargetModel {
     return ed.triangles[1] >= 0 && std::abs(mesh_.vertices[ed.vertices[0]].x() - 0.5) < 1e-12 &&
            std::abs(mesh_.vertices[ed.vertices[1]].x() - 0.5) < 1e-12;
   }
-  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus) const override {
+  RiemannTarget target(const EdgePoint&, const RiemannSide& plus, const RiemannSide& minus, DamageView) const override {
     return separation_target(plus, minus, Eigen::Vector2d(-3e5, 0.0));
   }
 
@@ -139,7 +139,7 @@ struct AuditedRun {
 };
 
 /// A loaded square (pressure ramp on the outer boundary and the initial pulse), audited.
-AuditedRun audited_run(const sdgfrac::mesh::Mesh& mesh, int order, const EdgeTargetModel* model, bool absorbing,
+AuditedRun audited_run(const sdgfrac::mesh::Mesh& mesh, int order, EdgeTargetModel* model, bool absorbing,
                        int threads = 2) {
   RunSetup setup;
   setup.mesh = &mesh;

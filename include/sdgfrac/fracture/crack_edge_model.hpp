@@ -7,38 +7,36 @@
 //
 //   CrackInterface cracks(mesh, spec.damage, spec.loading, strength);
 //   CrackEdgeModel model(cracks);
-//   setup.edge_model = &model; setup.edge_model_advance = &model;
+//   setup.edge_model = &model;
 //   setup.predictor_corrector = spec.damage.predictor_corrector;  // optional re-solve
 //
-// Predictor-corrector: the model is also an sdg::PredictorCorrectorModel.
-// With RunSetup::predictor_corrector the run solves every tent with a crack
-// edge twice (sdg/predictor_corrector_solver.hpp): predictor with the lagged
-// damage (target, predict), corrector with the mid-tent damage
-// (D_old + D_pred)/2 (corrected_target, correct; docs/predictor-corrector.md).
+// Predictor-corrector: with RunSetup::predictor_corrector the run solves
+// every tent with a crack edge twice (sdg/predictor_corrector_solver.hpp):
+// predictor with the lagged damage (DamageView::committed, predict),
+// corrector with the mid-tent damage (D_old + D_pred)/2
+// (DamageView::predicted, correct; docs/predictor-corrector.md).
 // Without it (a tent solved once, advance), DamageModel::predictor_corrector
 // only switches the target damage over an interval to the mean of its start
 // and end values (DamageTargetRule::trapezoidal).
 #include "sdgfrac/fracture/crack_interface.hpp"
-#include "sdgfrac/sdg/predictor_corrector_solver.hpp"
+#include "sdgfrac/sdg/edge_target_model.hpp"
 
 namespace sdgfrac::fracture {
 
-class CrackEdgeModel : public sdg::PredictorCorrectorModel {
+class CrackEdgeModel : public sdg::EdgeTargetModel {
  public:
   explicit CrackEdgeModel(CrackInterface& cracks) : cracks_(&cracks) {}
 
   bool overrides(int edge) const override { return cracks_->is_crack(edge); }
-  sdg::RiemannTarget target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
-                            const sdg::RiemannSide& minus) const override;
-  sdg::AffineTarget affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance) const override;
-  bool uniform_jacobian(int edge) const override { return cracks_->uniform_state(edge); }
+  sdg::RiemannTarget target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus, const sdg::RiemannSide& minus,
+                            sdg::DamageView view) const override;
+  sdg::AffineTarget affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance,
+                                  sdg::DamageView view) const override;
+  bool uniform_jacobian(int edge, sdg::DamageView view) const override { return cracks_->uniform_state(edge, view); }
   void advance(const sdg::EdgeSweep& sweep) override;
 
+  bool can_predict() const override { return true; }
   void predict(const sdg::EdgeSweep& sweep) override;
-  sdg::RiemannTarget corrected_target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus,
-                                      const sdg::RiemannSide& minus) const override;
-  sdg::AffineTarget corrected_affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance) const override;
-  bool corrected_uniform_jacobian(int edge) const override { return cracks_->uniform_corrected_state(edge); }
   void correct(const sdg::EdgeSweep& sweep) override;
 
   const CrackInterface& cracks() const { return *cracks_; }

@@ -13,9 +13,9 @@
 // crack_edge_model.hpp wraps this as the sdg::EdgeTargetModel of the kernel.
 // Predictor-corrector (sdg/predictor_corrector_solver.hpp, which solves such
 // tents twice; docs/predictor-corrector.md):
-//  1'. predictor solve with targets() (lagged), then predict(edge, ...) stores
+//  1'. predictor solve with targets() (lagged, DamageView::committed), then predict(edge, ...) stores
 //     D_pred per point (advanced_points, nothing committed);
-//  2'. corrector solve with corrected_targets(): D = corrector_damage(D_old,
+//  2'. corrector solve with targets(..., DamageView::predicted): D = corrector_damage(D_old,
 //     D_pred) = (D_old + D_pred)/2 at each point; then correct(edge, ...)
 //     advances from the committed state with the corrector's traces (D_t by
 //     the trapezoidal rule), commits and drops the prediction.
@@ -34,6 +34,7 @@
 
 #include "sdgfrac/fracture/crack_network.hpp"
 #include "sdgfrac/fracture/interface_state.hpp"
+#include "sdgfrac/sdg/edge_target_model.hpp"
 
 namespace sdgfrac::fracture {
 
@@ -98,19 +99,25 @@ class CrackInterface {
   /// S on the open faces at time t, local frame: (-p(t), 0) if pressurised, else 0.
   Eigen::Vector2d open_traction(int edge, double t) const;
 
-  /// Damage at xi from the committed points (lagged in a tent solve).
-  double damage_at(int edge, double xi) const;
+  /// Damage at xi: from the committed points (lagged in a tent solve), or for
+  /// DamageView::predicted the corrector's, interpolated from
+  /// corrector_damage(D_old, D_pred) at the points (the committed one
+  /// without a prediction).
+  double damage_at(int edge, double xi, sdg::DamageView view = sdg::DamageView::committed) const;
   /// Lagged debonded mode at xi: that of the nearest point.
   DebondedMode mode_at(int edge, double xi) const;
 
-  /// Riemann targets (5) at (xi, t) of a crack edge, committed damage and mode: affine in the traces.
-  InterfaceTargets targets(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus) const;
-  /// True when every point of the crack has the same D and the same debonded
-  /// mode: its targets' affine map is then the same all along the edge
-  /// (only S(t) varies).
-  bool uniform_state(int edge) const;
+  /// Riemann targets (5) at (xi, t) of a crack edge with damage_at(edge, xi, view)
+  /// and the lagged mode: affine in the traces.
+  InterfaceTargets targets(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus,
+                           sdg::DamageView view = sdg::DamageView::committed) const;
+  /// True when every point of the crack has the same D (of the view) and the
+  /// same debonded mode: its targets' affine map is then the same all along
+  /// the edge (only S(t) varies).
+  bool uniform_state(int edge, sdg::DamageView view = sdg::DamageView::committed) const;
   /// The affine map of targets(...).macroscopic for sides of impedance z (contact.hpp, closed form).
-  sdg::AffineTarget affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
+  sdg::AffineTarget affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z,
+                                   sdg::DamageView view = sdg::DamageView::committed) const;
   /// The same with a given damage (as targets_with_damage).
   sdg::AffineTarget affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
                                                double damage) const;
@@ -153,16 +160,6 @@ class CrackInterface {
   const std::vector<double>& predicted_damage(int edge) const {
     return predictions_.at(static_cast<std::size_t>(edge)).predicted;
   }
-  /// Damage of the corrector solve at xi: interpolated from
-  /// corrector_damage(D_old, D_pred) at the points; damage_at() without a prediction.
-  double corrected_damage_at(int edge, double xi) const;
-  /// Targets (5) of the corrector solve: corrected_damage_at(), lagged mode; affine in the traces.
-  InterfaceTargets corrected_targets(int edge, double xi, double t, const RiemannSide& plus,
-                                     const RiemannSide& minus) const;
-  /// uniform_state() for the corrector solve: the corrected damage is the same at every point.
-  bool uniform_corrected_state(int edge) const;
-  /// The affine map of corrected_targets(...).macroscopic.
-  sdg::AffineTarget corrected_affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
   /// After the corrector solve: advances the committed points with the
   /// corrector's traces (targets at the corrected damage, D_t trapezoidal),
   /// commits and drops the prediction. std::logic_error without a prediction.

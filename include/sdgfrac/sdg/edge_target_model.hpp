@@ -54,6 +54,17 @@ struct EdgeSweep {
   std::function<void(double s, double t, RiemannSide& plus, RiemannSide& minus)> traces;
 };
 
+/// The interface state a target reads: the committed one (a tent solved
+/// once, and the predictor pass) or the one predicted for the middle of the
+/// tent (the corrector pass; predictor_corrector_solver.hpp).
+enum class DamageView { committed, predicted };
+
+/// What the kernel tells the model after a tent is solved, per overridden
+/// edge of its star: advance (commit; a tent solved once), predict (the
+/// predictor pass: store a prediction, commit nothing) or correct (the
+/// corrector pass: commit, drop the prediction).
+enum class SweepReport { advance, predict, correct };
+
 class EdgeTargetModel {
  public:
   virtual ~EdgeTargetModel() = default;
@@ -61,19 +72,32 @@ class EdgeTargetModel {
   /// only); otherwise the kernel's default applies (bonded, or the
   /// perforation / boundary choice of BoundaryConditions).
   virtual bool overrides(int edge) const = 0;
-  /// Targets at a point of an overridden edge; affine in (plus, minus), see above.
-  virtual RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus) const = 0;
+  /// Targets at a point of an overridden edge from the state `view`; affine in (plus, minus), see above.
+  virtual RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus,
+                               DamageView view) const = 0;
   /// The affine map of target() at `at` for sides of the given impedance (local frame).
-  virtual AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance) const {
-    return probe_affine([&](const RiemannSide& plus, const RiemannSide& minus) { return target(at, plus, minus); },
-                        impedance);
+  virtual AffineTarget affine_target(const EdgePoint& at, const Eigen::Vector2d& impedance, DamageView view) const {
+    return probe_affine(
+        [&](const RiemannSide& plus, const RiemannSide& minus) { return target(at, plus, minus, view); }, impedance);
   }
   /// True when the jacobian of affine_target() is the same at every point of
   /// `edge` for the coming solve (only the offset may vary along it): the
   /// kernel then treats the edge like a default one, with one map per facet.
-  virtual bool uniform_jacobian(int edge) const { return false; }
-  /// Called once per tent and overridden edge after the tent is solved.
+  virtual bool uniform_jacobian(int edge, DamageView view) const { return false; }
+  /// After a tent solved once: commit what it did to the edge.
   virtual void advance(const EdgeSweep& sweep) {}
+
+  // --- Predictor-corrector (predictor_corrector_solver.hpp) ---
+  /// True when the model implements predict() and correct() and the predicted view.
+  virtual bool can_predict() const { return false; }
+  /// After the predictor solve: store what the corrector needs (per edge),
+  /// change nothing the committed view reads. Default: std::logic_error.
+  virtual void predict(const EdgeSweep& sweep);
+  /// After the corrector solve: commit the new state over the sweep and drop
+  /// the prediction. Default: std::logic_error.
+  virtual void correct(const EdgeSweep& sweep);
+  /// The call of `report` (advance, predict or correct).
+  void report(SweepReport report, const EdgeSweep& sweep);
 };
 
 }  // namespace sdgfrac::sdg

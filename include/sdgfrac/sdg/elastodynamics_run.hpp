@@ -30,12 +30,13 @@ struct RunSetup {
   BoundaryConditions boundary;
   std::function<State(const mesh::Point&)> initial;  ///< q at t = start_time (empty: at rest, stress-free)
   double start_time = 0.0;     ///< the flat front the run starts from [s] (a quasi-static start)
-  const EdgeTargetModel* edge_model = nullptr;
-  EdgeTargetModel* edge_model_advance = nullptr;
+  /// Optional: supplies the targets of some interior edges and is told what
+  /// each tent did to them (EdgeTargetModel).
+  EdgeTargetModel* edge_model = nullptr;
   /// Solve each tent with an overridden edge twice, predictor then corrector
-  /// (predictor_corrector_solver.hpp). Needs edge_model and edge_model_advance
-  /// to be the same sdg::PredictorCorrectorModel (else std::invalid_argument);
-  /// without an edge model there is nothing to correct and it has no effect.
+  /// (predictor_corrector_solver.hpp). Needs an edge_model that can_predict()
+  /// (else std::invalid_argument); without an edge model there is nothing to
+  /// correct and it has no effect.
   bool predictor_corrector = false;
   /// Keep the energy audit of the scheme (EdgeLedger::start_audit; costs a
   /// pass over every solved tent's faces).

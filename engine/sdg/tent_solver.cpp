@@ -196,7 +196,7 @@ class TentKernel final : public TentSolver {
         break;
       case FacetKind::pressurised: {
         const double p = bc_.perforation_pressure ? bc_.perforation_pressure(at.t) : 0.0;
-        t = separation_target(plus, minus, Eigen::Vector2d(-p, 0.0));  // eq. (4), S = -p n
+        t = separation_target(plus, minus, pressurised_face_traction(p));  // eq. (4), S = -p n
         break;
       }
       case FacetKind::boundary_traction: {

@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/riemann.hpp"
 
 namespace sdgfrac::fracture {
 
-/// Traction on pressurised crack faces, local frame: S = (-p, 0).
-inline Eigen::Vector2d pressurised_face_traction(double pressure) { return {-pressure, 0.0}; }
+/// Traction on pressurised crack faces, local frame: S = (-p, 0) (the sdg layer's).
+using sdg::pressurised_face_traction;
 
 /// The perforation edges of a mesh (EdgeTag::perforation), in edge order.
 std::vector<int> perforation_edges(const mesh::Mesh& mesh);

@@ -25,6 +25,12 @@ struct RiemannTarget {
 /// v* = (s- - s+)/(Z+ + Z-) + (Z+ v+ + Z- v-)/(Z+ + Z-), per component.
 RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus);
 
+/// Traction S on faces that carry a fluid pressure p, local frame: S = -p n,
+/// i.e. (-p, 0) (a compressive normal traction). The one definition of the
+/// perforation pressure: the kernel's pressurised facets and the crack
+/// interfaces' open faces (fracture/perforation.hpp) both use it.
+inline Eigen::Vector2d pressurised_face_traction(double pressure) { return {-pressure, 0.0}; }
+
 /// Separation solution, eq. (4): s* = S, v*± = v± ± (S - s±)/Z±, per component.
 RiemannTarget separation_target(const RiemannSide& plus, const RiemannSide& minus,
                                 const Eigen::Vector2d& prescribed_traction);

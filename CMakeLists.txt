@@ -48,6 +48,7 @@ endif()
 if(SDGFRAC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(examples)
 
 if(SDGFRAC_SANITIZE)
   foreach(_t sdgfrac_common sdgfrac_mesh sdgfrac_engine sdgfrac_driver sdgfrac_analysis sdgfrac

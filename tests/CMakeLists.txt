@@ -32,7 +32,8 @@ endforeach()
 
 # Source checks: the engine's include graph points downwards (scripts/check_layering.sh).
 add_test(NAME lint.layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/layering.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(lint.layering PROPERTIES TIMEOUT 120)
+add_test(NAME lint.engine_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/engine_page.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.layering lint.engine_page PROPERTIES TIMEOUT 120)
 
 # The seeded mutation fuzzer of the spec front end (tests/fuzz/spec_fuzz.cpp):
 # a short run in the suite; CI runs it longer (scripts/ci_checks.sh).

@@ -12,6 +12,7 @@ endif()
 option(SDGFRAC_WITH_MPI "Open MPI dispatch for campaigns" ON)
 option(SDGFRAC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SDGFRAC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SDGFRAC_WERROR "Treat warnings as errors (CI turns it on: scripts/test.sh)" OFF)
 
 # Sanitizers for the input, store and mesh layers and their tests
 # (scripts/ci_checks.sh: address,undefined). The SDG and fracture numerics
@@ -32,7 +33,21 @@ include(SdgfracArch)
 add_library(sdgfrac_options INTERFACE)
 target_include_directories(sdgfrac_options INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_options(sdgfrac_options INTERFACE -Wall -Wextra -Wno-unused-parameter)
+# Warnings (docs/design.md, "Build habits"): -Wshadow, and of -Wconversion
+# only -Wfloat-conversion (a floating value silently truncated or narrowed);
+# the integer sign and width parts of -Wconversion flag every size_t/int
+# index into Eigen and std::vector, thousands of lines of casts for no bug.
+target_compile_options(sdgfrac_options INTERFACE -Wall -Wextra -Wno-unused-parameter -Wshadow -Wfloat-conversion)
+if(SDGFRAC_WERROR)
+  # Errors: every warning of the front end (the flags above). Warnings only:
+  # the optimiser's flow-dependent ones, where GCC 12 at -O3 reports false
+  # positives in code we do not own: -Warray-bounds on Eigen's 256-bit loads
+  # of 2-vectors in the tent kernel, -Wrestrict in std::string (GCC bug
+  # 105329), and their kin.
+  target_compile_options(sdgfrac_options INTERFACE -Werror -Wno-error=array-bounds -Wno-error=restrict
+                         -Wno-error=stringop-overflow -Wno-error=stringop-overread -Wno-error=maybe-uninitialized
+                         -Wno-error=dangling-pointer -Wno-error=free-nonheap-object -Wno-error=use-after-free)
+endif()
 target_compile_features(sdgfrac_options INTERFACE cxx_std_20)
 sdgfrac_arch_flags(sdgfrac_options)  # -march=${SDGFRAC_ARCH} (cmake/SdgfracArch.cmake)
 

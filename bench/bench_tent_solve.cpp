@@ -49,15 +49,15 @@ class Recorder : public sdg::TentSolveCallback {
 
 const Problem& problem() {
   static const Problem p = [] {
-    Problem p;
-    p.spec.geometry.perforation_count = 0;
-    p.mesh = mesh::make_wellbore_mesh(p.spec.geometry, p.spec.mesh);
-    p.bc = default_bc(p.spec);
-    Recorder rec(p);
-    sdg::PitchOptions options{.wave_speed = p.spec.material.dilatational_speed(), .safety = 0.9,
+    Problem built;
+    built.spec.geometry.perforation_count = 0;
+    built.mesh = mesh::make_wellbore_mesh(built.spec.geometry, built.spec.mesh);
+    built.bc = default_bc(built.spec);
+    Recorder rec(built);
+    sdg::PitchOptions options{.wave_speed = built.spec.material.dilatational_speed(), .safety = 0.9,
                               .end_time = 5e-6, .flat_times = {}, .threads = 1};
-    sdg::advance_front(p.mesh, options, rec);
-    return p;
+    sdg::advance_front(built.mesh, options, rec);
+    return built;
   }();
   return p;
 }

@@ -128,13 +128,13 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
     else runs.back().last = k;
   }
   const std::vector<double> candidates = candidate_planes(m, r, sxy, criterion);
-  for (const Run& r : runs) {
-    const bool rises_in = at(r.first) > at(r.first - 1);
-    const bool falls_out = at(r.last) > at(r.last + 1);
+  for (const Run& run : runs) {
+    const bool rises_in = at(run.first) > at(run.first - 1);
+    const bool falls_out = at(run.last) > at(run.last + 1);
     if (!rises_in || !falls_out) continue;
-    if (r.first == r.last) {  // isolated maximum: refine between the sampled neighbours
+    if (run.first == run.last) {  // isolated maximum: refine between the sampled neighbours
       auto s_of = [&](double th) { return plane_effective_stress(stress, th, criterion); };
-      const double lo = (r.first - 1) * h, hi = (r.first + 1) * h;
+      const double lo = (run.first - 1) * h, hi = (run.first + 1) * h;
       double theta = golden_max(s_of, lo, hi);
       // Golden section finds a smooth maximum only to ~sqrt(eps); an analytic
       // candidate plane inside the bracket that is at least as high is exact.
@@ -149,7 +149,7 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
       }
       maxima.push_back(make(theta, 0.0));
     } else {  // flat maximum: its middle
-      maxima.push_back(make(0.5 * (r.first + r.last) * h, (r.last - r.first) * h));
+      maxima.push_back(make(0.5 * (run.first + run.last) * h, (run.last - run.first) * h));
     }
   }
   std::sort(maxima.begin(), maxima.end(),

@@ -471,7 +471,9 @@ TEST(FractureRunChecks, ActivationTimesComeFromWhenEdgesBecameFullyDamaged) {
     ++timed;
     EXPECT_LE(net.damaged_at[i], spec.numerics.end_time * (1 + 1e-12));
     const auto it = run.made.find(edge_between(r.mesh, net.edges[i][0], net.edges[i][1]));
-    if (it != run.made.end()) EXPECT_GE(net.damaged_at[i], it->second) << "edge " << i;
+    if (it != run.made.end()) {
+      EXPECT_GE(net.damaged_at[i], it->second) << "edge " << i;
+    }
   }
   ASSERT_GT(timed, 10u) << "the run must fracture for the check to mean anything";
   double first = std::numeric_limits<double>::infinity();

@@ -51,7 +51,9 @@ TEST(WellboreMesh, ConformingEveryInteriorEdgeHasTwoTrianglesOfOppositeOrientati
     double half = 1.0;
     bool on_outer = (std::abs(a.x()) == half && a.x() == b.x()) || (std::abs(a.y()) == half && a.y() == b.y());
     bool on_wall = std::abs(a.norm() - 0.1) < 1e-3 && std::abs(b.norm() - 0.1) < 1e-3;
-    if (!has_twin) EXPECT_TRUE(on_outer || on_wall) << "hanging edge inside the domain";
+    if (!has_twin) {
+      EXPECT_TRUE(on_outer || on_wall) << "hanging edge inside the domain";
+    }
   }
   // Euler characteristic of a square with one hole: V - E + F = 0.
   EXPECT_EQ(long(mesh.vertex_count()) - long(mesh.edge_count()) + long(mesh.triangle_count()), 0);

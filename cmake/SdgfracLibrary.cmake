@@ -1,5 +1,10 @@
 # sdgfrac_glob_library(<name> SOURCES_FROM <dir>... LINKS <targets>...)
-# A static library made of the .cpp files of the given folders. A layer whose
+# A static library made of the .cpp files of the given folders.
+# Why a glob rather than source lists: a layer IS its folder (docs/design.md,
+# "Layers"; scripts/check_layering.sh checks the folder's includes), so a
+# file belongs to a library by where it lives, and a list would only repeat
+# the folder. CONFIGURE_DEPENDS re-globs on every build, so an added or
+# removed file needs no CMake edit and no manual re-configure. A layer whose
 # folder is still empty gets a generated empty translation unit, so the build
 # graph stays the same while layers are being written.
 function(sdgfrac_glob_library name)

@@ -5,12 +5,14 @@
 #  2. an AddressSanitizer + UndefinedBehaviorSanitizer build (Debug, -O1) in
 #     ./build-asan of only what the fast subset needs, and that subset (the
 #     SDG / fracture numerics uninstrumented, see SDGFRAC_SANITIZE).
-# Usage: scripts/ci_checks.sh [fuzz|sanitize]...   (default: both)
+#  3. clang-tidy (.clang-tidy) on the .cpp files changed against main
+#     (scripts/tidy.sh; on main, those of the last commit).
+# Usage: scripts/ci_checks.sh [fuzz|sanitize|tidy]...   (default: all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 steps=("$@")
-[ ${#steps[@]} -eq 0 ] && steps=(fuzz sanitize)
+[ ${#steps[@]} -eq 0 ] && steps=(fuzz sanitize tidy)
 
 # The fast subset: input checking, the store and its faults, the mesh limits.
 subset='^(cli\.(input_limits|campaign_errors|mesh_command|store_faults)|fuzz\.spec_short|(Units|Errors|MeshLimits|CampaignSpec|RealisationSpec|Store|StoreLock|PrepareStore|ResultDefect|Seeds|Distribution)\..*)$'
@@ -35,6 +37,9 @@ for step in "${steps[@]}"; do
       export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
       (cd build-asan && ctest --output-on-failure -j"$jobs" --timeout 900 -R "$subset")
       ;;
-    *) echo "ci_checks: unknown step $step (fuzz, sanitize)" >&2; exit 2 ;;
+    tidy)
+      bash scripts/tidy.sh
+      ;;
+    *) echo "ci_checks: unknown step $step (fuzz, sanitize, tidy)" >&2; exit 2 ;;
   esac
 done

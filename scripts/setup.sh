@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-matplotlib python3-h5py
   libasan8 libubsan1  # the sanitizer build of scripts/ci_checks.sh (come with g++ 12)
+  clang-tidy clang-format  # scripts/tidy.sh (CI) and scripts/format.sh
 )
 if [ "${SDGFRAC_WITH_BROWSER:-0}" = 1 ]; then
   packages+=(chromium)

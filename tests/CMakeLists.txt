@@ -1,6 +1,8 @@
-# One GoogleTest executable per area, made of the .cpp files of its folder.
+# One GoogleTest executable per area, made of the test_*.cpp files of its
+# folder (a glob for the reason given in cmake/SdgfracLibrary.cmake: the
+# folder is the unit; helpers are headers).
 function(sdgfrac_test_area area)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/test_*.cpp)
   if(NOT _src)
     return()
   endif()

@@ -33,6 +33,7 @@ done
 echo "tidy: ${#known[@]} files"
 status=0
 for f in "${known[@]}"; do
-  "$tidy" -p build --quiet "$f" 2> >(grep -v 'warnings generated' >&2) || status=1
+  # (GCC-only warning flags in the compile commands are not clang's business)
+  "$tidy" -p build --quiet --extra-arg=-Wno-unknown-warning-option "$f" 2> >(grep -v 'warnings generated' >&2) || status=1
 done
 exit "$status"

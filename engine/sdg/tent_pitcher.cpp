@@ -191,7 +191,9 @@ TentPitcher::TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, do
 
 TentPitcher::Step TentPitcher::next(Tent& tent) {
   if (finished_) return Step::finished;
-  const auto [t_old, v] = queue_.top();
+  // (named copies, not a structured binding: the lambda below captures them, which clang 14 cannot)
+  const double t_old = queue_.top().first;
+  const int v = queue_.top().second;
   const double cap = caps_[cap_index_];
   if (t_old >= cap) {
     // The lowest vertex is at the cap and no vertex is ever raised above

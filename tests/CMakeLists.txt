@@ -1,6 +1,8 @@
-# One GoogleTest executable per area, made of the .cpp files of its folder.
+# One GoogleTest executable per area, made of the test_*.cpp files of its
+# folder (a glob for the reason given in cmake/SdgfracLibrary.cmake: the
+# folder is the unit; helpers are headers).
 function(sdgfrac_test_area area)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/test_*.cpp)
   if(NOT _src)
     return()
   endif()
@@ -29,6 +31,11 @@ foreach(script ${_cli_tests})
   add_test(NAME cli.${_name} COMMAND bash ${script} $<TARGET_FILE:sdgfrac> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${_name} PROPERTIES TIMEOUT 900 ENVIRONMENT "SDGFRAC_PYTHON=${SDGFRAC_PYTHON}")
 endforeach()
+
+# Source checks: the engine's include graph points downwards (scripts/check_layering.sh).
+add_test(NAME lint.layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/layering.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.engine_page COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/engine_page.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint.layering lint.engine_page PROPERTIES TIMEOUT 120)
 
 # The seeded mutation fuzzer of the spec front end (tests/fuzz/spec_fuzz.cpp):
 # a short run in the suite; CI runs it longer (scripts/ci_checks.sh).

@@ -191,7 +191,9 @@ TentPitcher::TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, do
 
 TentPitcher::Step TentPitcher::next(Tent& tent) {
   if (finished_) return Step::finished;
-  const auto [t_old, v] = queue_.top();
+  // (named copies, not a structured binding: the lambda below captures them, which clang 14 cannot)
+  const double t_old = queue_.top().first;
+  const int v = queue_.top().second;
   const double cap = caps_[cap_index_];
   if (t_old >= cap) {
     // The lowest vertex is at the cap and no vertex is ever raised above
@@ -239,9 +241,6 @@ TentPitcher::Step TentPitcher::next(Tent& tent) {
   for (std::size_t n = 0; n < star.neighbours.size(); ++n) tent.neighbour_times[n] = front_.time(star.neighbours[n]);
   tent.triangles.assign(star.triangles.begin(), star.triangles.end());
   tent.edges.assign(star.edges.begin(), star.edges.end());
-  tent.edge_triangles.assign(star.edge_triangles.begin(), star.edge_triangles.end());
-  tent.vertex_slot.assign(star.vertex_slot.begin(), star.vertex_slot.end());
-  tent.closed_star = star.closed;
 
   front_.set_time(v, t_new);
   queue_.emplace(t_new, v);

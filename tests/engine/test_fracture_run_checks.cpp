@@ -453,7 +453,7 @@ TEST(FractureRunChecks, EnergyBalanceOfAFracturingRun) {
   EXPECT_NEAR(f.energy_balance_error, std::abs(imbalance(f)), 1e-12);
 }
 
-// Activation times from the edges' damage times (DESIGN §6; crack_metrics.hpp):
+// Activation times from the edges' damage times (docs/design.md, "Metrics"; crack_metrics.hpp):
 // an edge has a damage time exactly when it ended fully damaged, no earlier
 // than the growth event that made it and no later than the run; active
 // perforations have an activation time in the run, inactive ones none, and
@@ -471,7 +471,9 @@ TEST(FractureRunChecks, ActivationTimesComeFromWhenEdgesBecameFullyDamaged) {
     ++timed;
     EXPECT_LE(net.damaged_at[i], spec.numerics.end_time * (1 + 1e-12));
     const auto it = run.made.find(edge_between(r.mesh, net.edges[i][0], net.edges[i][1]));
-    if (it != run.made.end()) EXPECT_GE(net.damaged_at[i], it->second) << "edge " << i;
+    if (it != run.made.end()) {
+      EXPECT_GE(net.damaged_at[i], it->second) << "edge " << i;
+    }
   }
   ASSERT_GT(timed, 10u) << "the run must fracture for the check to mean anything";
   double first = std::numeric_limits<double>::infinity();

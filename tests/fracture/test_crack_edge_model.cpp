@@ -18,6 +18,8 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using sdg::Loading;
+using sdg::Material;
 using sdg::State;
 
 namespace {
@@ -46,7 +48,7 @@ TEST(CrackEdgeModelInKernel, UndamagedCrackLineIsInvisibleToAPlaneWave) {
     setup.material = s.material;
     setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
     setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
-    if (with_cracks) setup.edge_model = &model, setup.edge_model_advance = &model;
+    if (with_cracks) setup.edge_model = &model;
     sdg::ElastodynamicsRun run(setup);
     run.run(s.end_time());
     for (int e : s.line) EXPECT_EQ(cracks.damage_at(e, 0.5), 0.0);  // strength infinite strength: never damaged
@@ -73,7 +75,6 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
   setup.boundary.outer = sdg::BoundaryCondition::absorbing(exact);
   setup.initial = [&](const mesh::Point& x) { return exact(x, 0.0); };
   setup.edge_model = &model;
-  setup.edge_model_advance = &model;
   sdg::ElastodynamicsRun run(setup);
   run.run(s.end_time());
   const double rel = run.energy_norm_error(exact, s.end_time()) / run.energy_norm(exact, s.end_time());
@@ -104,7 +105,7 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
 }
 
 TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
-  // DESIGN §1: same spec, same numbers, whatever the scheduling. Damaging
+  // docs/design.md, "Entry point": same spec, same numbers, whatever the scheduling. Damaging
   // crack line (finite strength) so that D, jump, energies and modes all move.
   CrackLine s(false);
   auto run_on = [&](int threads) {
@@ -119,7 +120,6 @@ TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
     setup.boundary.outer = sdg::BoundaryCondition::absorbing(s.incident);
     setup.initial = [&](const mesh::Point& x) { return s.incident(x, 0.0); };
     setup.edge_model = &model;
-    setup.edge_model_advance = &model;
     sdg::ElastodynamicsRun run(setup);
     run.run(s.end_time());
     std::vector<double> state;

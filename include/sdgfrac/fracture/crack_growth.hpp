@@ -1,5 +1,5 @@
 #pragma once
-// Nucleation and propagation after a tent (paper §2.2, Fig. 2; DESIGN §4):
+// Nucleation and propagation after a tent (paper §2.2, Fig. 2; docs/design.md, "Fracture"):
 // when vertex V has been pitched to t_top, its stress there gives the
 // effective stress s(theta) over all planes (nucleation.hpp); every local
 // maximum above s_bar(V) requests a crack along its plane; a request takes
@@ -68,9 +68,6 @@ struct GrowthOptions {
   /// their crack records are still kept.
   bool requests_on_outer_boundary = true;
 };
-
-/// One crack edge made by a request (realisation.hpp: the result lists them).
-using sdgfrac::GrowthEvent;
 
 /// What V's own last tent knew of the crack at V.
 struct CrackArrival {
@@ -141,6 +138,6 @@ std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, in
 double rayleigh_speed_ratio(double poisson_ratio);
 
 /// c_R of an isotropic material [m/s]: the limiting speed of a mode I crack.
-double rayleigh_speed(const Material& material);
+double rayleigh_speed(const sdg::Material& material);
 
 }  // namespace sdgfrac::fracture

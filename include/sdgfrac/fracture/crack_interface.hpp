@@ -3,7 +3,7 @@
 // quadrature-point state (interface_state.hpp), the traction their open faces
 // carry, and the Riemann targets the tent solve uses on their vertical facets.
 //
-// Use from the tent solve (DESIGN §3, §8), for a crack edge of a tent's star:
+// Use from the tent solve (docs/design.md, "Spacetime DG", "Formulation"), for a crack edge of a tent's star:
 //  1. at every facet quadrature point (xi, t): targets(edge, xi, t, plus, minus)
 //     gives s*, v*± of (5) with the lagged damage and lagged debonded mode
 //     (affine in the traces, as sdg::EdgeTargetModel requires);
@@ -13,9 +13,9 @@
 // crack_edge_model.hpp wraps this as the sdg::EdgeTargetModel of the kernel.
 // Predictor-corrector (sdg/predictor_corrector_solver.hpp, which solves such
 // tents twice; docs/predictor-corrector.md):
-//  1'. predictor solve with targets() (lagged), then predict(edge, ...) stores
+//  1'. predictor solve with targets() (lagged, DamageView::committed), then predict(edge, ...) stores
 //     D_pred per point (advanced_points, nothing committed);
-//  2'. corrector solve with corrected_targets(): D = corrector_damage(D_old,
+//  2'. corrector solve with targets(..., DamageView::predicted): D = corrector_damage(D_old,
 //     D_pred) = (D_old + D_pred)/2 at each point; then correct(edge, ...)
 //     advances from the committed state with the corrector's traces (D_t by
 //     the trapezoidal rule), commits and drops the prediction.
@@ -32,8 +32,9 @@
 #include <utility>
 #include <vector>
 
-#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/crack_network.hpp"
 #include "sdgfrac/fracture/interface_state.hpp"
+#include "sdgfrac/sdg/edge_target_model.hpp"
 
 namespace sdgfrac::fracture {
 
@@ -59,7 +60,7 @@ class CrackInterface {
   /// stick contact (the initial state is the closed in-situ state).
   /// `vertex_strength` is s_bar per vertex (strength.hpp). Throws InputError
   /// for an invalid damage model, std::invalid_argument for sizes.
-  CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const Loading& loading,
+  CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const sdg::Loading& loading,
                  std::vector<double> vertex_strength, int points_per_edge = 3);
   CrackInterface(const CrackInterface&) = delete;
   CrackInterface& operator=(const CrackInterface&) = delete;
@@ -98,19 +99,25 @@ class CrackInterface {
   /// S on the open faces at time t, local frame: (-p(t), 0) if pressurised, else 0.
   Eigen::Vector2d open_traction(int edge, double t) const;
 
-  /// Damage at xi from the committed points (lagged in a tent solve).
-  double damage_at(int edge, double xi) const;
+  /// Damage at xi: from the committed points (lagged in a tent solve), or for
+  /// DamageView::predicted the corrector's, interpolated from
+  /// corrector_damage(D_old, D_pred) at the points (the committed one
+  /// without a prediction).
+  double damage_at(int edge, double xi, sdg::DamageView view = sdg::DamageView::committed) const;
   /// Lagged debonded mode at xi: that of the nearest point.
   DebondedMode mode_at(int edge, double xi) const;
 
-  /// Riemann targets (5) at (xi, t) of a crack edge, committed damage and mode: affine in the traces.
-  InterfaceTargets targets(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus) const;
-  /// True when every point of the crack has the same D and the same debonded
-  /// mode: its targets' affine map is then the same all along the edge
-  /// (only S(t) varies).
-  bool uniform_state(int edge) const;
+  /// Riemann targets (5) at (xi, t) of a crack edge with damage_at(edge, xi, view)
+  /// and the lagged mode: affine in the traces.
+  InterfaceTargets targets(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus,
+                           sdg::DamageView view = sdg::DamageView::committed) const;
+  /// True when every point of the crack has the same D (of the view) and the
+  /// same debonded mode: its targets' affine map is then the same all along
+  /// the edge (only S(t) varies).
+  bool uniform_state(int edge, sdg::DamageView view = sdg::DamageView::committed) const;
   /// The affine map of targets(...).macroscopic for sides of impedance z (contact.hpp, closed form).
-  sdg::AffineTarget affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
+  sdg::AffineTarget affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z,
+                                   sdg::DamageView view = sdg::DamageView::committed) const;
   /// The same with a given damage (as targets_with_damage).
   sdg::AffineTarget affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
                                                double damage) const;
@@ -153,16 +160,6 @@ class CrackInterface {
   const std::vector<double>& predicted_damage(int edge) const {
     return predictions_.at(static_cast<std::size_t>(edge)).predicted;
   }
-  /// Damage of the corrector solve at xi: interpolated from
-  /// corrector_damage(D_old, D_pred) at the points; damage_at() without a prediction.
-  double corrected_damage_at(int edge, double xi) const;
-  /// Targets (5) of the corrector solve: corrected_damage_at(), lagged mode; affine in the traces.
-  InterfaceTargets corrected_targets(int edge, double xi, double t, const RiemannSide& plus,
-                                     const RiemannSide& minus) const;
-  /// uniform_state() for the corrector solve: the corrected damage is the same at every point.
-  bool uniform_corrected_state(int edge) const;
-  /// The affine map of corrected_targets(...).macroscopic.
-  sdg::AffineTarget corrected_affine_targets(int edge, double xi, double t, const Eigen::Vector2d& z) const;
   /// After the corrector solve: advances the committed points with the
   /// corrector's traces (targets at the corrected damage, D_t trapezoidal),
   /// commits and drops the prediction. std::logic_error without a prediction.
@@ -172,7 +169,7 @@ class CrackInterface {
   double dissipated_energy() const;
   double fluid_work() const;
 
-  /// The crack network for the result (DESIGN §6): edges, mean D, mean normal
+  /// The crack network for the result (docs/design.md, "Metrics"): edges, mean D, mean normal
   /// jump, perforation index of perforation edges (-1 otherwise; crack_metrics.hpp's
   /// assign_perforations fills the rest).
   CrackNetwork network() const;
@@ -184,7 +181,7 @@ class CrackInterface {
   std::vector<bool> cracked_edges_unlocked() const;
   const mesh::Mesh* mesh_;
   DamageModel model_;
-  Loading loading_;
+  sdg::Loading loading_;
   std::vector<double> strength_;
   EdgeQuadrature rule_;
   std::vector<CrackEdge> slots_;         ///< one per mesh edge; edge = -1 when not a crack

@@ -1,5 +1,5 @@
 #pragma once
-// Crack-network metrics of DESIGN §6, pure functions of the mesh and the
+// Crack-network metrics of docs/design.md, "Metrics", pure functions of the mesh and the
 // crack network (edges, per-edge damage; perforations from the mesh tags).
 //
 // Definitions (docs/fracture.md has the reasoning):
@@ -28,7 +28,7 @@
 #include <functional>
 #include <vector>
 
-#include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/fracture/crack_network.hpp"
 #include "sdgfrac/fracture/interface_state.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 
@@ -60,14 +60,14 @@ void assign_perforations(const mesh::Mesh& mesh, CrackNetwork& network, const Ne
 /// microcracks, branching_events, fracture_length, damage_weighted_length,
 /// radial_reach and perforations[k] except activation_time). Other fields untouched.
 void network_metrics(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
-                     Metrics& metrics);
+                     NetworkMetrics& metrics);
 
 /// The network as it was at time t: new crack edges whose damaged_at is
 /// later than t get D = 0 (D never decreases, so an edge was in the crack
 /// graph at t exactly when damaged_at <= t). Needs network.damaged_at.
 CrackNetwork network_at(const CrackNetwork& network, double t);
 
-/// Activation time of each perforation active at the end (DESIGN §6): the
+/// Activation time of each perforation active at the end (docs/design.md, "Metrics"): the
 /// earliest damaged_at at which its network's growth reached L_act
 /// (perforation_growth of network_at(t) is non-decreasing in t, so a
 /// bisection over the edges' damaged_at times), and the breakdown pressure
@@ -76,6 +76,6 @@ CrackNetwork network_at(const CrackNetwork& network, double t);
 /// (NaN if inactive) and breakdown_pressure (NaN if none is active).
 /// Throws std::invalid_argument without damaged_at.
 void activation_from_damage_times(const mesh::Mesh& mesh, const CrackNetwork& network, const NetworkOptions& options,
-                                  const std::function<double(double)>& pressure, Metrics& metrics);
+                                  const std::function<double(double)>& pressure, NetworkMetrics& metrics);
 
 }  // namespace sdgfrac::fracture

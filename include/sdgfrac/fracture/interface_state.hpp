@@ -1,6 +1,6 @@
 #pragma once
 // State of crack interfaces on mesh edges and its update over the vertical
-// facets of tents (DESIGN §8). Each crack edge carries fixed Gauss-Legendre
+// facets of tents (docs/design.md, "Formulation"). Each crack edge carries fixed Gauss-Legendre
 // points along it; each point holds the damage D, the displacement jump
 // delta = u- - u+ (local frame), the time up to which it has been advanced and
 // the energies of energy.hpp.
@@ -12,7 +12,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/fracture/fracture_model.hpp"
+#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/fracture/contact.hpp"
 #include "sdgfrac/fracture/energy.hpp"
 #include "sdgfrac/mesh/mesh.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Perforations (DESIGN §2, paper §3): pre-existing, fully debonded (D = 1)
+// Perforations (docs/design.md, "Problem and defaults", paper §3): pre-existing, fully debonded (D = 1)
 // straight cracks from the wellbore wall whose faces carry the wellbore
 // pressure p(t). In the local frame of a crack edge the faces then carry
 // S = (-p(t), 0) (S^1 = -p: a compressive normal traction). The contact
@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/riemann.hpp"
 
 namespace sdgfrac::fracture {
 
-/// Traction on pressurised crack faces, local frame: S = (-p, 0).
-inline Eigen::Vector2d pressurised_face_traction(double pressure) { return {-pressure, 0.0}; }
+/// Traction on pressurised crack faces, local frame: S = (-p, 0) (the sdg layer's).
+using sdg::pressurised_face_traction;
 
 /// The perforation edges of a mesh (EdgeTag::perforation), in edge order.
 std::vector<int> perforation_edges(const mesh::Mesh& mesh);

@@ -1,5 +1,5 @@
 #pragma once
-// Kirsch solution (DESIGN §2): plane-strain static stress around an unloaded,
+// Kirsch solution (docs/design.md, "Problem and defaults"): plane-strain static stress around an unloaded,
 // traction-free circular hole of radius a at the origin, under far-field
 // compression sigma_xx = -sigma_H, sigma_yy = -sigma_h. With
 // S1 = -sigma_H, S2 = -sigma_h, P = (S1 + S2)/2, Q = (S1 - S2)/2 and theta
@@ -9,7 +9,7 @@
 //   sigma_rt = -Q (1 + 2 a^2/r^2 - 3 a^4/r^4) sin 2 theta
 // Plus the static Lame field of a pressure p in the hole (infinite medium):
 //   sigma_rr = -p a^2/r^2, sigma_tt = +p a^2/r^2.
-#include "sdgfrac/engine/realisation_spec.hpp"
+#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/elastic_state.hpp"
 

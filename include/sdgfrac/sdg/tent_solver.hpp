@@ -1,5 +1,5 @@
 #pragma once
-// The spacetime DG solve of one tent (DESIGN §3, §8; docs/formulation.md):
+// The spacetime DG solve of one tent (docs/design.md, "Spacetime DG", "Formulation"; docs/formulation.md):
 // all tetrahedra of the tent together, inflow from the front solution store,
 // Riemann targets on the vertical facets, new traces written back to the
 // store. A pure function of (tent, inflow traces, boundary data): tents
@@ -22,8 +22,9 @@ struct TentSolverSetup {
   const mesh::Mesh* mesh = nullptr;
   ElasticMedium medium;
   const BoundaryConditions* boundary = nullptr;
-  const EdgeTargetModel* edge_model = nullptr;  ///< optional: overrides targets of some interior edges
-  EdgeTargetModel* edge_model_advance = nullptr;  ///< optional: receives advance() (usually the same object)
+  EdgeTargetModel* edge_model = nullptr;  ///< optional: overrides targets of some interior edges
+  DamageView damage_view = DamageView::committed;  ///< the state edge_model's targets read
+  SweepReport report = SweepReport::advance;       ///< what edge_model is told after each solve
   bool dense_reference = false;  ///< solve the assembled tent matrix densely (slow; to test the fast solve)
 };
 

@@ -39,7 +39,7 @@ std::vector<double> StopRules::check_times(double start, double end) const {
 }
 
 bool StopRules::should_stop(double t) {
-  const fracture::NetworkOptions options = network_options(spec_);  // DESIGN §6, as the final metrics
+  const fracture::NetworkOptions options = network_options(spec_);  // docs/design.md, "Metrics", as the final metrics
   const CrackNetwork network = cracks_.network();
   if (after_breakdown_ > 0) {
     if (!std::isfinite(record_.breakdown_time)) {

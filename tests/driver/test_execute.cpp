@@ -1,6 +1,6 @@
 // Failure capture around one realisation: the cancel observer, the engine's
-// wall-time limit, and which
-// result values make a realisation failed (DESIGN §7, issue 5).
+// wall-time limit, and which result values make a realisation failed
+// (docs/design.md, "Campaigns and store", issue 5).
 #include <gtest/gtest.h>
 
 #include <atomic>

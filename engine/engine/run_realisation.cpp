@@ -1,4 +1,4 @@
-// run_realisation (DESIGN §1): one realisation of the wellbore problem, from
+// run_realisation (docs/design.md, "Entry point"): one realisation of the wellbore problem, from
 // the spec to the metrics. Mesh -> strength field (12) -> crack interfaces
 // (perforations: pressurised, debonded, with contact) -> causal SDG run from
 // the Kirsch state -> crack-network metrics and energies.
@@ -98,7 +98,6 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     growth.check_tent(tent, front);
   };
   setup.edge_model = &crack_model;
-  setup.edge_model_advance = &crack_model;
   setup.predictor_corrector = spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
   setup.keep_going = keep_going;
 
@@ -129,7 +128,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   watch.cracks = &cracks;
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
-  const fracture::NetworkOptions network = network_options(spec);  // DESIGN §6
+  const fracture::NetworkOptions network = network_options(spec);  // docs/design.md, "Metrics"
   result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
   for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
     result.metrics.perforations[k].index = static_cast<int>(k);

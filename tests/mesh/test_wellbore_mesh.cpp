@@ -94,7 +94,9 @@ TEST(WellboreMesh, PatchAreasSumToSquareMinusHole) {
   EXPECT_LE(hole, std::numbers::pi * r * r);
   EXPECT_NEAR(sum, 4.0 - hole, 1e-10);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
-    if (mesh.vertex_tags[v] & vertex_wellbore_wall) EXPECT_NEAR(mesh.vertices[v].norm(), r, 1e-14);
+    if (mesh.vertex_tags[v] & vertex_wellbore_wall) {
+      EXPECT_NEAR(mesh.vertices[v].norm(), r, 1e-14);
+    }
   for (double a : mesh.patch_area) EXPECT_GT(a, 0.0);
 }
 

@@ -65,8 +65,9 @@ TEST(SpecTemplate, EveryKeyOnceWithItsMeaningUnitAndDefault) {
       ASSERT_NE(info, nullptr) << key;
       EXPECT_NE(comment.find(info->help), std::string::npos) << key << ": " << comment;
       EXPECT_NE(comment.find("default "), std::string::npos) << key;
-      if (info->kind == spec::ValueKind::number)
+      if (info->kind == spec::ValueKind::number) {
         EXPECT_NE(comment.find(std::string("[") + spec::si_unit(info->dimension) + "]"), std::string::npos) << key;
+      }
       comment.clear();
     }
   }

@@ -86,8 +86,7 @@ RealisationPlan plan_realisation(const CampaignSpec& spec, const DesignPoint& po
     plan.sampled.emplace_back(s.key, value);
   }
   plan.spec.seeds.strength = plan.seeds.strength;
-  plan.spec.seeds.mesh = plan.seeds.mesh;
-  if (spec.perturb_mesh) plan.spec.mesh.perturbation_seed = plan.seeds.mesh;
+  plan.spec.seeds.mesh = plan.seeds.mesh;  // the engine's mesh seed (run_realisation passes it to the mesher)
   if (spec.wall_time_limit > 0) plan.spec.numerics.wall_time_limit = spec.wall_time_limit;
   plan.spec.output.fields = spec.bulk == BulkPolicy::fields;  // the store's bulk policy decides (docs/campaigns.md)
   return plan;

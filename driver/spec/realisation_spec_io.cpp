@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/fracture/damage.hpp"
 
 namespace sdgfrac::spec {
 
@@ -500,16 +501,11 @@ void validate(const RealisationSpec& s, const std::string& source) {
   positive("in_situ.anisotropy", s.in_situ.anisotropy);
   non_negative("loading.peak_pressure", s.loading.peak_pressure);
   positive("loading.ramp_time", s.loading.ramp_time);
-  positive("damage.relaxation_time", s.damage.relaxation_time);
-  positive("damage.h_decay", s.damage.h_decay);
-  non_negative("damage.beta_s", s.damage.beta_s);
-  non_negative("damage.mu_s", s.damage.shear_friction);
-  non_negative("damage.beta_delta", s.damage.beta_delta);
-  non_negative("damage.s_lo", s.damage.s_lo);
-  non_negative("damage.delta_lo", s.damage.delta_lo);
-  if (!(s.damage.delta_bar > s.damage.delta_lo))
-    refuse(source, "damage.delta_bar", s.damage.delta_bar, "must exceed damage.delta_lo");
-  non_negative("damage.friction", s.damage.friction);
+  try {  // the damage model's own checks (one place: the engine applies the same)
+    fracture::validate(s.damage);
+  } catch (const InputError& e) {
+    throw InputError(source, e.key(), e.value(), e.problem());
+  }
   positive("nucleation.deterministic_strength", s.nucleation.deterministic_strength);
   if (!(s.nucleation.deterministic_strength > s.damage.s_lo))
     refuse(source, "nucleation.deterministic_strength", s.nucleation.deterministic_strength,

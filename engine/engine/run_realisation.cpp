@@ -58,7 +58,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   RealisationResult result;
 
   mesh::MeshOptions mesh_options = spec.mesh;
-  mesh_options.perturbation_seed = spec.seeds.mesh;
+  mesh_options.perturbation_seed = spec.seeds.mesh;  // the one mesh seed, seeds.mesh (0: not perturbed)
   const double limit = spec.numerics.wall_time_limit;
   bool over_time = false;
   // The wall-time limit and the caller's stop cover meshing as well as the solve.

@@ -186,7 +186,7 @@ TEST(CampaignSpec, TomlSyntaxErrorsNameTheLine) {
   EXPECT_NE(msg.find("bad.toml:2"), std::string::npos) << msg;
 }
 
-TEST(CampaignSpec, PerturbMeshDrawsTheMeshStreamIntoBothSeeds) {
+TEST(CampaignSpec, PerturbMeshDrawsTheMeshStreamIntoTheMeshSeed) {
   std::string text = base;
   text.replace(text.find("master_seed"), 0, "perturb_mesh = true\n");
   const auto on = parse_campaign_spec(text, "m.toml");
@@ -194,7 +194,8 @@ TEST(CampaignSpec, PerturbMeshDrawsTheMeshStreamIntoBothSeeds) {
   const auto p_on = plan_realisation(on, design_points(on)[0], 1);
   const auto p_off = plan_realisation(off, design_points(off)[0], 1);
   EXPECT_NE(p_on.spec.seeds.mesh, 0u);
-  EXPECT_EQ(p_on.spec.seeds.mesh, p_on.spec.mesh.perturbation_seed);
+  // One mesh seed: seeds.mesh, which run_realisation hands to the mesher.
+  EXPECT_EQ(p_on.spec.mesh.perturbation_seed, 0u);
   EXPECT_EQ(p_on.spec.seeds.mesh, derive_seed(7, 0, 1, "mesh"));
   EXPECT_EQ(p_off.spec.seeds.mesh, 0u);
   // The strength stream does not depend on the mesh switch.

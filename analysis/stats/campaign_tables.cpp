@@ -138,8 +138,9 @@ void add_comparisons(const StoreSnapshot& store, const CampaignTables& tables, c
     for (std::size_t i : members) {
       const auto& point = tables.points[i];
       const std::string level = level_text(store.design_points[i], factor);
+      const std::string& group_label = group;  // a structured binding: clang does not capture it
       const auto add = [&](const std::string& quantity, std::int64_t n, double estimate, Interval ci) {
-        out.push_back({factor, group, quantity, level, point.id, n, estimate, ci});
+        out.push_back({factor, group_label, quantity, level, point.id, n, estimate, ci});
       };
       for (std::size_t k = 0; k < point.active_count.size(); ++k) {
         const auto& p = point.active_count[k];

@@ -156,7 +156,7 @@ MergeSummary merge_stores(const fs::path& out, const std::vector<fs::path>& inpu
   for (const auto& [id, first] : shared) merged.record_shared(id, first);
   for (const auto& [d, n] : stopped) merged.set_stopped(d, n);
   for (std::size_t k = 0; k < stores.size(); ++k)
-    for (auto s : stores[k].sessions()) {
+    for (const auto& s : stores[k].sessions()) {
       const auto id = merged.begin_session(s);
       if (!s.finished_at.empty()) merged.end_session(id, s.finished_at);
     }

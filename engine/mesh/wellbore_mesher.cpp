@@ -123,7 +123,7 @@ std::vector<Constraint> input_constraints(const WellboreGeometry& g, const MeshO
     out.push_back({wall[static_cast<std::size_t>(i)], wall[static_cast<std::size_t>((i + 1) % n)],
                    EdgeTag::wellbore_wall, -1});
   for (int k = 0; k < g.perforation_count; ++k) {
-    Point root = wall[static_cast<std::size_t>(k * (n / per))];
+    Point root = wall[static_cast<std::size_t>(k) * static_cast<std::size_t>(n / per)];
     Point tip = (g.wellbore_radius + g.perforation_length) * perforation_direction(g, k);
     roots.push_back(root);
     tips.push_back(tip);

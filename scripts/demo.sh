@@ -7,7 +7,18 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh sdgfrac
 store=out/demo-store
-./build/bin/sdgfrac campaign campaigns/demo.toml --store "$store"
+mkdir -p out
+# Resume the demo store; if it was made by another version of the spec or of
+# the defaults (the spec hash differs), start it anew (the old store is kept
+# in $store/previous-<timestamp>).
+if ! ./build/bin/sdgfrac campaign campaigns/demo.toml --store "$store" 2> >(tee out/demo-campaign.err >&2); then
+  if grep -q "differs from the campaign" out/demo-campaign.err; then
+    echo "The demo spec or the defaults changed since the last demo run: starting the demo campaign anew."
+    ./build/bin/sdgfrac campaign campaigns/demo.toml --store "$store" --new
+  else
+    exit 1
+  fi
+fi
 ./build/bin/sdgfrac report "$store" --out out/demo-report
 echo
 echo "Demo finished. Report: $(pwd)/out/demo-report/index.html"

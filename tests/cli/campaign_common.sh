@@ -29,6 +29,36 @@ ${3:-}
 TOML
 }
 
+# Two Weibull strength scales x $2 realisations, two perforations, breaking
+# within 60 us on a cheap mesh (the precision-target and export tests).
+weibull_pair_campaign() {  # weibull_pair_campaign <file> <realisations_per_point> [extra [campaign] lines] [extra [grid] lines]
+  cat >"$1" <<TOML
+[campaign]
+master_seed = 7
+realisations_per_point = $2
+${3:-}
+[grid]
+"nucleation.weibull_scale" = ["1.2MPa", "2MPa"]
+${4:-}
+[store]
+bulk = "none"
+[nucleation]
+model = "weibull"
+weibull_min = "0.3MPa"
+[geometry]
+perforation_count = 2
+[loading]
+ramp_time = "5us"
+peak_pressure = "200MPa"
+[mesh]
+h_min = "0.075m"
+h_max = "0.4m"
+[numerics]
+order = 1
+end_time = "60us"
+TOML
+}
+
 # Everything of a store that must not depend on scheduling: realisations
 # (ids, status, parameters, seeds), metrics except wall_time at full
 # precision, perforation rows. Not compared: host, rank, times, wall_time.

@@ -17,31 +17,8 @@ ok() { echo "ok   $*"; }
 bad() { echo "FAIL: $*"; fail=1; }
 R=16
 write_campaign() {  # write_campaign <file> [extra [campaign] lines]
-  cat >"$1" <<TOML
-[campaign]
-name = "precision"
-master_seed = 7
-realisations_per_point = $R
-${2:-}
-[grid]
-"nucleation.weibull_scale" = ["1.2MPa", "2MPa"]
-[store]
-bulk = "none"
-[nucleation]
-model = "weibull"
-weibull_min = "0.3MPa"
-[geometry]
-perforation_count = 2
-[loading]
-ramp_time = "5us"
-peak_pressure = "200MPa"
-[mesh]
-h_min = "0.075m"
-h_max = "0.4m"
-[numerics]
-order = 1
-end_time = "60us"
-TOML
+  weibull_pair_campaign "$1" "$R" "name = \"precision\"
+${2:-}"
 }
 TARGET='target_half_width = 0.45
 target_length_half_width = "0.04m"

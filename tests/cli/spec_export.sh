@@ -61,30 +61,7 @@ printf '[campaign]\nmaster_seed = 1\nrealisations_per_point = 2\ntarget_half_wid
 one_line_exit2 "spec of a campaign with target_half_width = 0.7" "$WORK/e.txt" $? "campaign.target_half_width"
 
 # Export: 4 design points (two strengths x a wall-time limit that fails two of them) x 2.
-cat >"$WORK/e.toml" <<'TOML'
-[campaign]
-master_seed = 7
-realisations_per_point = 2
-[grid]
-"nucleation.weibull_scale" = ["1.2MPa", "2MPa"]
-"numerics.wall_time_limit" = ["1ns", "1000s"]
-[store]
-bulk = "none"
-[nucleation]
-model = "weibull"
-weibull_min = "0.3MPa"
-[geometry]
-perforation_count = 2
-[loading]
-ramp_time = "5us"
-peak_pressure = "200MPa"
-[mesh]
-h_min = "0.075m"
-h_max = "0.4m"
-[numerics]
-order = 1
-end_time = "60us"
-TOML
+weibull_pair_campaign "$WORK/e.toml" 2 "" '"numerics.wall_time_limit" = ["1ns", "1000s"]'
 "$SDGFRAC" campaign "$WORK/e.toml" --store "$WORK/e" --workers 2 --quiet >"$WORK/e.out" 2>&1 || { bad "export campaign failed"; cat "$WORK/e.out"; }
 "$SDGFRAC" export "$WORK/e" --format csv >"$WORK/e.csv" || bad "export failed"
 "$SDGFRAC" export "$WORK/e" --out "$WORK/e2.csv" 2>/dev/null || bad "export --out failed"

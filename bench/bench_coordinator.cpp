@@ -81,10 +81,11 @@ int main(int argc, char** argv) {
   double engine = 0;
   for (const auto& r : prepared.store->realisations()) engine += r.wall_time.value_or(0);
   const int n = std::max(1, sink.done() + sink.failed());
-  std::printf("ranks %d (1 coordinating + %d workers), bulk %s: %d results in %.2f s = %.1f results/s; rank 0 CPU "
-              "%.3f ms per result, recording %.3f ms per result (wall); mean realisation wall %.1f ms\n",
-              mpi.size(), mpi.size() - 1, bulk.c_str(), n, wall, n / wall, 1e3 * cpu / n, 1e3 * sink.busy / n,
-              1e3 * engine / n);
+  std::printf(
+      "ranks %d (1 coordinating + %d workers), bulk %s: %d results in %.2f s = %.1f results/s; rank 0 CPU "
+      "%.3f ms per result, recording %.3f ms per result (wall); mean realisation wall %.1f ms\n",
+      mpi.size(), mpi.size() - 1, bulk.c_str(), n, wall, n / wall, 1e3 * cpu / n, 1e3 * sink.busy / n,
+      1e3 * engine / n);
   fs::remove_all(dir);
   return 0;
 }

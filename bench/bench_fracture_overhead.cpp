@@ -95,11 +95,21 @@ void BM_DefaultProblemWithoutFracture(benchmark::State& state) {
 // Arguments: threads, simulated microseconds (1700: the paper's Figs. 4-5 end
 // time; 1000: issue 3's "1 ms of the default problem").
 BENCHMARK(BM_DefaultProblemWithoutFracture)
-    ->Args({1, 1000})->Args({2, 1000})->Args({1, 1700})->Args({2, 1700})->Args({1, 200})
-    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Args({1, 1000})
+    ->Args({2, 1000})
+    ->Args({1, 1700})
+    ->Args({2, 1700})
+    ->Args({1, 200})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(BM_DefaultProblemWithFracture)
-    ->Args({1, 1700})->Args({2, 1700})->Args({1, 200})
-    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Args({1, 1700})
+    ->Args({2, 1700})
+    ->Args({1, 200})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

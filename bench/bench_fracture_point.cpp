@@ -59,8 +59,8 @@ BENCHMARK(BM_InterfacePointUpdate);
 void BM_LaggedTargetEvaluation(benchmark::State& state) {
   const auto bank = trace_bank(256);
   const Vector2d S(-10e6, 0.0);
-  const DebondedMode modes[] = {{ContactMode::separation, 0}, {ContactMode::contact_stick, 0},
-                                {ContactMode::contact_slip, 1}};
+  const DebondedMode modes[] = {
+      {ContactMode::separation, 0}, {ContactMode::contact_stick, 0}, {ContactMode::contact_slip, 1}};
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& a = bank[i % bank.size()];
@@ -75,8 +75,8 @@ BENCHMARK(BM_LaggedTargetEvaluation);
 // takes once per facet quadrature point (it used to probe 9 evaluations).
 void BM_LaggedAffineMap(benchmark::State& state) {
   const Vector2d S(-10e6, 0.0), z = trace_bank(1).front().first.impedance;
-  const DebondedMode modes[] = {{ContactMode::separation, 0}, {ContactMode::contact_stick, 0},
-                                {ContactMode::contact_slip, 1}};
+  const DebondedMode modes[] = {
+      {ContactMode::separation, 0}, {ContactMode::contact_stick, 0}, {ContactMode::contact_slip, 1}};
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(interface_affine_in_mode(z, z, 0.5, S, 0.6, modes[i % 3]));

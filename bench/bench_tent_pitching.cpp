@@ -37,8 +37,11 @@ class TrivialSolve : public sdg::TentSolveCallback {
 /// Pitching + scheduling through advance_front, state.range(0) threads.
 void BM_AdvanceFront(benchmark::State& state) {
   const mesh::Mesh& m = default_mesh();
-  const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = end_time,
-                                  .flat_times = {}, .threads = static_cast<int>(state.range(0))};
+  const sdg::PitchOptions options{.wave_speed = c_d,
+                                  .safety = 0.9,
+                                  .end_time = end_time,
+                                  .flat_times = {},
+                                  .threads = static_cast<int>(state.range(0))};
   std::int64_t tents = 0, tetrahedra = 0;
   const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
@@ -74,8 +77,11 @@ class BusySolve : public sdg::TentSolveCallback {
 
 void BM_AdvanceFrontBusySolve(benchmark::State& state) {
   const mesh::Mesh& m = default_mesh();
-  const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = 5e-6,
-                                  .flat_times = {}, .threads = static_cast<int>(state.range(0))};
+  const sdg::PitchOptions options{.wave_speed = c_d,
+                                  .safety = 0.9,
+                                  .end_time = 5e-6,
+                                  .flat_times = {},
+                                  .threads = static_cast<int>(state.range(0))};
   std::int64_t tetrahedra = 0;
   const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
@@ -91,7 +97,8 @@ BENCHMARK(BM_AdvanceFrontBusySolve)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecon
 /// The pitcher alone (no scheduler), for gamma = state.range(0) / 100.
 void BM_PitchOnly(benchmark::State& state) {
   const mesh::Mesh& m = default_mesh();
-  const sdg::PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = end_time, .flat_times = {}, .threads = 1};
+  const sdg::PitchOptions options{
+      .wave_speed = c_d, .safety = 0.9, .end_time = end_time, .flat_times = {}, .threads = 1};
   const double gamma = static_cast<double>(state.range(0)) / 100.0;
   std::int64_t tents = 0;
   const double cpu_start = process_cpu_seconds();

@@ -54,8 +54,11 @@ const Problem& problem() {
     built.mesh = mesh::make_wellbore_mesh(built.spec.geometry, built.spec.mesh);
     built.bc = default_bc(built.spec);
     Recorder rec(built);
-    sdg::PitchOptions options{.wave_speed = built.spec.material.dilatational_speed(), .safety = 0.9,
-                              .end_time = 5e-6, .flat_times = {}, .threads = 1};
+    sdg::PitchOptions options{.wave_speed = built.spec.material.dilatational_speed(),
+                              .safety = 0.9,
+                              .end_time = 5e-6,
+                              .flat_times = {},
+                              .threads = 1};
     sdg::advance_front(built.mesh, options, rec);
     return built;
   }();
@@ -112,7 +115,14 @@ void BM_WellboreRun(benchmark::State& state) {
   state.counters["tets/s"] = benchmark::Counter(static_cast<double>(tets), benchmark::Counter::kIsRate);
   state.counters["simulated_us"] = static_cast<double>(state.range(1));
 }
-BENCHMARK(BM_WellboreRun)->Args({1, 20})->Args({2, 20})->Args({1, 100})->Args({2, 100})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_WellboreRun)
+    ->Args({1, 20})
+    ->Args({2, 20})
+    ->Args({1, 100})
+    ->Args({2, 100})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

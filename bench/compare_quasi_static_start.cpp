@@ -29,8 +29,8 @@ struct Row {
 };
 
 Row summarise(const RealisationSpec& spec, const RealisationResult& r) {
-  Row row{r.metrics.breakdown_pressure, r.metrics.fracture_length, r.metrics.wall_time, std::nan(""),
-          r.metrics.start_time, r.metrics.simulated_time, r.metrics.active_perforations, -1};
+  Row row{r.metrics.breakdown_pressure, r.metrics.fracture_length, r.metrics.wall_time,           std::nan(""),
+          r.metrics.start_time,         r.metrics.simulated_time,  r.metrics.active_perforations, -1};
   if (!r.growth_events.empty()) {
     row.first_vertex = r.growth_events.front().vertex;
     row.first_p = spec.loading.pressure(r.growth_events.front().time);
@@ -57,8 +57,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  std::printf("seed | p_1 [MPa] vertex | first growth full / qs: p [MPa] vertex | breakdown full / qs [MPa] | active full / qs | "
-              "length full / qs [m] | t_0 [ms] | wall full / qs [s]\n");
+  std::printf(
+      "seed | p_1 [MPa] vertex | first growth full / qs: p [MPa] vertex | breakdown full / qs [MPa] | active full / qs "
+      "| "
+      "length full / qs [m] | t_0 [ms] | wall full / qs [s]\n");
   double sum_len[2] = {0, 0}, sum_len2[2] = {0, 0}, wall[2] = {0, 0};
   int same_active = 0, within = 0, compared = 0;
   for (int s = first_seed; s < first_seed + seeds; ++s) {
@@ -69,10 +71,11 @@ int main(int argc, char** argv) {
     const Row f = summarise(full, run_realisation(full));
     const RealisationResult qr = run_realisation(quasi);
     const Row q = summarise(quasi, qr);
-    std::printf("%4d | %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / %.1f\n", s,
-                qr.metrics.predicted_nucleation_pressure / 1e6, qr.metrics.predicted_nucleation_vertex, f.first_p / 1e6,
-                f.first_vertex, q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active, f.length, q.length,
-                q.start_time * 1e3, f.wall, q.wall);
+    std::printf(
+        "%4d | %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / %.1f\n", s,
+        qr.metrics.predicted_nucleation_pressure / 1e6, qr.metrics.predicted_nucleation_vertex, f.first_p / 1e6,
+        f.first_vertex, q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active,
+        f.length, q.length, q.start_time * 1e3, f.wall, q.wall);
     std::fflush(stdout);
     const Row* rows[2] = {&f, &q};
     for (int k = 0; k < 2; ++k) {
@@ -87,8 +90,8 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 2; ++k) {
     const double mean = sum_len[k] / seeds;
     const double sd = seeds > 1 ? std::sqrt(std::max(0.0, (sum_len2[k] - seeds * mean * mean) / (seeds - 1))) : 0.0;
-    std::printf("%s: fracture length mean %.4f m, standard error %.4f m, wall %.1f s\n", k == 0 ? "full" : "quasi-static",
-                mean, sd / std::sqrt(static_cast<double>(seeds)), wall[k]);
+    std::printf("%s: fracture length mean %.4f m, standard error %.4f m, wall %.1f s\n",
+                k == 0 ? "full" : "quasi-static", mean, sd / std::sqrt(static_cast<double>(seeds)), wall[k]);
   }
   std::printf("breakdown within 2 %%: %d of %d seeds with breakdown in both; active perforations equal: %d of %d\n",
               within, compared, same_active, seeds);

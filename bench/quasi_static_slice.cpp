@@ -8,10 +8,10 @@
 //
 //   quasi_static_slice SLICE_US [KEY=VALUE ...]
 // e.g. quasi_static_slice 500 loading.ramp_time=100ms
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <algorithm>
 
 #include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/realisation.hpp"
@@ -49,9 +49,11 @@ int main(int argc, char** argv) {
   const QuasiStaticRecord plan = plan_quasi_static_start(spec, field, first);
   const double t_plan = cpu_seconds();
   auto seconds = [](double a, double b) { return b - a; };
-  std::printf("mesh: %zu triangles (%.2f CPU s); static setup + p_1: %.2f CPU s; p_1 = %.4g MPa at vertex %d; t_0 = %.4g ms (%s)\n",
-              mesh.triangle_count(), seconds(t_setup, t_mesh), seconds(t_mesh, t_plan), first.pressure / 1e6,
-              first.vertex, plan.start_time * 1e3, plan.note.c_str());
+  std::printf(
+      "mesh: %zu triangles (%.2f CPU s); static setup + p_1: %.2f CPU s; p_1 = %.4g MPa at vertex %d; t_0 = %.4g ms "
+      "(%s)\n",
+      mesh.triangle_count(), seconds(t_setup, t_mesh), seconds(t_mesh, t_plan), first.pressure / 1e6, first.vertex,
+      plan.start_time * 1e3, plan.note.c_str());
   for (int quasi = 1; quasi >= 0; --quasi) {
     RealisationSpec s = spec;
     s.numerics.quasi_static_start = quasi ? QuasiStaticStart::on : QuasiStaticStart::off;
@@ -59,9 +61,10 @@ int main(int argc, char** argv) {
     const double cpu0 = cpu_seconds();
     const RealisationResult r = run_realisation(s);
     const double cpu = cpu_seconds() - cpu0;
-    std::printf("%s: %.4g ms simulated from %.4g ms in %.1f CPU s (%.1f CPU s per simulated ms; wall %.1f s), %lld tents\n",
-                quasi ? "quasi-static start" : "full run from 0", slice * 1e3, r.metrics.start_time * 1e3, cpu,
-                cpu / (slice * 1e3), r.metrics.wall_time, static_cast<long long>(r.metrics.tents));
+    std::printf(
+        "%s: %.4g ms simulated from %.4g ms in %.1f CPU s (%.1f CPU s per simulated ms; wall %.1f s), %lld tents\n",
+        quasi ? "quasi-static start" : "full run from 0", slice * 1e3, r.metrics.start_time * 1e3, cpu,
+        cpu / (slice * 1e3), r.metrics.wall_time, static_cast<long long>(r.metrics.tents));
     std::fflush(stdout);
   }
   return 0;

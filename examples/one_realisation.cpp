@@ -56,12 +56,14 @@ Metrics written_out(const RealisationSpec& spec) {
   // The elastodynamic run: Kirsch state at t = 0, p(t) on the wall (loaded as
   // the circle it stands for), the far field absorbing against Kirsch or
   // carrying its traction, tents solved on `threads` threads (same numbers).
-  auto kirsch = [&spec](const mesh::Point& x) { return sdg::kirsch_state(spec.in_situ, spec.geometry.wellbore_radius, x); };
+  auto kirsch = [&spec](const mesh::Point& x) {
+    return sdg::kirsch_state(spec.in_situ, spec.geometry.wellbore_radius, x);
+  };
   sdg::RunSetup setup;
   setup.mesh = &mesh;
   setup.material = spec.material;
-  setup.order = spec.numerics.order;                 // p = 1
-  setup.safety = spec.numerics.causality_safety;     // |grad tau| <= 0.9 / c_d
+  setup.order = spec.numerics.order;              // p = 1
+  setup.safety = spec.numerics.causality_safety;  // |grad tau| <= 0.9 / c_d
   setup.threads = spec.numerics.threads;
   setup.initial = kirsch;
   setup.boundary.wellbore = sdg::BoundaryCondition::pressure([&spec](double t) { return spec.loading.pressure(t); });
@@ -70,9 +72,11 @@ Metrics written_out(const RealisationSpec& spec) {
   setup.boundary.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing
                              ? sdg::BoundaryCondition::absorbing(far_field)
                              : sdg::BoundaryCondition::traction_of(far_field);
-  setup.edge_model = &targets;                                     // crack edges, perforations included
-  setup.predictor_corrector = spec.damage.predictor_corrector;     // solve tents with crack edges twice
-  setup.after_tent = [&growth](const sdg::Tent& tent, const sdg::FrontSolution& front) { growth.check_tent(tent, front); };
+  setup.edge_model = &targets;                                  // crack edges, perforations included
+  setup.predictor_corrector = spec.damage.predictor_corrector;  // solve tents with crack edges twice
+  setup.after_tent = [&growth](const sdg::Tent& tent, const sdg::FrontSolution& front) {
+    growth.check_tent(tent, front);
+  };
 
   // Flat fronts every end_time / 40 (run_realisation's energy history lands there).
   const double interval = spec.numerics.end_time / 40;
@@ -95,8 +99,8 @@ Metrics written_out(const RealisationSpec& spec) {
   fracture::CrackNetwork cracks_at_end = cracks.network();
   fracture::assign_perforations(mesh, cracks_at_end, network);
   fracture::network_metrics(mesh, cracks_at_end, network, m);
-  fracture::activation_from_damage_times(mesh, cracks_at_end, network,
-                                         [&spec](double t) { return spec.loading.pressure(t); }, m);
+  fracture::activation_from_damage_times(
+      mesh, cracks_at_end, network, [&spec](double t) { return spec.loading.pressure(t); }, m);
   m.tents = stats.tents;
   m.input_work = run.boundary_work() + cracks.fluid_work();
   m.kinetic_energy = run.energy().kinetic;

@@ -21,7 +21,6 @@
 #include <map>
 #include <string>
 
-#include "sdgfrac/statics/triangle_locator.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
@@ -29,6 +28,7 @@
 #include "sdgfrac/sdg/front_fields.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
 #include "sdgfrac/sdg/pressurised_cavity.hpp"
+#include "sdgfrac/statics/triangle_locator.hpp"
 
 using namespace sdgfrac;
 using namespace sdgfrac::sdg;
@@ -72,7 +72,8 @@ struct Comparison : FlatFrontObserver {
     }
     double rr_error = 0, tt_error = 0;
     for (std::size_t k = 0; k < ring.size(); ++k) {
-      const Eigen::Vector3d polar = polar_stress(run.evaluate(ring_points[k].first, ring_points[k].second), ring[k]) / p;
+      const Eigen::Vector3d polar =
+          polar_stress(run.evaluate(ring_points[k].first, ring_points[k].second), ring[k]) / p;
       rr_error = std::max(rr_error, std::abs(polar[0] - out.sigma_rr / p));
       tt_error = std::max(tt_error, std::abs(polar[1] - out.sigma_tt / p));
     }
@@ -105,7 +106,8 @@ int main(int argc, char** argv) {
   spec.numerics.threads = 1;
   spec.numerics.curved_wall = number(kv, "curved", 1) != 0;
   const double a = spec.geometry.wellbore_radius, c_d = spec.material.dilatational_speed(), unit = a / c_d;
-  const double ramp = number(kv, "ramp", 0.5) * unit, end = number(kv, "end", 10) * unit, every = number(kv, "every", 0.25) * unit;
+  const double ramp = number(kv, "ramp", 0.5) * unit, end = number(kv, "end", 10) * unit,
+               every = number(kv, "every", 0.25) * unit;
   spec.loading.peak_pressure = 1e6;
   // A step is the limit t_r -> 0 of the ramp; the engine's loading is the ramp min(t / t_r, 1).
   spec.loading.ramp_time = ramp > 0 ? ramp : 1e-3 * unit;
@@ -124,9 +126,11 @@ int main(int argc, char** argv) {
     obs.ring.emplace_back(2 * a * std::cos(theta), 2 * a * std::sin(theta));
     obs.ring_points.push_back(locate(mesh, obs.ring.back()));
   }
-  std::printf("# cavity_dynamic: %zu vertices, %zu triangles, h_min %g, h_max %g, p = %d, t_r = %g a/c_d, a/c_d = %.4g s, %s wall\n",
-              mesh.vertex_count(), mesh.triangle_count(), spec.mesh.h_min, spec.mesh.h_max, spec.numerics.order, ramp / unit, unit,
-              spec.numerics.curved_wall ? "curved" : "chord");
+  std::printf(
+      "# cavity_dynamic: %zu vertices, %zu triangles, h_min %g, h_max %g, p = %d, t_r = %g a/c_d, a/c_d = %.4g s, %s "
+      "wall\n",
+      mesh.vertex_count(), mesh.triangle_count(), spec.mesh.h_min, spec.mesh.h_max, spec.numerics.order, ramp / unit,
+      unit, spec.numerics.curved_wall ? "curved" : "chord");
   {
     // The approximation floor: the L2 projection onto P_p of the static Lame
     // field (the state the wall approaches), at the wall vertices as above.
@@ -140,9 +144,12 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 3; ++i) q[i] = fields.vertex.stress[3 * v + i];
       worst = std::max(worst, std::abs(polar_stress(q, mesh.vertices[v])[1] - 1.0));
     }
-    std::printf("# P%d projection of the static Lame field: largest wall-vertex hoop error %.5f P\n", spec.numerics.order, worst);
+    std::printf("# P%d projection of the static Lame field: largest wall-vertex hoop error %.5f P\n",
+                spec.numerics.order, worst);
   }
-  std::printf("# t_cd/a  wall_exact  wall_mean  wall_min  wall_max  wall_maxerr  r2a_srr  r2a_stt  r2a_srr_maxerr  r2a_stt_maxerr (all / P)\n");
+  std::printf(
+      "# t_cd/a  wall_exact  wall_mean  wall_min  wall_max  wall_maxerr  r2a_srr  r2a_stt  r2a_srr_maxerr  "
+      "r2a_stt_maxerr (all / P)\n");
   std::vector<double> flats;
   for (double t = every; t < end - 0.5 * every; t += every) flats.push_back(t);
   ElastodynamicsRun run(wellbore_run_setup(spec, mesh));

@@ -64,7 +64,8 @@ struct Drift : FlatFrontObserver {
   /// The static state at p(t) (static_reference.hpp), at the circle point x stands for when |x| < a.
   State exact(const mesh::Point& x, double t) const {
     State q = State::Zero();
-    q.head<3>() = statics->stress(in_situ, pressure(t), x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
+    q.head<3>() =
+        statics->stress(in_situ, pressure(t), x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
     return q;
   }
   void flat_front(const ElastodynamicsRun& run, double t) override {
@@ -141,23 +142,30 @@ int main(int argc, char** argv) {
   // Kirsch + the static Lame field of p_max (to start from the held state).
   const std::string initial = kv.count("initial") ? kv.at("initial") : "kirsch";
   const double p0 = initial == "lame" ? p_max : 0.0;
-  auto kirsch = [in_situ, a, p0](const mesh::Point& x) -> State { return kirsch_state(in_situ, a, x) + lame_pressure_state(p0, a, x); };
+  auto kirsch = [in_situ, a, p0](const mesh::Point& x) -> State {
+    return kirsch_state(in_situ, a, x) + lame_pressure_state(p0, a, x);
+  };
   setup.initial = kirsch;
   setup.boundary.outer = BoundaryCondition::absorbing([kirsch](const mesh::Point& x, double) { return kirsch(x); });
   setup.boundary.wellbore = BoundaryCondition::pressure(pressure);
   if (kv.count("wall") && kv.at("wall") == "absorbing")  // diagnostic: the exact held state as the wall's exterior
-    setup.boundary.wellbore = BoundaryCondition::absorbing([kirsch](const mesh::Point& x, double) { return kirsch(x); });
+    setup.boundary.wellbore =
+        BoundaryCondition::absorbing([kirsch](const mesh::Point& x, double) { return kirsch(x); });
   if (kv.count("wall") && kv.at("wall") == "circle_normal") {  // -p n with the circle's normal at the point
-    setup.boundary.wellbore.traction = [pressure](const mesh::Point& x, double t, const Eigen::Vector2d&) -> Eigen::Vector2d {
+    setup.boundary.wellbore.traction = [pressure](const mesh::Point& x, double t,
+                                                  const Eigen::Vector2d&) -> Eigen::Vector2d {
       return pressure(t) * x.normalized();  // S = -p n, n = -x / |x| (out of the body, into the hole)
     };
   }
   if (kv.count("wall") && kv.at("wall") == "curved")  // the circle's normal, sigma* n on the chords
     setup.boundary.wellbore.true_normal = [](const mesh::Point& x) -> Eigen::Vector2d { return -x.normalized(); };
-  if (kv.count("wall") && kv.at("wall") == "lame_traction")  // diagnostic: traction of the exact held state on the chords
-    setup.boundary.wellbore = BoundaryCondition::traction_of([kirsch](const mesh::Point& x, double) { return kirsch(x); });
+  if (kv.count("wall") &&
+      kv.at("wall") == "lame_traction")  // diagnostic: traction of the exact held state on the chords
+    setup.boundary.wellbore =
+        BoundaryCondition::traction_of([kirsch](const mesh::Point& x, double) { return kirsch(x); });
   std::printf("# wall_drift: %zu vertices, %zu triangles, p = %d, ramp %g s, p_max %g Pa, in-situ %g Pa (r_s %g)\n",
-              mesh.vertex_count(), mesh.triangle_count(), setup.order, ramp, p_max, in_situ.sigma_h, in_situ.anisotropy);
+              mesh.vertex_count(), mesh.triangle_count(), setup.order, ramp, p_max, in_situ.sigma_h,
+              in_situ.anisotropy);
   const UnperforatedWellboreStatics statics(g, setup.material);
   Drift obs;
   obs.statics = &statics;
@@ -184,7 +192,8 @@ int main(int argc, char** argv) {
       }
       const double err = (vertex_polar(run, static_cast<int>(v), x)[1] - polar_stress(obs.exact(x, end), x)[1]) / p_max;
       std::printf("# vertex %5zu  angle %7.2f deg  chords %.4f %.4f  star %d  hoop error/p %8.4f\n", v,
-                  std::atan2(x.y(), x.x()) * 180 / M_PI, chords.size() > 0 ? chords[0] : 0.0, chords.size() > 1 ? chords[1] : 0.0,
+                  std::atan2(x.y(), x.x()) * 180 / M_PI, chords.size() > 0 ? chords[0] : 0.0,
+                  chords.size() > 1 ? chords[1] : 0.0,
                   mesh.vertex_triangle_offset[v + 1] - mesh.vertex_triangle_offset[v], err);
     }
   }

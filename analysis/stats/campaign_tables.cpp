@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <limits>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <set>
 #include <span>
 #include <sstream>
@@ -228,8 +228,8 @@ FactorRoles recognise_factors(const std::vector<std::string>& names) {
   FactorRoles roles;
   for (const auto& n : names) {
     if (roles.ramp_time.empty() && (n == "loading.ramp_time" || ends_with(n, "ramp_time"))) roles.ramp_time = n;
-    if (roles.nucleation.empty() && (n == "nucleation.model" || (n.find("nucleation") != std::string::npos &&
-                                                                 ends_with(n, "model"))))
+    if (roles.nucleation.empty() &&
+        (n == "nucleation.model" || (n.find("nucleation") != std::string::npos && ends_with(n, "model"))))
       roles.nucleation = n;
     if (roles.anisotropy.empty() && (n == "in_situ.anisotropy" || ends_with(n, "anisotropy"))) roles.anisotropy = n;
   }
@@ -370,8 +370,7 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
       const auto outcomes = std::make_unique<bool[]>(counts.size());
       for (double c : counts)
         if (!std::isnan(c)) outcomes[n++] = static_cast<int>(c) == k;
-      const auto run =
-          running_proportion(std::span<const bool>(outcomes.get(), n), options.confidence, options.method);
+      const auto run = running_proportion(std::span<const bool>(outcomes.get(), n), options.confidence, options.method);
       for (std::size_t i = 0; i < run.size(); ++i)
         point.convergence.push_back({k, static_cast<std::int64_t>(i + 1), run[i]});
     }
@@ -434,8 +433,9 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
   if (store.design_points.empty()) tables.notes.push_back("the store has no design points");
   if (store.design_points.size() == 1) tables.notes.push_back("a single design point: no comparison across factors");
   if (tables.roles.ramp_time.empty())
-    tables.notes.push_back("factor loading.ramp_time is absent: probabilities are plotted per design point instead "
-                           "of against the ramp time");
+    tables.notes.push_back(
+        "factor loading.ramp_time is absent: probabilities are plotted per design point instead "
+        "of against the ramp time");
   if (tables.roles.nucleation.empty())
     tables.notes.push_back("factor nucleation.model is absent: no deterministic vs stochastic comparison");
   else if (std::find(tables.compared_factors.begin(), tables.compared_factors.end(), tables.roles.nucleation) ==
@@ -447,17 +447,17 @@ CampaignTables compute_tables(const StoreSnapshot& store, const TableOptions& op
            tables.compared_factors.end())
     tables.notes.push_back("factor in_situ.anisotropy has a single level: no anisotropy comparison");
   for (const auto& [reason, ids] : failures)
-    tables.notes.push_back(std::to_string(ids.size()) + " realisation(s) failed (" + reason +
-                           "): ids " + join_ids(ids) + "; left out of every statistic");
+    tables.notes.push_back(std::to_string(ids.size()) + " realisation(s) failed (" + reason + "): ids " +
+                           join_ids(ids) + "; left out of every statistic");
   if (!unfinished.empty())
     tables.notes.push_back(std::to_string(unfinished.size()) +
                            " realisation(s) queued or running (campaign still running or interrupted): ids " +
                            join_ids(unfinished));
   if (!not_needed.empty())
-    tables.notes.push_back(std::to_string(not_needed.size()) + " realisation(s) not run: the precision target stopped " +
-                           std::to_string(store.stopped_points.size()) +
-                           " design point(s) (docs/campaigns.md, \"Stopping at a target precision\"): ids " +
-                           join_ids(not_needed));
+    tables.notes.push_back(
+        std::to_string(not_needed.size()) + " realisation(s) not run: the precision target stopped " +
+        std::to_string(store.stopped_points.size()) +
+        " design point(s) (docs/campaigns.md, \"Stopping at a target precision\"): ids " + join_ids(not_needed));
   if (!missing_bulk.empty())
     tables.notes.push_back("bulk HDF5 file missing for " + std::to_string(missing_bulk.size()) +
                            " finished realisation(s): ids " + join_ids(missing_bulk) +

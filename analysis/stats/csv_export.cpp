@@ -54,8 +54,10 @@ void write_csv(const StoreSnapshot& store, std::ostream& out) {
                                     std::to_string(r.realisation_index), r.status, p ? p->label : ""};
     for (const auto& name : store.factor_names) {
       const auto it = p ? p->factors.find(name) : decltype(p->factors.end()){};
-      if (!p || it == p->factors.end()) row.emplace_back();
-      else row.push_back(std::isnan(it->second.value) ? it->second.text : number(it->second.value));
+      if (!p || it == p->factors.end())
+        row.emplace_back();
+      else
+        row.push_back(std::isnan(it->second.value) ? it->second.text : number(it->second.value));
     }
     for (const auto& name : store.metric_names) {
       const auto it = r.metrics.find(name);

@@ -22,15 +22,19 @@ namespace fs = std::filesystem;
 
 std::string fixed(double x, int decimals, int width) {
   char buffer[64];
-  if (std::isnan(x)) std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
-  else std::snprintf(buffer, sizeof buffer, "%*.*f", width, decimals, x);
+  if (std::isnan(x))
+    std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
+  else
+    std::snprintf(buffer, sizeof buffer, "%*.*f", width, decimals, x);
   return buffer;
 }
 
 std::string general(double x, int width) {
   char buffer[64];
-  if (std::isnan(x)) std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
-  else std::snprintf(buffer, sizeof buffer, "%*.3g", width, x);
+  if (std::isnan(x))
+    std::snprintf(buffer, sizeof buffer, "%*s", width, "-");
+  else
+    std::snprintf(buffer, sizeof buffer, "%*.3g", width, x);
   return buffer;
 }
 
@@ -46,9 +50,9 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
   std::int64_t total = 0, done = 0, failed = 0;
   for (const auto& p : tables.points) total += p.total, done += p.done, failed += p.failed;
   const int percent = static_cast<int>(std::lround(100 * tables.options.confidence));
-  out << "campaign '" << (store.campaign.present ? store.campaign.name : std::string("?")) << "': "
-      << tables.points.size() << " design point(s), " << done << "/" << total << " realisations done, " << failed
-      << " failed\n";
+  out << "campaign '" << (store.campaign.present ? store.campaign.name : std::string("?"))
+      << "': " << tables.points.size() << " design point(s), " << done << "/" << total << " realisations done, "
+      << failed << " failed\n";
   out << "P(K = k): probability of k active perforations ("
       << (tables.options.method == IntervalMethod::wilson ? "Wilson" : "Clopper-Pearson") << " " << percent
       << "% intervals in the report); E[...]: means\n";
@@ -78,7 +82,8 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
     std::snprintf(head, sizeof head, "%4d ", p.id);
     out << head << padded(labels[i], width);
     char counts[32];
-    std::snprintf(counts, sizeof counts, "%5lld%5lld", static_cast<long long>(p.done), static_cast<long long>(p.failed));
+    std::snprintf(counts, sizeof counts, "%5lld%5lld", static_cast<long long>(p.done),
+                  static_cast<long long>(p.failed));
     out << counts;
     for (const auto& c : p.active_count) out << fixed(c.estimate, 3, 8);
     const auto* k = p.metric("active_perforations");
@@ -88,12 +93,14 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
         << general(length ? length->summary.mean : NAN, 11);
     const auto* need = p.binding_proportion_requirement();
     char more[32];
-    if (need && need->additional() >= 0) std::snprintf(more, sizeof more, "%9lld", static_cast<long long>(need->additional()));
-    else std::snprintf(more, sizeof more, "%9s", "-");
+    if (need && need->additional() >= 0)
+      std::snprintf(more, sizeof more, "%9lld", static_cast<long long>(need->additional()));
+    else
+      std::snprintf(more, sizeof more, "%9s", "-");
     out << more << "\n";
   }
-  out << "more n: further realisations for every proportion's interval half-width <= "
-      << tables.options.half_width << "\n";
+  out << "more n: further realisations for every proportion's interval half-width <= " << tables.options.half_width
+      << "\n";
   // Activation by perforation direction (sigma_H along x): the anisotropy effect at a glance.
   out << "activation by perforation direction (P(a perforation of the group active) [" << percent
       << "% interval]; P(all of the group active); P(none active)):\n";
@@ -184,15 +191,16 @@ ReportOutcome make_report(const ReportRequest& request) {
   if (!request.figures) return outcome;
 
   if (request.python.empty())
-    throw std::runtime_error("no Python interpreter with numpy, matplotlib and h5py configured (set SDGFRAC_PYTHON); "
-                             "tables are in " + (outcome.out / "tables").string());
+    throw std::runtime_error(
+        "no Python interpreter with numpy, matplotlib and h5py configured (set SDGFRAC_PYTHON); "
+        "tables are in " +
+        (outcome.out / "tables").string());
   const fs::path script = request.script_dir / "sdgfrac_report.py";
-  if (!fs::is_regular_file(script))
-    throw std::runtime_error("report generator not found: " + script.string());
+  if (!fs::is_regular_file(script)) throw std::runtime_error("report generator not found: " + script.string());
   const int status = run_program({request.python, script.string(), (outcome.out / "report.json").string()});
   if (status != 0)
-    throw std::runtime_error("report generator " + script.string() + " failed with status " +
-                             std::to_string(status) + " (interpreter " + request.python + "); tables are in " +
+    throw std::runtime_error("report generator " + script.string() + " failed with status " + std::to_string(status) +
+                             " (interpreter " + request.python + "); tables are in " +
                              (outcome.out / "tables").string());
   if (!fs::is_regular_file(outcome.html))
     throw std::runtime_error("report generator did not write " + outcome.html.string());

@@ -37,8 +37,10 @@ std::string json_string(const std::string& s) {
       case '\r': out << "\\r"; break;
       case '\t': out << "\\t"; break;
       default:
-        if (c < 0x20) out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
-        else out << c;
+        if (c < 0x20)
+          out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
+        else
+          out << c;
     }
   }
   out << '"';
@@ -118,25 +120,26 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
                                                      "estimate", "lower", "upper", "method"});
     for (const auto& p : tables.points)
       for (std::size_t j = 0; j < p.perforation_active.size(); ++j)
-        csv.row(concat(concat({std::to_string(p.id), p.label, std::to_string(j)},
-                              proportion_fields(p.perforation_active[j])),
-                       {method}));
+        csv.row(concat(
+            concat({std::to_string(p.id), p.label, std::to_string(j)}, proportion_fields(p.perforation_active[j])),
+            {method}));
     csv.close();
   }
   {
-    CsvFile csv(dir / "perforation_direction.csv",
-                {"design_point_id", "label", "direction", "perforations", "successes", "trials", "estimate", "lower",
-                 "upper", "all_successes", "all_trials", "all_estimate", "all_lower", "all_upper", "none_successes",
-                 "none_trials", "none_estimate", "none_lower", "none_upper", "method"});
+    CsvFile csv(
+        dir / "perforation_direction.csv",
+        {"design_point_id", "label",       "direction",     "perforations", "successes",    "trials",    "estimate",
+         "lower",           "upper",       "all_successes", "all_trials",   "all_estimate", "all_lower", "all_upper",
+         "none_successes",  "none_trials", "none_estimate", "none_lower",   "none_upper",   "method"});
     for (const auto& p : tables.points)
       for (const auto& g : p.direction_activation) {
         std::string list;
         for (int j : g.perforations) list += (list.empty() ? "" : " ") + std::to_string(j);
-        csv.row(concat(concat(concat(concat({std::to_string(p.id), p.label, g.direction, list},
-                                            proportion_fields(g.pooled)),
-                                     proportion_fields(g.all_active)),
-                              proportion_fields(g.none_active)),
-                       {method}));
+        csv.row(concat(
+            concat(concat(concat({std::to_string(p.id), p.label, g.direction, list}, proportion_fields(g.pooled)),
+                          proportion_fields(g.all_active)),
+                   proportion_fields(g.none_active)),
+            {method}));
       }
     csv.close();
   }
@@ -163,9 +166,8 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
     csv.close();
   }
   {
-    CsvFile csv(dir / "required_realisations.csv",
-                {"design_point_id", "label", "quantity", "kind", "estimate", "n", "half_width_now",
-                 "target_half_width", "required", "additional"});
+    CsvFile csv(dir / "required_realisations.csv", {"design_point_id", "label", "quantity", "kind", "estimate", "n",
+                                                    "half_width_now", "target_half_width", "required", "additional"});
     for (const auto& p : tables.points)
       for (const auto& q : p.requirements)
         csv.row({std::to_string(p.id), p.label, q.quantity, q.proportion ? "proportion" : "mean", number(q.estimate),
@@ -175,16 +177,16 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
     csv.close();
   }
   {
-    CsvFile csv(dir / "comparisons.csv", {"factor", "group", "quantity", "level", "design_point_id", "n", "estimate",
-                                          "lower", "upper"});
+    CsvFile csv(dir / "comparisons.csv",
+                {"factor", "group", "quantity", "level", "design_point_id", "n", "estimate", "lower", "upper"});
     for (const auto& c : tables.comparisons)
       csv.row({c.factor, c.group, c.quantity, c.level, std::to_string(c.design_point_id), std::to_string(c.n),
                number(c.estimate), number(c.interval.lower), number(c.interval.upper)});
     csv.close();
   }
   {
-    std::vector<std::string> header{"realisation_id", "design_point_id", "realisation_index", "status",
-                                    "bulk_file_present", "wall_time", "failure_reason"};
+    std::vector<std::string> header{"realisation_id",    "design_point_id", "realisation_index", "status",
+                                    "bulk_file_present", "wall_time",       "failure_reason"};
     for (const auto& m : store.metric_names) header.push_back(m);
     for (int j = 0; j < tables.perforations; ++j) {
       header.push_back("perforation_" + std::to_string(j) + ".active");
@@ -193,9 +195,13 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
     }
     CsvFile csv(dir / "realisations.csv", header);
     for (const auto& r : store.realisations) {
-      std::vector<std::string> row{std::to_string(r.id), std::to_string(r.design_point_id),
-                                   std::to_string(r.realisation_index), r.status, r.bulk_file_exists ? "1" : "0",
-                                   number(r.wall_time), r.failure_reason};
+      std::vector<std::string> row{std::to_string(r.id),
+                                   std::to_string(r.design_point_id),
+                                   std::to_string(r.realisation_index),
+                                   r.status,
+                                   r.bulk_file_exists ? "1" : "0",
+                                   number(r.wall_time),
+                                   r.failure_reason};
       for (const auto& m : store.metric_names) row.push_back(number(r.metric(m)));
       for (int j = 0; j < tables.perforations; ++j) {
         const PerforationRecord* found = nullptr;
@@ -217,12 +223,12 @@ void write_table_files(const StoreSnapshot& store, const CampaignTables& tables,
   json << "{\n  \"store\": " << json_string(store.directory.string()) << ",\n";
   json << "  \"campaign\": {\"present\": " << (c.present ? "true" : "false") << ", \"name\": " << json_string(c.name)
        << ", \"spec_path\": " << json_string(c.spec_path) << ", \"spec_hash\": " << json_string(c.spec_hash)
-       << ", \"master_seed\": " << json_string(c.master_seed) << ", \"program_version\": "
-       << json_string(c.program_version) << ", \"git_revision\": " << json_string(c.git_revision)
-       << ", \"created_at\": " << json_string(c.created_at)
+       << ", \"master_seed\": " << json_string(c.master_seed)
+       << ", \"program_version\": " << json_string(c.program_version)
+       << ", \"git_revision\": " << json_string(c.git_revision) << ", \"created_at\": " << json_string(c.created_at)
        << ", \"realisations_per_point\": " << c.realisations_per_point << "},\n";
-  json << "  \"options\": {\"confidence\": " << json_number(tables.options.confidence) << ", \"method\": \""
-       << method << "\", \"half_width\": " << json_number(tables.options.half_width)
+  json << "  \"options\": {\"confidence\": " << json_number(tables.options.confidence) << ", \"method\": \"" << method
+       << "\", \"half_width\": " << json_number(tables.options.half_width)
        << ", \"mean_relative_half_width\": " << json_number(tables.options.mean_relative_half_width)
        << ", \"gallery\": " << tables.options.gallery << "},\n";
   json << "  \"perforations\": " << tables.perforations << ",\n";

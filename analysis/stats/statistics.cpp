@@ -38,7 +38,8 @@ std::int64_t smallest_fitting(std::int64_t lo, Fits fits) {
   std::int64_t bad = lo, good = std::max<std::int64_t>(2 * lo, lo + 1);
   while (!fits(good)) {
     bad = good;
-    if (good > (std::int64_t{1} << 60)) throw std::invalid_argument("requested half-width needs over 2^60 realisations");
+    if (good > (std::int64_t{1} << 60))
+      throw std::invalid_argument("requested half-width needs over 2^60 realisations");
     good *= 2;
   }
   while (good - bad > 1) {
@@ -80,14 +81,12 @@ Interval clopper_pearson_interval(std::int64_t successes, std::int64_t trials, d
   return {lower, upper};
 }
 
-Interval proportion_interval(std::int64_t successes, std::int64_t trials, double confidence,
-                             IntervalMethod method) {
+Interval proportion_interval(std::int64_t successes, std::int64_t trials, double confidence, IntervalMethod method) {
   return method == IntervalMethod::wilson ? wilson_interval(successes, trials, confidence)
                                           : clopper_pearson_interval(successes, trials, confidence);
 }
 
-Proportion estimate_proportion(std::int64_t successes, std::int64_t trials, double confidence,
-                               IntervalMethod method) {
+Proportion estimate_proportion(std::int64_t successes, std::int64_t trials, double confidence, IntervalMethod method) {
   Proportion result;
   result.successes = successes;
   result.trials = trials;
@@ -164,9 +163,8 @@ std::int64_t realisations_for_proportion(double p, double half_width, double con
   if (!(p >= 0.0 && p <= 1.0)) throw std::invalid_argument("proportion must lie in [0, 1]");
   if (!(half_width > 0.0 && half_width < 0.5)) throw std::invalid_argument("half-width must lie in (0, 0.5)");
   const double z = normal_critical_value(confidence);
-  return smallest_fitting(1, [&](std::int64_t n) {
-    return wilson_half_width(p, static_cast<double>(n), z) <= half_width;
-  });
+  return smallest_fitting(
+      1, [&](std::int64_t n) { return wilson_half_width(p, static_cast<double>(n), z) <= half_width; });
 }
 
 std::int64_t realisations_for_mean(double standard_deviation, double half_width, double confidence) {
@@ -181,8 +179,7 @@ std::int64_t realisations_for_mean(double standard_deviation, double half_width,
   });
 }
 
-std::vector<Proportion> running_proportion(std::span<const bool> outcomes, double confidence,
-                                           IntervalMethod method) {
+std::vector<Proportion> running_proportion(std::span<const bool> outcomes, double confidence, IntervalMethod method) {
   std::vector<Proportion> result;
   result.reserve(outcomes.size());
   std::int64_t k = 0;

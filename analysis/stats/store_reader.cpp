@@ -15,11 +15,25 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // sdgfrac::named_metrics order (include/sdgfrac/engine/realisation.hpp).
-constexpr const char* known_metric_order[] = {
-    "active_perforations", "crack_count", "microcracks", "branching_events", "fracture_length",
-    "damage_weighted_length", "radial_reach", "breakdown_pressure", "input_work", "kinetic_energy",
-    "strain_energy", "dissipated_energy", "energy_balance_error", "weakest_strength", "tents",
-    "tetrahedra", "triangles", "simulated_time", "wall_time"};
+constexpr const char* known_metric_order[] = {"active_perforations",
+                                              "crack_count",
+                                              "microcracks",
+                                              "branching_events",
+                                              "fracture_length",
+                                              "damage_weighted_length",
+                                              "radial_reach",
+                                              "breakdown_pressure",
+                                              "input_work",
+                                              "kinetic_energy",
+                                              "strain_energy",
+                                              "dissipated_energy",
+                                              "energy_balance_error",
+                                              "weakest_strength",
+                                              "tents",
+                                              "tetrahedra",
+                                              "triangles",
+                                              "simulated_time",
+                                              "wall_time"};
 
 struct Database {
   sqlite3* handle = nullptr;

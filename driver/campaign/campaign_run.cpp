@@ -128,7 +128,8 @@ std::vector<store::DesignPointRecord> design_point_records(const std::vector<Des
   return out;
 }
 
-std::vector<store::RealisationRecord> queued_realisations(const CampaignSpec& spec, const std::vector<DesignPoint>& points) {
+std::vector<store::RealisationRecord> queued_realisations(const CampaignSpec& spec,
+                                                          const std::vector<DesignPoint>& points) {
   std::vector<store::RealisationRecord> out;
   out.reserve(static_cast<std::size_t>(spec.realisation_count()));
   for (const auto& p : points)
@@ -166,7 +167,8 @@ PreparedStore prepare_store(const CampaignSpec& spec, const fs::path& spec_path,
                        "differs from the campaign '" + c.name + "' in store " + dir.string() + " (spec hash " +
                            c.spec_hash + ", from " + c.spec_path +
                            "); run the unchanged spec to resume, or add --new to start a new campaign (the old "
-                           "store is moved to " + (dir / "previous-<timestamp>").string() + ")");
+                           "store is moved to " +
+                           (dir / "previous-<timestamp>").string() + ")");
   } else if (has_entries(dir) && !start_new) {
     throw InputError("--store", "DIR", dir.string(),
                      "is not empty and holds no campaign store; give an empty or new directory, or --new to move "

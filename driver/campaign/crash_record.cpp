@@ -15,9 +15,9 @@ namespace {
 
 constexpr std::array fatal_signals{SIGFPE, SIGSEGV, SIGBUS, SIGILL, SIGABRT};
 
-int crash_fd = -1;                           // DIR/crashed-realisations, opened before any realisation runs
-std::filesystem::path crash_file;            // its path, removed at the end when nothing was written
-thread_local std::int64_t running_id = 0;    // realisation of this thread (0: none)
+int crash_fd = -1;                         // DIR/crashed-realisations, opened before any realisation runs
+std::filesystem::path crash_file;          // its path, removed at the end when nothing was written
+thread_local std::int64_t running_id = 0;  // realisation of this thread (0: none)
 std::array<struct sigaction, fatal_signals.size()> previous{};
 
 const char* signal_name(int sig) {

@@ -144,9 +144,12 @@ RealisationSeeds parse_seeds_json(const std::string& json) {
     std::uint64_t v = 0;
     auto res = std::from_chars(digits.data(), digits.data() + digits.size(), v);
     if (res.ec != std::errc()) throw std::runtime_error("seeds_json: bad number for " + name);
-    if (name == "strength") s.strength = v, ++found;
-    else if (name == "mesh") s.mesh = v, ++found;
-    else if (name == "sample") s.sample = v, ++found;
+    if (name == "strength")
+      s.strength = v, ++found;
+    else if (name == "mesh")
+      s.mesh = v, ++found;
+    else if (name == "sample")
+      s.sample = v, ++found;
   }
   if (found != 3) throw std::runtime_error("seeds_json: expected strength, mesh and sample in " + json);
   return s;

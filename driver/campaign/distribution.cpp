@@ -38,7 +38,8 @@ void check_distribution(const Distribution& d) {
       if (!finite(d.mean) || !finite(d.std_dev) || !(d.std_dev > 0))
         throw std::invalid_argument("truncated_normal needs a finite mean and std_dev > 0");
       if (!(d.low < d.high)) throw std::invalid_argument("truncated_normal needs low < high");
-      if (gsl_cdf_ugaussian_P((d.high - d.mean) / d.std_dev) - gsl_cdf_ugaussian_P((d.low - d.mean) / d.std_dev) <= 1e-12)
+      if (gsl_cdf_ugaussian_P((d.high - d.mean) / d.std_dev) - gsl_cdf_ugaussian_P((d.low - d.mean) / d.std_dev) <=
+          1e-12)
         throw std::invalid_argument("truncated_normal: [low, high] holds no probability mass");
       return;
     case DistributionKind::weibull:
@@ -50,12 +51,9 @@ void check_distribution(const Distribution& d) {
 
 double quantile(const Distribution& d, double u) {
   switch (d.kind) {
-    case DistributionKind::uniform:
-      return d.low + u * (d.high - d.low);
-    case DistributionKind::log_uniform:
-      return std::exp(std::log(d.low) + u * (std::log(d.high) - std::log(d.low)));
-    case DistributionKind::normal:
-      return d.mean + d.std_dev * gsl_cdf_ugaussian_Pinv(u);
+    case DistributionKind::uniform: return d.low + u * (d.high - d.low);
+    case DistributionKind::log_uniform: return std::exp(std::log(d.low) + u * (std::log(d.high) - std::log(d.low)));
+    case DistributionKind::normal: return d.mean + d.std_dev * gsl_cdf_ugaussian_Pinv(u);
     case DistributionKind::truncated_normal: {
       // u mapped onto [Phi(a), Phi(b)], then the normal inverse CDF.
       const double pa = gsl_cdf_ugaussian_P((d.low - d.mean) / d.std_dev);
@@ -85,8 +83,7 @@ std::string describe(const Distribution& d) {
                     d.std_dev, d.low, d.high);
       break;
     case DistributionKind::weibull:
-      std::snprintf(buf, sizeof buf, "weibull(shape=%.17g, scale=%.17g, location=%.17g)", d.shape, d.scale,
-                    d.location);
+      std::snprintf(buf, sizeof buf, "weibull(shape=%.17g, scale=%.17g, location=%.17g)", d.shape, d.scale, d.location);
       break;
   }
   return buf;

@@ -3,10 +3,10 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
-#include <cstdlib>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/common/errors.hpp"
@@ -78,7 +78,8 @@ store::Outcome execute_realisation(const RealisationPlan& plan, BulkPolicy bulk,
     if (limit > 0 && o.wall_time > limit) {
       // The engine polls the limit while it meshes and solves, not after its
       // last poll: a run that returns past the limit is failed here.
-      o.failure_reason = "wall-time limit of " + seconds_text(limit) + " exceeded (ran " + seconds_text(o.wall_time) + ")";
+      o.failure_reason =
+          "wall-time limit of " + seconds_text(limit) + " exceeded (ran " + seconds_text(o.wall_time) + ")";
     } else if (auto defect = result_defect(result); !defect.empty()) {
       o.failure_reason = defect;
     } else {

@@ -13,7 +13,8 @@ std::vector<RuleInput> rule_inputs(const store::Store& store, int design_point_i
     in.done = r.status == store::Status::done;
     if (!in.done) continue;
     for (const auto& p : store.perforations(r.id)) {
-      if (p.perforation >= static_cast<int>(in.active.size())) in.active.resize(static_cast<std::size_t>(p.perforation) + 1, false);
+      if (p.perforation >= static_cast<int>(in.active.size()))
+        in.active.resize(static_cast<std::size_t>(p.perforation) + 1, false);
       if (p.perforation >= 0) in.active[static_cast<std::size_t>(p.perforation)] = p.active;
     }
     for (const auto& [name, value] : store.metrics(r.id))

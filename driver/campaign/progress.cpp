@@ -7,8 +7,13 @@
 namespace sdgfrac::campaign {
 
 Progress::Progress(std::ostream& out, bool terminal, long total, long already, double interval_seconds)
-    : out_(out), terminal_(terminal), total_(total), already_(already), interval_(interval_seconds),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : out_(out),
+      terminal_(terminal),
+      total_(total),
+      already_(already),
+      interval_(interval_seconds),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 double Progress::eta_seconds(double elapsed, long finished_here, long remaining) {
   if (finished_here <= 0) return std::nan("");
@@ -63,8 +68,9 @@ void Progress::draw(bool force) {
                   eta.c_str());
     out_ << line << std::flush;
   } else {
-    std::snprintf(line, sizeof line, "progress: %ld/%ld done or failed (%.0f%%), failed %ld, running %d, elapsed %s, ETA %s\n",
-                  finished, total_, 100 * frac, failed_, running_, duration_text(elapsed).c_str(), eta.c_str());
+    std::snprintf(line, sizeof line,
+                  "progress: %ld/%ld done or failed (%.0f%%), failed %ld, running %d, elapsed %s, ETA %s\n", finished,
+                  total_, 100 * frac, failed_, running_, duration_text(elapsed).c_str(), eta.c_str());
     out_ << line << std::flush;
   }
 }

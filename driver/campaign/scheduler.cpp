@@ -75,8 +75,10 @@ class SharedSource {
  private:
   std::optional<Job> take_locked(bool& over) {
     std::optional<Job> job;
-    if (peeked_) job.swap(peeked_);
-    else job = source_.next();
+    if (peeked_)
+      job.swap(peeked_);
+    else
+      job = source_.next();
     if (job) ++in_flight_;
     over = !job && in_flight_ == 0;
     return job;
@@ -292,7 +294,8 @@ void run_jobs(const CampaignSpec& spec, const std::vector<DesignPoint>& points, 
       }
 #endif
       // Local events; with remote ranks, wait briefly so MPI is polled often.
-      auto batch = events.take(world > 1 ? std::chrono::milliseconds(polled_mpi ? 0 : 1) : std::chrono::milliseconds(500));
+      auto batch =
+          events.take(world > 1 ? std::chrono::milliseconds(polled_mpi ? 0 : 1) : std::chrono::milliseconds(500));
       for (auto& e : batch) {
         if (auto* s = std::get_if<Started>(&e)) {
           sink.started(s->job, host, options.rank, s->started_at);

@@ -26,8 +26,8 @@ std::uint64_t absorb(std::uint64_t state, std::uint64_t word, std::uint64_t link
 }
 }  // namespace
 
-std::uint64_t derive_seed(std::uint64_t master_seed, std::uint64_t design_point,
-                          std::uint64_t realisation_index, std::string_view stream) {
+std::uint64_t derive_seed(std::uint64_t master_seed, std::uint64_t design_point, std::uint64_t realisation_index,
+                          std::string_view stream) {
   std::uint64_t h = splitmix64(master_seed);
   h = absorb(h, design_point, 1);
   h = absorb(h, realisation_index, 2);

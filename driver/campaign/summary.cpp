@@ -46,8 +46,8 @@ void print_summary(const analysis::StoreSnapshot& store, std::ostream& out, std:
   std::size_t w = 11;
   for (const auto& p : points) w = std::max(w, p.label.size());
   char line[1024];
-  std::snprintf(line, sizeof line, "%4s  %-*s  %6s  %6s  %7s  %12s  %10s%s\n", "dp", static_cast<int>(w), "design point",
-                "done", "failed", "pending", "mean active", "mean wall", stops ? "  stopped at" : "");
+  std::snprintf(line, sizeof line, "%4s  %-*s  %6s  %6s  %7s  %12s  %10s%s\n", "dp", static_cast<int>(w),
+                "design point", "done", "failed", "pending", "mean active", "mean wall", stops ? "  stopped at" : "");
   out << line;
   for (const auto& p : points) {
     char act[32] = "-", wall[32] = "-", stop[32] = "";

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "sdgfrac/analysis/store_reader.hpp"
 #include "sdgfrac/campaign/campaign_run.hpp"
 #include "sdgfrac/campaign/crash_record.hpp"
 #include "sdgfrac/campaign/execute.hpp"
@@ -16,7 +17,6 @@
 #include "sdgfrac/campaign/scheduler.hpp"
 #include "sdgfrac/campaign/shards.hpp"
 #include "sdgfrac/campaign/summary.hpp"
-#include "sdgfrac/analysis/store_reader.hpp"
 #include "sdgfrac/campaign/work_estimate.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/store/store.hpp"
@@ -108,7 +108,7 @@ int run_campaign(const CampaignArguments& args) {
       lock.reset();
       if (!dir_existed) {
         std::filesystem::remove(dir / "bulk", ignored);  // only if empty
-        std::filesystem::remove(dir, ignored);          // only if empty
+        std::filesystem::remove(dir, ignored);           // only if empty
       }
       throw;
     }
@@ -142,7 +142,8 @@ int run_campaign(const CampaignArguments& args) {
   }
   const auto jobs = campaign::longest_first(campaign::jobs_to_run(pending, shared), costs);
 
-  if (!prepared->moved_aside.empty()) std::cerr << "sdgfrac: moved the old contents of the store to " << prepared->moved_aside << "\n";
+  if (!prepared->moved_aside.empty())
+    std::cerr << "sdgfrac: moved the old contents of the store to " << prepared->moved_aside << "\n";
   std::cerr << "campaign '" << spec.name << "': " << points.size() << " design points x " << spec.realisations_per_point
             << " realisations = " << spec.realisation_count();
   if (!shard.whole()) std::cerr << "; shard " << shard.text() << ": " << total;
@@ -156,8 +157,9 @@ int run_campaign(const CampaignArguments& args) {
   if (!shared.empty())
     std::cerr << "; " << shared.size() << " share the run of an identical earlier realisation"
               << (filled ? " (" + std::to_string(filled) + " recorded now)" : "");
-  std::cerr << "; " << workers << " worker thread(s)" << (use_mpi ? " on rank 0 + " + std::to_string(mpi.size() - 1) + " MPI ranks" : "")
-            << "; store " << args.store << "\n";
+  std::cerr << "; " << workers << " worker thread(s)"
+            << (use_mpi ? " on rank 0 + " + std::to_string(mpi.size() - 1) + " MPI ranks" : "") << "; store "
+            << args.store << "\n";
 
   store::SessionRecord session;
   session.started_at = store::utc_now();
@@ -185,8 +187,8 @@ int run_campaign(const CampaignArguments& args) {
   if (!args.quiet) progress.close();
   store.end_session(session_id, store::utc_now());
 
-  std::cout << "campaign '" << spec.name << "' in " << args.store << ": " << sink.done() << " done and " << sink.failed()
-            << " failed in this run\n";
+  std::cout << "campaign '" << spec.name << "' in " << args.store << ": " << sink.done() << " done and "
+            << sink.failed() << " failed in this run\n";
   campaign::print_summary(analysis::read_store(args.store), std::cout);
   return 0;
 }

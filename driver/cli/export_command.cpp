@@ -41,7 +41,8 @@ int run_export(const ExportArguments& args) {
 
 void register_export_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<ExportArguments>();
-  CLI::App* cmd = app.add_subcommand("export", "Write a store's realisations (factors, metrics, perforations) as a table");
+  CLI::App* cmd =
+      app.add_subcommand("export", "Write a store's realisations (factors, metrics, perforations) as a table");
   cmd->add_option("dir", args->dir, "Store directory")->required();
   cmd->add_option("--format", args->format, "Output format: csv (default)");
   cmd->add_option("--out", args->out, "Output file (default: standard output)");

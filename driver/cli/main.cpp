@@ -10,8 +10,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"sdgfrac: Monte Carlo study of dynamic wellbore fracture with a spacetime DG engine"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("sdgfrac ") + sdgfrac::version + " (git " +
-                                        sdgfrac::git_revision + ")");
+  app.set_version_flag("--version",
+                       std::string("sdgfrac ") + sdgfrac::version + " (git " + sdgfrac::git_revision + ")");
   sdgfrac::cli::Action action;
   sdgfrac::cli::register_mesh_command(app, action);
   sdgfrac::cli::register_simulate_command(app, action);

@@ -39,10 +39,9 @@ int run_mesh(const MeshArguments& args) {
     shortest = std::min(shortest, len);
     longest = std::max(longest, len);
   }
-  std::printf("mesh: %zu vertices, %zu triangles, %zu edges\n", m.vertex_count(), m.triangle_count(),
-              m.edge_count());
-  std::printf("      min angle %.2f deg, edge lengths %.4g .. %.4g m, area %.6f m^2\n", min_angle, shortest,
-              longest, area);
+  std::printf("mesh: %zu vertices, %zu triangles, %zu edges\n", m.vertex_count(), m.triangle_count(), m.edge_count());
+  std::printf("      min angle %.2f deg, edge lengths %.4g .. %.4g m, area %.6f m^2\n", min_angle, shortest, longest,
+              area);
   std::filesystem::path xdmf = out;
   xdmf.replace_extension(".xdmf");
   std::printf("wrote %s and %s (open the .xdmf in ParaView)\n", out.string().c_str(), xdmf.string().c_str());

@@ -36,8 +36,7 @@ std::string environment(const char* name) {
 
 int run_report(const ReportArguments& args) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(args.store))
-    throw InputError("command line", "STORE", args.store, "is not a directory");
+  if (!fs::is_directory(args.store)) throw InputError("command line", "STORE", args.store, "is not a directory");
   if (!fs::is_regular_file(fs::path(args.store) / "campaign.sqlite"))
     throw InputError("command line", "STORE", args.store, "holds no campaign.sqlite (not a campaign store)");
   if (!(args.confidence > 0 && args.confidence < 1))
@@ -53,8 +52,8 @@ int run_report(const ReportArguments& args) {
   request.store = args.store;
   request.out = args.out;
   request.tables.confidence = args.confidence;
-  request.tables.method = args.clopper_pearson ? analysis::IntervalMethod::clopper_pearson
-                                               : analysis::IntervalMethod::wilson;
+  request.tables.method =
+      args.clopper_pearson ? analysis::IntervalMethod::clopper_pearson : analysis::IntervalMethod::wilson;
   request.tables.half_width = args.half_width;
   request.tables.mean_relative_half_width = args.mean_relative_half_width;
   request.tables.gallery = args.gallery;
@@ -73,8 +72,10 @@ int run_report(const ReportArguments& args) {
     throw InputError("command line", "STORE", args.store, e.what());
   }
   std::cout << outcome.summary;
-  if (request.figures) std::cout << "report: " << outcome.html.string() << "\n";
-  else std::cout << "tables: " << (outcome.out / "tables").string() << "\n";
+  if (request.figures)
+    std::cout << "report: " << outcome.html.string() << "\n";
+  else
+    std::cout << "tables: " << (outcome.out / "tables").string() << "\n";
   return 0;
 }
 

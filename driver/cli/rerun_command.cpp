@@ -44,7 +44,8 @@ int run_rerun(const RerunArguments& args) {
     throw InputError("--realisation", "ID", std::to_string(args.id),
                      std::string("is ") + store::status_name(rec->status) + ": no stored result to compare");
   const auto c = store.campaign();
-  const auto spec = campaign::parse_campaign_spec(c.spec_text, c.spec_path.empty() ? "campaign.spec_text" : c.spec_path);
+  const auto spec =
+      campaign::parse_campaign_spec(c.spec_text, c.spec_path.empty() ? "campaign.spec_text" : c.spec_path);
   if (spec.hash != c.spec_hash)
     std::cerr << "sdgfrac: warning: the stored spec text now hashes to " << spec.hash << " (stored " << c.spec_hash
               << "): this program reads the spec differently from the one that ran the campaign\n";
@@ -54,7 +55,9 @@ int run_rerun(const RerunArguments& args) {
   int differences = 0;
   const auto stored_seeds = campaign::parse_seeds_json(rec->seeds_json);
   for (const auto& [name, value] : plan.seeds.named()) {
-    std::uint64_t s = name == "strength" ? stored_seeds.strength : name == "mesh" ? stored_seeds.mesh : stored_seeds.sample;
+    std::uint64_t s = name == "strength" ? stored_seeds.strength
+                      : name == "mesh"   ? stored_seeds.mesh
+                                         : stored_seeds.sample;
     if (s != value) {
       std::cout << "seed " << name << ": stored " << s << ", derived " << value << "\n";
       ++differences;
@@ -63,11 +66,12 @@ int run_rerun(const RerunArguments& args) {
   std::cout << "rerunning realisation " << rec->id << " (design point " << rec->design_point_id << ": "
             << points.at(rec->design_point_id).label << ", index " << rec->realisation_index << ")\n";
   const auto o = campaign::execute_realisation(plan, campaign::BulkPolicy::none, campaign::host_name(), 0);
-  std::cout << "wall time: stored " << (rec->wall_time ? show(*rec->wall_time) : "-") << " s, rerun " << show(o.wall_time)
-            << " s (not compared)\n";
+  std::cout << "wall time: stored " << (rec->wall_time ? show(*rec->wall_time) : "-") << " s, rerun "
+            << show(o.wall_time) << " s (not compared)\n";
 
   if (rec->status == store::Status::failed || !o.ok) {
-    std::cout << "stored: " << store::status_name(rec->status) << (rec->failure_reason.empty() ? "" : ": " + rec->failure_reason)
+    std::cout << "stored: " << store::status_name(rec->status)
+              << (rec->failure_reason.empty() ? "" : ": " + rec->failure_reason)
               << "\nrerun:  " << (o.ok ? "done" : "failed: " + o.failure_reason) << "\n";
     const bool match = rec->status == store::Status::failed && !o.ok && o.failure_reason == rec->failure_reason;
     std::cout << (match && differences == 0 ? "MATCH: failed again with the same reason\n" : "MISMATCH\n");
@@ -91,8 +95,8 @@ int run_rerun(const RerunArguments& args) {
     }
   }
   for (const auto& [name, value] : stored)
-    if (name != "wall_time" &&
-        std::find_if(o.metrics.begin(), o.metrics.end(), [&](const auto& m) { return m.first == name; }) == o.metrics.end()) {
+    if (name != "wall_time" && std::find_if(o.metrics.begin(), o.metrics.end(),
+                                            [&](const auto& m) { return m.first == name; }) == o.metrics.end()) {
       std::cout << "metric " << name << ": stored " << show(value) << ", not in the rerun\n";
       ++differences;
     }
@@ -106,9 +110,10 @@ int run_rerun(const RerunArguments& args) {
       if (a.perforation != b.perforation || a.active != b.active || !same_bits(a.fracture_length, b.fracture_length) ||
           !same_bits(a.radial_reach, b.radial_reach) || !same_bits(a.activation_time, b.activation_time)) {
         std::cout << "perforation " << a.perforation << ": stored (active " << a.active << ", length "
-                  << show(a.fracture_length) << ", reach " << show(a.radial_reach) << ", t_act " << show(a.activation_time)
-                  << "), rerun (active " << b.active << ", length " << show(b.fracture_length) << ", reach "
-                  << show(b.radial_reach) << ", t_act " << show(b.activation_time) << ")\n";
+                  << show(a.fracture_length) << ", reach " << show(a.radial_reach) << ", t_act "
+                  << show(a.activation_time) << "), rerun (active " << b.active << ", length "
+                  << show(b.fracture_length) << ", reach " << show(b.radial_reach) << ", t_act "
+                  << show(b.activation_time) << ")\n";
         ++differences;
       }
     }

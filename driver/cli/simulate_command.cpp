@@ -59,7 +59,8 @@ std::string metrics_json(const Metrics& m, const EnergyAudit& audit) {
 struct ProgressLine : Observer {
   bool enabled = true;
   void progress(double simulated_time, std::int64_t tents) override {
-    if (enabled) std::fprintf(stderr, "\rsimulate: t = %.4g s, %lld tents", simulated_time, static_cast<long long>(tents));
+    if (enabled)
+      std::fprintf(stderr, "\rsimulate: t = %.4g s, %lld tents", simulated_time, static_cast<long long>(tents));
   }
 };
 
@@ -93,11 +94,11 @@ int run_simulate(const SimulateArguments& args) {
   }
   if (const EnergyAudit& a = result.energy_audit; a.computed) {
     const double w = result.metrics.input_work;
-    std::printf("  energy audit [J/m]: numerical dissipation %.6g (%.3g %% of the input work; inflow faces %.6g,\n"
-                "    crack facets %.6g), interface work %.6g, interface bookkeeping %.3g (%.3g %%), closure %.3g (%.2g %%)\n",
-                a.numerical_dissipation, 100 * a.numerical_dissipation / w, a.inflow_dissipation,
-                a.crack_facet_dissipation, a.interface_work, a.interface_bookkeeping, 100 * a.interface_bookkeeping / w,
-                a.closure, 100 * a.closure / w);
+    std::printf(
+        "  energy audit [J/m]: numerical dissipation %.6g (%.3g %% of the input work; inflow faces %.6g,\n"
+        "    crack facets %.6g), interface work %.6g, interface bookkeeping %.3g (%.3g %%), closure %.3g (%.2g %%)\n",
+        a.numerical_dissipation, 100 * a.numerical_dissipation / w, a.inflow_dissipation, a.crack_facet_dissipation,
+        a.interface_work, a.interface_bookkeeping, 100 * a.interface_bookkeeping / w, a.closure, 100 * a.closure / w);
   }
   if (!bulk.empty()) std::printf("wrote %s (and .xdmf beside it)\n", (std::filesystem::path(args.out) / bulk).c_str());
   return 0;

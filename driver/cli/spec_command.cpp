@@ -32,9 +32,9 @@ int print_campaign(const std::string& file) {
   const auto spec = campaign::load_campaign_spec(file);
   const auto points = campaign::design_points(spec);
   const auto costs = campaign::design_point_costs(spec, points);
-  std::cout << "# campaign '" << spec.name << "' (" << file << "), spec hash " << spec.hash << "\n# "
-            << points.size() << " design points x " << spec.realisations_per_point
-            << " realisations = " << spec.realisation_count() << ", master seed " << spec.master_seed << "\n";
+  std::cout << "# campaign '" << spec.name << "' (" << file << "), spec hash " << spec.hash << "\n# " << points.size()
+            << " design points x " << spec.realisations_per_point << " realisations = " << spec.realisation_count()
+            << ", master seed " << spec.master_seed << "\n";
   if (spec.target.active()) {
     std::cout << "# precision target: looks at";
     for (int n : campaign::precision_looks(spec.target, spec.realisations_per_point)) std::cout << " " << n;
@@ -58,9 +58,9 @@ int print_campaign(const std::string& file) {
               << "\n";
     const auto plan = campaign::plan_realisation(spec, p, 0);
     for (const auto& [key, level] : p.factors)
-      std::cout << quoted(key) << " = " << (spec::find_key(key)->kind == spec::ValueKind::choice
-                                                ? quoted(spec::get_key(plan.spec, key))
-                                                : spec::get_key(plan.spec, key))
+      std::cout << quoted(key) << " = "
+                << (spec::find_key(key)->kind == spec::ValueKind::choice ? quoted(spec::get_key(plan.spec, key))
+                                                                         : spec::get_key(plan.spec, key))
                 << "  # " << level.text << "\n";
   }
   return 0;

@@ -62,8 +62,8 @@ int run_status(const StatusArguments& args) {
               << " realisations on " << workers << " worker(s) (mean wall times per design point)\n";
   if (!sessions.empty())
     std::cout << "sessions: " << sessions.size() << ", last started " << sessions.back().started_at << " on "
-              << sessions.back().host << (sessions.back().finished_at.empty() ? " (not finished: running or killed)" : "")
-              << "\n";
+              << sessions.back().host
+              << (sessions.back().finished_at.empty() ? " (not finished: running or killed)" : "") << "\n";
   std::cout << "\n";
   campaign::print_summary(snapshot, std::cout, 1000000);
   return 0;

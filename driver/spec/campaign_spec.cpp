@@ -70,8 +70,7 @@ const char* type_name(const toml::node& node) {
   throw InputError(at(file, node.source()), key, value_text(node), problem);
 }
 
-std::int64_t integer_value(const std::string& file, const toml::node& node, const std::string& key,
-                           std::int64_t min) {
+std::int64_t integer_value(const std::string& file, const toml::node& node, const std::string& key, std::int64_t min) {
   auto i = node.as_integer();
   if (!i) refuse(file, node, key, std::string("expected an integer, got ") + type_name(node));
   if (i->get() < min) refuse(file, node, key, "must be >= " + std::to_string(min));
@@ -108,7 +107,8 @@ void refuse_unknown(const std::string& file, const toml::table& table, const std
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string list;
       for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-      throw InputError(at(file, k.source()), prefix + name, value_text(v), "unknown key (expected one of: " + list + ")");
+      throw InputError(at(file, k.source()), prefix + name, value_text(v),
+                       "unknown key (expected one of: " + list + ")");
     }
   }
 }
@@ -168,11 +168,16 @@ Distribution parse_distribution(const std::string& file, const std::string& key,
   Distribution d;
   const std::string name = ds->get();
   std::vector<std::string> params;
-  if (name == "uniform") d.kind = DistributionKind::uniform, params = {"low", "high"};
-  else if (name == "log_uniform") d.kind = DistributionKind::log_uniform, params = {"low", "high"};
-  else if (name == "normal") d.kind = DistributionKind::normal, params = {"mean", "std_dev"};
-  else if (name == "truncated_normal") d.kind = DistributionKind::truncated_normal, params = {"mean", "std_dev", "low", "high"};
-  else if (name == "weibull") d.kind = DistributionKind::weibull, params = {"shape", "scale", "location"};
+  if (name == "uniform")
+    d.kind = DistributionKind::uniform, params = {"low", "high"};
+  else if (name == "log_uniform")
+    d.kind = DistributionKind::log_uniform, params = {"low", "high"};
+  else if (name == "normal")
+    d.kind = DistributionKind::normal, params = {"mean", "std_dev"};
+  else if (name == "truncated_normal")
+    d.kind = DistributionKind::truncated_normal, params = {"mean", "std_dev", "low", "high"};
+  else if (name == "weibull")
+    d.kind = DistributionKind::weibull, params = {"shape", "scale", "location"};
   else
     refuse(file, dn, p + "distribution",
            "unknown distribution (expected uniform, log_uniform, normal, truncated_normal or weibull)");
@@ -183,18 +188,26 @@ Distribution parse_distribution(const std::string& file, const std::string& key,
     const toml::node* n = t.get(name_);
     if (!n) {
       if (name_ == "location") continue;  // weibull location defaults to 0
-      throw InputError(at(file, t.source()), p + name_, "", std::string("missing parameter of the ") + name + " distribution");
+      throw InputError(at(file, t.source()), p + name_, "",
+                       std::string("missing parameter of the ") + name + " distribution");
     }
     // The Weibull shape (modulus) is dimensionless; every other parameter has the key's dimension.
     const Dimension dim = name_ == "shape" ? Dimension::dimensionless : info.dimension;
     const double v = quantity_value(file, *n, p + name_, dim);
-    if (name_ == "low") d.low = v;
-    else if (name_ == "high") d.high = v;
-    else if (name_ == "mean") d.mean = v;
-    else if (name_ == "std_dev") d.std_dev = v;
-    else if (name_ == "shape") d.shape = v;
-    else if (name_ == "scale") d.scale = v;
-    else if (name_ == "location") d.location = v;
+    if (name_ == "low")
+      d.low = v;
+    else if (name_ == "high")
+      d.high = v;
+    else if (name_ == "mean")
+      d.mean = v;
+    else if (name_ == "std_dev")
+      d.std_dev = v;
+    else if (name_ == "shape")
+      d.shape = v;
+    else if (name_ == "scale")
+      d.scale = v;
+    else if (name_ == "location")
+      d.location = v;
   }
   try {
     check_distribution(d);
@@ -209,7 +222,8 @@ void parse_precision_target(const std::string& file, const toml::table& t, Campa
   PrecisionTarget& p = c.target;
   if (auto h = t.get("target_half_width")) {
     p.half_width = quantity_value(file, *h, "campaign.target_half_width", Dimension::dimensionless);
-    if (!(p.half_width > 0 && p.half_width < 0.5)) refuse(file, *h, "campaign.target_half_width", "must be in (0, 0.5)");
+    if (!(p.half_width > 0 && p.half_width < 0.5))
+      refuse(file, *h, "campaign.target_half_width", "must be in (0, 0.5)");
   }
   if (auto h = t.get("target_length_half_width")) {
     p.length_half_width = quantity_value(file, *h, "campaign.target_length_half_width", Dimension::length);
@@ -223,7 +237,8 @@ void parse_precision_target(const std::string& file, const toml::table& t, Campa
     if (!p.active()) refuse(file, *n, name, "needs target_half_width or target_length_half_width");
     const auto v = integer_value(file, *n, name, key == std::string("check_every") ? 1 : 2);
     if (v > c.realisations_per_point)
-      refuse(file, *n, name, "must be at most realisations_per_point (" + std::to_string(c.realisations_per_point) + ")");
+      refuse(file, *n, name,
+             "must be at most realisations_per_point (" + std::to_string(c.realisations_per_point) + ")");
     (key == std::string("check_every") ? p.check_every : p.min_realisations) = static_cast<int>(v);
   }
   if (p.active()) p.min_realisations = std::min(p.min_realisations, c.realisations_per_point);
@@ -270,10 +285,14 @@ void parse_store_table(const std::string& file, const toml::table& t, CampaignSp
   if (auto b = t.get("bulk")) {
     auto s = b->as_string();
     const std::string v = s ? s->get() : "";
-    if (v == "none") c.bulk = BulkPolicy::none;
-    else if (v == "cracks") c.bulk = BulkPolicy::cracks;
-    else if (v == "fields") c.bulk = BulkPolicy::fields;
-    else refuse(file, *b, "store.bulk", "expected \"none\", \"cracks\" or \"fields\"");
+    if (v == "none")
+      c.bulk = BulkPolicy::none;
+    else if (v == "cracks")
+      c.bulk = BulkPolicy::cracks;
+    else if (v == "fields")
+      c.bulk = BulkPolicy::fields;
+    else
+      refuse(file, *b, "store.bulk", "expected \"none\", \"cracks\" or \"fields\"");
   }
 }
 
@@ -303,8 +322,9 @@ GridFactor parse_factor(const std::string& file, const Entry& e, const std::stri
     spec::set_key(probe, e.key, l.text, l.source);
     const std::string canonical = spec::get_key(probe, e.key);
     if (auto [it, fresh] = seen.emplace(canonical, l.text); !fresh && !linked)
-      throw InputError(l.source, gk, l.text,
-                       it->second == l.text ? "level given twice" : "level given twice (equal to '" + it->second + "')");
+      throw InputError(
+          l.source, gk, l.text,
+          it->second == l.text ? "level given twice" : "level given twice (equal to '" + it->second + "')");
     if (info->kind == spec::ValueKind::number || info->kind == spec::ValueKind::integer)
       l.value = std::strtod(canonical.c_str(), nullptr);
     else if (info->kind == spec::ValueKind::boolean)
@@ -342,7 +362,8 @@ void parse_linked_tables(const std::string& file, const toml::table& t, const Ca
   for (auto&& [name, node] : t) {
     const std::string group(name.str());
     auto table = node.as_table();
-    if (!table) refuse(file, node, "linked." + group, "expected a table [linked." + group + "] of keys with level arrays");
+    if (!table)
+      refuse(file, node, "linked." + group, "expected a table [linked." + group + "] of keys with level arrays");
     std::vector<Entry> entries;
     collect_grid(*table, "", entries);
     if (entries.empty()) refuse(file, node, "linked." + group, "empty group: give at least one key");
@@ -372,7 +393,8 @@ void parse_linked_tables(const std::string& file, const toml::table& t, const Ca
 
 /// The grid and linked axes in the order written; a key in two of them is refused.
 void order_axes(const std::string& file, std::vector<PendingAxis> axes, CampaignSpec& c) {
-  std::sort(axes.begin(), axes.end(), [](const PendingAxis& a, const PendingAxis& b) { return before(a.where, b.where); });
+  std::sort(axes.begin(), axes.end(),
+            [](const PendingAxis& a, const PendingAxis& b) { return before(a.where, b.where); });
   std::set<std::string> keys;
   for (auto& axis : axes)
     for (auto& f : axis.factors) {
@@ -406,7 +428,8 @@ void parse_sample_tables(const std::string& file, const toml::table& t, Campaign
 
 /// Re-throws a check of the fixed spec with the line of the offending key.
 [[noreturn]] void rethrow_with_line(const InputError& e, const toml::table& doc, const std::string& file) {
-  if (auto n = doc.at_path(e.key()).node()) throw InputError(at(file, n->source()), e.key(), value_text(*n), e.problem());
+  if (auto n = doc.at_path(e.key()).node())
+    throw InputError(at(file, n->source()), e.key(), value_text(*n), e.problem());
   throw;
 }
 
@@ -467,7 +490,8 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& sou
   c.text = text;
   c.name = std::filesystem::path(source).stem().string();
   if (auto s = doc.get("seeds"))
-    throw InputError(at(source, s->source()), "seeds", "", "a campaign derives the seeds from campaign.master_seed; remove [seeds]");
+    throw InputError(at(source, s->source()), "seeds", "",
+                     "a campaign derives the seeds from campaign.master_seed; remove [seeds]");
   spec::apply_toml(c.fixed, doc, source, reserved_tables());
   try {
     spec::validate(c.fixed, source);
@@ -490,9 +514,9 @@ CampaignSpec parse_campaign_spec(const std::string& text, const std::string& sou
       return n == std::numeric_limits<std::int64_t>::max() ? std::string("more than 9.2e18") : std::to_string(n);
     };
     throw InputError(source, "campaign.realisations_per_point", std::to_string(c.realisations_per_point),
-                     count(c.design_point_count()) + " design points x realisations_per_point = " +
-                         count(c.realisation_count()) + " realisations; at most " + std::to_string(max_realisations) +
-                         " (docs/campaigns.md, Limits)");
+                     count(c.design_point_count()) +
+                         " design points x realisations_per_point = " + count(c.realisation_count()) +
+                         " realisations; at most " + std::to_string(max_realisations) + " (docs/campaigns.md, Limits)");
   }
   c.hash = digest(canonical_text(c));
   validate_all_realisations(c);
@@ -510,8 +534,8 @@ CampaignSpec load_campaign_spec(const std::filesystem::path& file) {
 std::string canonical_text(const CampaignSpec& c) {
   std::ostringstream s;
   s << "# fixed\n" << spec::to_toml(c.fixed);
-  s << "[campaign]\nmaster_seed = " << c.master_seed
-    << "\nrealisations_per_point = " << c.realisations_per_point << "\nwall_time_limit = " << shortest(c.wall_time_limit)
+  s << "[campaign]\nmaster_seed = " << c.master_seed << "\nrealisations_per_point = " << c.realisations_per_point
+    << "\nwall_time_limit = " << shortest(c.wall_time_limit)
     << "\nperturb_mesh = " << (c.perturb_mesh ? "true" : "false") << "\n";
   s << "[store]\nbulk = " << bulk_policy_name(c.bulk) << "\n[grid]\n";
   for (const auto& f : c.grid) {
@@ -531,7 +555,8 @@ std::string digest(std::string_view text) {
   for (unsigned char ch : text) b = splitmix64(b ^ ch);
   b = splitmix64(b ^ text.size());
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(a), static_cast<unsigned long long>(b));
+  std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(a),
+                static_cast<unsigned long long>(b));
   return buf;
 }
 

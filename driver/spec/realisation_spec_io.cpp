@@ -39,8 +39,8 @@ struct Entry {
 template <class T>
 IntegerRange range_of_type() {
   const long long lo = std::is_signed_v<T> ? static_cast<long long>(std::numeric_limits<T>::min()) : 0;
-  const long long hi = std::numeric_limits<T>::max() > static_cast<std::make_unsigned_t<long long>>(
-                                                           std::numeric_limits<long long>::max())
+  const long long hi = std::numeric_limits<T>::max() >
+                               static_cast<std::make_unsigned_t<long long>>(std::numeric_limits<long long>::max())
                            ? std::numeric_limits<long long>::max()
                            : static_cast<long long>(std::numeric_limits<T>::max());
   return {lo, hi};
@@ -95,7 +95,8 @@ Entry choice(std::string key, std::vector<std::pair<std::string, Enum>> options,
           }};
 }
 
-#define FIELD(path) [](RealisationSpec& s) -> auto& { return s.path; }
+#define FIELD(path) \
+  [](RealisationSpec & s) -> auto& { return s.path; }
 
 std::vector<Entry> make_entries() {
   using D = Dimension;
@@ -139,18 +140,17 @@ std::vector<Entry> make_entries() {
       number("damage.delta_lo", D::length, FIELD(damage.delta_lo), "onset effective jump, eq. (10b)"),
       number("damage.delta_bar", D::length, FIELD(damage.delta_bar), "full-damage effective jump, eq. (10b)"),
       number("damage.friction", D::dimensionless, FIELD(damage.friction), "Coulomb coefficient (contact-slip)"),
-      boolean("damage.predictor_corrector", FIELD(damage.predictor_corrector),
-              "solve, update D, solve again per tent"),
-      choice<NucleationModel>("nucleation.model",
-                              {{"deterministic", NucleationModel::deterministic}, {"weibull", NucleationModel::weibull}},
-                              FIELD(nucleation.model), "constant strength or Weibull field, eq. (12)"),
+      boolean("damage.predictor_corrector", FIELD(damage.predictor_corrector), "solve, update D, solve again per tent"),
+      choice<NucleationModel>(
+          "nucleation.model",
+          {{"deterministic", NucleationModel::deterministic}, {"weibull", NucleationModel::weibull}},
+          FIELD(nucleation.model), "constant strength or Weibull field, eq. (12)"),
       number("nucleation.deterministic_strength", D::stress, FIELD(nucleation.deterministic_strength),
              "s_bar of the deterministic model"),
       number("nucleation.weibull_modulus", D::dimensionless, FIELD(nucleation.weibull_modulus), "m, eq. (12)"),
       number("nucleation.weibull_scale", D::stress, FIELD(nucleation.weibull_scale), "s_0, eq. (12)"),
       number("nucleation.weibull_min", D::stress, FIELD(nucleation.weibull_min), "s_min, eq. (12)"),
-      number("nucleation.weibull_reference_area", D::area, FIELD(nucleation.weibull_reference_area),
-             "A_0, eq. (12)"),
+      number("nucleation.weibull_reference_area", D::area, FIELD(nucleation.weibull_reference_area), "A_0, eq. (12)"),
       number("nucleation.max_misalignment", D::angle, FIELD(nucleation.max_misalignment),
              "largest angle between a requested crack and the mesh edge that takes it"),
       number("nucleation.max_tip_speed", D::speed, FIELD(nucleation.max_tip_speed),
@@ -170,11 +170,11 @@ std::vector<Entry> make_entries() {
               "split the energy balance into numerical dissipation and interface bookkeeping (slower)"),
       boolean("numerics.curved_wall", FIELD(numerics.curved_wall),
               "load the polygonal wellbore wall as the circle it stands for (false: chords under -p n)"),
-      choice<QuasiStaticStart>("numerics.quasi_static_start",
-                               {{"off", QuasiStaticStart::off}, {"on", QuasiStaticStart::on},
-                                {"auto", QuasiStaticStart::automatic}},
-                               FIELD(numerics.quasi_static_start),
-                               "start from the static state at p = gamma p_1 (auto: when t_r >= 10 wave transit times)"),
+      choice<QuasiStaticStart>(
+          "numerics.quasi_static_start",
+          {{"off", QuasiStaticStart::off}, {"on", QuasiStaticStart::on}, {"auto", QuasiStaticStart::automatic}},
+          FIELD(numerics.quasi_static_start),
+          "start from the static state at p = gamma p_1 (auto: when t_r >= 10 wave transit times)"),
       number("numerics.quasi_static_gamma", D::dimensionless, FIELD(numerics.quasi_static_gamma),
              "gamma: the quasi-static start is at p = gamma p_1, p_1 the first nucleation pressure"),
       number("numerics.stop_after_breakdown", D::time, FIELD(numerics.stop_after_breakdown),
@@ -227,14 +227,14 @@ std::string trim(std::string s) {
 /// stay finite. docs/campaigns.md lists them.
 double largest_magnitude(Dimension d) {
   switch (d) {
-    case Dimension::length: return 1e3;             // m (the geometry has its own bounds, mesh::validate)
-    case Dimension::time: return 1e7;               // s (about 116 days)
-    case Dimension::stress: return 1e13;            // Pa (10 TPa)
-    case Dimension::density: return 1e6;            // kg/m^3
-    case Dimension::area: return 1e6;               // m^2
-    case Dimension::energy_per_area: return 1e12;   // J/m^2
+    case Dimension::length: return 1e3;                  // m (the geometry has its own bounds, mesh::validate)
+    case Dimension::time: return 1e7;                    // s (about 116 days)
+    case Dimension::stress: return 1e13;                 // Pa (10 TPa)
+    case Dimension::density: return 1e6;                 // kg/m^3
+    case Dimension::area: return 1e6;                    // m^2
+    case Dimension::energy_per_area: return 1e12;        // J/m^2
     case Dimension::angle: return 2 * std::numbers::pi;  // rad (360 deg)
-    case Dimension::speed: return 1e8;              // m/s
+    case Dimension::speed: return 1e8;                   // m/s
     case Dimension::dimensionless: return 1e12;
   }
   return 1e12;
@@ -257,9 +257,9 @@ double parse_number(const KeyInfo& info, const std::string& text, const std::str
     const std::string problem = quantity_problem(text, info.dimension);
     if (problem.find("double") != std::string::npos || problem.find("infinity") != std::string::npos)
       throw InputError(source, info.key, text, problem);
-    throw InputError(source, info.key, text,
-                     std::string("expected a ") + dimension_name(info.dimension) + " in " +
-                         accepted_units(info.dimension));
+    throw InputError(
+        source, info.key, text,
+        std::string("expected a ") + dimension_name(info.dimension) + " in " + accepted_units(info.dimension));
   }
   check_magnitude(info, *value, text, source);
   return *value;
@@ -319,17 +319,22 @@ std::string node_text(const KeyInfo& info, const toml::node& node, const std::st
   }
   if (auto f = node.as_floating_point()) {
     if (info.kind == ValueKind::number) return format_number(f->get());
-    if (info.kind == ValueKind::integer) throw InputError(where, info.key, format_number(f->get()), "expected an integer");
+    if (info.kind == ValueKind::integer)
+      throw InputError(where, info.key, format_number(f->get()), "expected an integer");
   }
   if (auto a = node.as_array()) {
     if (info.kind != ValueKind::number_list) throw InputError(where, info.key, "[...]", "expected a single value");
     std::string text = "[";
     for (const toml::node& item : *a) {
       if (text.size() > 1) text += ",";
-      if (auto s = item.as_string()) text += s->get();
-      else if (auto fi = item.as_floating_point()) text += format_number(fi->get());
-      else if (auto ii = item.as_integer()) text += std::to_string(ii->get());
-      else throw InputError(where, info.key, "[...]", "list items must be numbers or strings with units");
+      if (auto s = item.as_string())
+        text += s->get();
+      else if (auto fi = item.as_floating_point())
+        text += format_number(fi->get());
+      else if (auto ii = item.as_integer())
+        text += std::to_string(ii->get());
+      else
+        throw InputError(where, info.key, "[...]", "list items must be numbers or strings with units");
     }
     return text + "]";
   }
@@ -337,8 +342,7 @@ std::string node_text(const KeyInfo& info, const toml::node& node, const std::st
   throw InputError(where, info.key, "?", "unsupported value type");
 }
 
-void apply_table(RealisationSpec& spec, const toml::table& table, const std::string& prefix,
-                 const std::string& file) {
+void apply_table(RealisationSpec& spec, const toml::table& table, const std::string& prefix, const std::string& file) {
   for (const auto& [name, node] : table) {
     const std::string key = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
     const std::string where = location(file, node);
@@ -401,9 +405,11 @@ void set_number(RealisationSpec& spec, const std::string& key, double value_in_s
     check_magnitude(e.info, value_in_si, format_number(value_in_si), source);
     e.set(spec, value_in_si);
   } else if (e.info.kind == ValueKind::integer) {
-    if (value_in_si != std::floor(value_in_si)) throw InputError(source, key, format_number(value_in_si), "expected an integer");
+    if (value_in_si != std::floor(value_in_si))
+      throw InputError(source, key, format_number(value_in_si), "expected an integer");
     // Compared as doubles first: the conversion to long long is undefined outside its range.
-    if (e.range && !(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
+    if (e.range &&
+        !(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
       check_range(e, value_in_si < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max(),
                   format_number(value_in_si), source);
     const auto i = static_cast<long long>(value_in_si);
@@ -508,8 +514,7 @@ void validate(const RealisationSpec& s, const std::string& source) {
   }
   positive("nucleation.deterministic_strength", s.nucleation.deterministic_strength);
   if (!(s.nucleation.deterministic_strength > s.damage.s_lo))
-    refuse(source, "nucleation.deterministic_strength", s.nucleation.deterministic_strength,
-           "must exceed damage.s_lo");
+    refuse(source, "nucleation.deterministic_strength", s.nucleation.deterministic_strength, "must exceed damage.s_lo");
   positive("nucleation.weibull_modulus", s.nucleation.weibull_modulus);
   positive("nucleation.weibull_scale", s.nucleation.weibull_scale);
   non_negative("nucleation.weibull_min", s.nucleation.weibull_min);
@@ -549,8 +554,10 @@ void validate(const RealisationSpec& s, const std::string& source) {
   const double layers = s.numerics.end_time * c_d / s.mesh.h_min;
   if (!(layers <= max_tent_layers))
     refuse(source, "numerics.end_time", s.numerics.end_time,
-           "the run would pitch about " + format_number(std::round(layers)) + " tent layers at the wall (end_time c_d / "
-           "mesh.h_min; at most " + format_number(max_tent_layers) + ")");
+           "the run would pitch about " + format_number(std::round(layers)) +
+               " tent layers at the wall (end_time c_d / "
+               "mesh.h_min; at most " +
+               format_number(max_tent_layers) + ")");
   positive("metrics.activation_length", s.activation_length);
   non_negative("metrics.process_zone_length", s.process_zone_length);
 }

@@ -50,8 +50,7 @@ std::string kind_text(const KeyInfo& info) {
     }
     case ValueKind::number_list:
       return std::string("list of ") + dimension_name(info.dimension) + "s [" + si_unit(info.dimension) + "]";
-    case ValueKind::number:
-      return std::string(dimension_name(info.dimension)) + " [" + si_unit(info.dimension) + "]";
+    case ValueKind::number: return std::string(dimension_name(info.dimension)) + " [" + si_unit(info.dimension) + "]";
   }
   return "";
 }
@@ -73,8 +72,9 @@ std::string commented_toml(const RealisationSpec& spec, const RealisationSpec& d
     if (t != table) {
       out += "\n";
       if (t == "seeds")
-        out += "# For `sdgfrac simulate`: a campaign derives its seeds from campaign.master_seed\n"
-               "# (docs/campaigns.md, \"Seeds\"); delete this table in a campaign file.\n";
+        out +=
+            "# For `sdgfrac simulate`: a campaign derives its seeds from campaign.master_seed\n"
+            "# (docs/campaigns.md, \"Seeds\"); delete this table in a campaign file.\n";
       out += "[" + t + "]\n";
       table = t;
     }

@@ -31,8 +31,8 @@ void check_sizes(const BulkData& b) {
   const bool ok = b.vertices.size() % 2 == 0 && b.triangles.size() % 3 == 0 && b.edge_vertices.size() % 2 == 0 &&
                   b.edge_tags.size() == b.edge_vertices.size() / 2 && (b.strength.empty() || b.strength.size() == n) &&
                   b.crack_edges.size() % 2 == 0 && b.crack_damage.size() == k && b.crack_opening.size() == k &&
-                  (b.crack_damaged_at.empty() || b.crack_damaged_at.size() == k) &&
-                  b.crack_perforation.size() == k && b.energy_input_work.size() == b.energy_time.size() &&
+                  (b.crack_damaged_at.empty() || b.crack_damaged_at.size() == k) && b.crack_perforation.size() == k &&
+                  b.energy_input_work.size() == b.energy_time.size() &&
                   b.energy_kinetic.size() == b.energy_time.size() && b.energy_strain.size() == b.energy_time.size() &&
                   b.energy_dissipated.size() == b.energy_time.size() && growth_sizes_agree(b);
   if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
@@ -52,21 +52,31 @@ std::string xdmf_text(const std::string& h5, const BulkData& b) {
   if (!b.strength.empty()) mesh.attributes.push_back({"strength", "Node", "/strength", {n}, false});
   grids.push_back(mesh);
   if (e > 0)
-    grids.push_back({"edges", "Polyline", "/mesh/edge_vertices", e, "/mesh/vertices", n,
+    grids.push_back({"edges",
+                     "Polyline",
+                     "/mesh/edge_vertices",
+                     e,
+                     "/mesh/vertices",
+                     n,
                      {{"edge_tag", "Cell", "/mesh/edge_tags", {e}, true}}});
   if (k > 0) {
-    io::XdmfGrid cracks{"cracks", "Polyline", "/cracks/edges", k, "/mesh/vertices", n,
+    io::XdmfGrid cracks{"cracks",
+                        "Polyline",
+                        "/cracks/edges",
+                        k,
+                        "/mesh/vertices",
+                        n,
                         {{"damage", "Cell", "/cracks/damage", {k}, false},
                          {"opening", "Cell", "/cracks/opening", {k}, false},
                          {"perforation", "Cell", "/cracks/perforation", {k}, true}}};
-    if (b.crack_damaged_at.size() == k) cracks.attributes.push_back({"damaged_at", "Cell", "/cracks/damaged_at", {k}, false});
+    if (b.crack_damaged_at.size() == k)
+      cracks.attributes.push_back({"damaged_at", "Cell", "/cracks/damaged_at", {k}, false});
     grids.push_back(cracks);
   }
   return io::xdmf_text(h5, grids, field_series(b));
 }
 
-std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id,
-                       const BulkData& b) {
+std::string write_bulk(const fs::path& store_dir, std::int64_t realisation_id, int design_point_id, const BulkData& b) {
   check_sizes(b);
   try {
     return write_bulk_files(store_dir, realisation_id, design_point_id, b);

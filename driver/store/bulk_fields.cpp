@@ -38,7 +38,8 @@ std::string group(std::size_t k) { return "/fields/" + std::to_string(k); }
 void add_attributes(io::XdmfGrid& grid, std::size_t k, const std::string& points, const std::string& center,
                     std::size_t rows) {
   for (const FieldName& n : field_names)
-    grid.attributes.push_back({points + "_" + n.name, center, group(k) + "/" + points + "/" + n.name, dims(rows, n.columns)});
+    grid.attributes.push_back(
+        {points + "_" + n.name, center, group(k) + "/" + points + "/" + n.name, dims(rows, n.columns)});
 }
 
 }  // namespace
@@ -103,11 +104,17 @@ std::vector<io::XdmfSeries> field_series(const BulkData& b) {
     add_attributes(f, k, "cell", "Cell", m);
     add_attributes(f, k, "vertex", "Node", n);
     front.steps.push_back(f);
-    io::XdmfGrid c{"corners" + name, "Triangle", "/mesh/corner_triangles", m, "/mesh/corner_vertices", 3 * m, {}, s.time};
+    io::XdmfGrid c{
+        "corners" + name, "Triangle", "/mesh/corner_triangles", m, "/mesh/corner_vertices", 3 * m, {}, s.time};
     add_attributes(c, k, "corner", "Node", 3 * m);
     corners.steps.push_back(c);
     if (const std::size_t edges = s.crack_edges.size(); edges > 0)
-      cracks.steps.push_back({"front_cracks" + name, "Polyline", group(k) + "/cracks/edges", edges, "/mesh/vertices", n,
+      cracks.steps.push_back({"front_cracks" + name,
+                              "Polyline",
+                              group(k) + "/cracks/edges",
+                              edges,
+                              "/mesh/vertices",
+                              n,
                               {{"damage", "Cell", group(k) + "/cracks/damage", {edges}, false},
                                {"opening", "Cell", group(k) + "/cracks/opening", {edges}, false}},
                               s.time});

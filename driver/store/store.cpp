@@ -334,7 +334,8 @@ void remove_half_made(const fs::path& dir) {
 }
 
 Store Store::open(const fs::path& dir) {
-  if (!exists(dir)) throw InputError(dir.string(), "store", "", "no campaign store here (no " + std::string(database_name) + ")");
+  if (!exists(dir))
+    throw InputError(dir.string(), "store", "", "no campaign store here (no " + std::string(database_name) + ")");
   sqlite3* db = nullptr;
   try {
     db = open_database(dir / database_name, SQLITE_OPEN_READWRITE);
@@ -350,7 +351,8 @@ Store Store::open(const fs::path& dir) {
 }
 
 Store Store::open_read_only(const fs::path& dir) {
-  if (!exists(dir)) throw InputError(dir.string(), "store", "", "no campaign store here (no " + std::string(database_name) + ")");
+  if (!exists(dir))
+    throw InputError(dir.string(), "store", "", "no campaign store here (no " + std::string(database_name) + ")");
   Store s(dir, open_read_only_database(dir / database_name, dir));
   check_integrity(s.db_, dir);
   return s;
@@ -378,7 +380,8 @@ std::vector<DesignPointRecord> Store::design_points() const {
   std::vector<DesignPointRecord> out;
   Statement s(db_, "SELECT id, label FROM design_points ORDER BY id");
   while (s.step()) out.push_back({static_cast<int>(s.integer(0)), s.text(1), {}});
-  Statement f(db_, "SELECT design_point_id, name, value, text FROM design_point_factors ORDER BY design_point_id, rowid");
+  Statement f(db_,
+              "SELECT design_point_id, name, value, text FROM design_point_factors ORDER BY design_point_id, rowid");
   while (f.step()) {
     const int id = static_cast<int>(f.integer(0));
     for (auto& p : out)
@@ -400,7 +403,8 @@ std::vector<RealisationRecord> Store::realisations() const {
 
 std::vector<RealisationRecord> Store::realisations_of(int design_point_id) const {
   std::vector<RealisationRecord> out;
-  Statement s(db_, (std::string(realisation_columns) + " WHERE design_point_id = ? ORDER BY realisation_index").c_str());
+  Statement s(db_,
+              (std::string(realisation_columns) + " WHERE design_point_id = ? ORDER BY realisation_index").c_str());
   s.bind(1, design_point_id);
   while (s.step()) out.push_back(read_realisation(s));
   return out;
@@ -427,8 +431,7 @@ std::vector<PerforationRow> Store::perforations(std::int64_t id) const {
               "SELECT perforation, active, fracture_length, radial_reach, activation_time FROM perforations "
               "WHERE realisation_id = ? ORDER BY perforation");
   s.bind(1, id);
-  while (s.step())
-    out.push_back({static_cast<int>(s.integer(0)), s.integer(1) != 0, s.real(2), s.real(3), s.real(4)});
+  while (s.step()) out.push_back({static_cast<int>(s.integer(0)), s.integer(1) != 0, s.real(2), s.real(3), s.real(4)});
   return out;
 }
 
@@ -508,14 +511,16 @@ void Store::record(const Outcome& o, const std::string& bulk_file) {
 bool Store::record_shared(std::int64_t id, std::int64_t same_as) {
   const auto first = realisation(same_as);
   if (!first || (first->status != Status::done && first->status != Status::failed)) return false;
-  exec(db_, "CREATE TABLE IF NOT EXISTS shared_runs (realisation_id INTEGER PRIMARY KEY REFERENCES realisations(id), "
-            "same_run_as INTEGER NOT NULL REFERENCES realisations(id))");
+  exec(db_,
+       "CREATE TABLE IF NOT EXISTS shared_runs (realisation_id INTEGER PRIMARY KEY REFERENCES realisations(id), "
+       "same_run_as INTEGER NOT NULL REFERENCES realisations(id))");
   Transaction tx(db_);
   const char* steps[] = {
       "DELETE FROM metrics WHERE realisation_id = ?1 AND ?2 = ?2",  // (every statement binds both)
       "DELETE FROM perforations WHERE realisation_id = ?1 AND ?2 = ?2",
       "UPDATE realisations SET (status, host, rank, started_at, finished_at, wall_time, failure_reason, bulk_file) = "
-      "(SELECT status, host, rank, started_at, finished_at, 0, failure_reason, bulk_file FROM realisations WHERE id = ?2) "
+      "(SELECT status, host, rank, started_at, finished_at, 0, failure_reason, bulk_file FROM realisations WHERE id = "
+      "?2) "
       "WHERE id = ?1",
       "INSERT INTO metrics (realisation_id, name, value) SELECT ?1, name, value FROM metrics WHERE realisation_id = ?2",
       "INSERT INTO perforations (realisation_id, perforation, active, fracture_length, radial_reach, activation_time) "
@@ -556,8 +561,9 @@ std::optional<std::pair<int, int>> Store::shard() const {
 }
 
 void Store::set_shard(int index, int count) {
-  exec(db_, "CREATE TABLE IF NOT EXISTS shard (id INTEGER PRIMARY KEY CHECK (id = 1), shard_index INTEGER NOT NULL, "
-            "shard_count INTEGER NOT NULL)");
+  exec(db_,
+       "CREATE TABLE IF NOT EXISTS shard (id INTEGER PRIMARY KEY CHECK (id = 1), shard_index INTEGER NOT NULL, "
+       "shard_count INTEGER NOT NULL)");
   Statement s(db_, "INSERT OR REPLACE INTO shard (id, shard_index, shard_count) VALUES (1, ?, ?)");
   s.bind(1, index).bind(2, count);
   s.run();
@@ -572,8 +578,9 @@ std::map<int, int> Store::stopped_points() const {
 }
 
 void Store::set_stopped(int design_point_id, int count) {
-  exec(db_, "CREATE TABLE IF NOT EXISTS stopped_points (design_point_id INTEGER PRIMARY KEY REFERENCES "
-            "design_points(id), realisations INTEGER NOT NULL)");
+  exec(db_,
+       "CREATE TABLE IF NOT EXISTS stopped_points (design_point_id INTEGER PRIMARY KEY REFERENCES "
+       "design_points(id), realisations INTEGER NOT NULL)");
   if (count <= 0) {
     Statement s(db_, "DELETE FROM stopped_points WHERE design_point_id = ?");
     s.bind(1, design_point_id);

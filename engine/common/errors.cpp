@@ -26,8 +26,8 @@ std::string one_line(const std::string& text) {
 }
 
 namespace {
-std::string format_input_error(const std::string& source, const std::string& key,
-                               const std::string& value, const std::string& problem) {
+std::string format_input_error(const std::string& source, const std::string& key, const std::string& value,
+                               const std::string& problem) {
   std::string text;
   if (!source.empty()) text += one_line(source) + ": ";
   text += one_line(key);

@@ -46,7 +46,8 @@ statics::TractionField wall_traction(const RealisationSpec& spec, statics::Stres
 }
 
 statics::TractionField wall_pressure(const RealisationSpec& spec) {  // unit pressure: t = -c
-  return [&spec](const mesh::Point& x, const Eigen::Vector2d& n) -> Eigen::Vector2d { return -wall_normal(spec, x, n); };
+  return
+      [&spec](const mesh::Point& x, const Eigen::Vector2d& n) -> Eigen::Vector2d { return -wall_normal(spec, x, n); };
 }
 
 }  // namespace
@@ -70,9 +71,11 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
       mesh_(mesh),
       closed_{[&] {
         // Closed perforations: no slits; the wall under the unit pressure.
-        const statics::StaticProblem problem(mesh, spec.material, static_order, std::vector<bool>(mesh.edge_count(), false));
-        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing ? statics::RigidBodyGauge::outer_impedance
-                                                                                   : statics::RigidBodyGauge::zero_momentum;
+        const statics::StaticProblem problem(mesh, spec.material, static_order,
+                                             std::vector<bool>(mesh.edge_count(), false));
+        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing
+                               ? statics::RigidBodyGauge::outer_impedance
+                               : statics::RigidBodyGauge::zero_momentum;
         const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
           return -wellbore_initial_state(spec, x).head<3>();
         };
@@ -85,8 +88,9 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
       open_{[&] {
         // Open perforations: slits whose faces carry the pressure.
         const statics::StaticProblem problem(mesh, spec.material, static_order);
-        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing ? statics::RigidBodyGauge::outer_impedance
-                                                                                   : statics::RigidBodyGauge::zero_momentum;
+        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing
+                               ? statics::RigidBodyGauge::outer_impedance
+                               : statics::RigidBodyGauge::zero_momentum;
         const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
           return -wellbore_initial_state(spec, x).head<3>();
         };
@@ -115,19 +119,22 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         s1 += 0.5 * closed_.unit.stress(t, L);
       }
       const double sn0 = normal_stress(s0, frame.normal), sn1 = normal_stress(s1, frame.normal);
-      if (sn0 >= 0) closing_pressure_ = 0;
-      else if (1 + sn1 > 0) closing_pressure_ = std::min(closing_pressure_, -sn0 / (1 + sn1));
+      if (sn0 >= 0)
+        closing_pressure_ = 0;
+      else if (1 + sn1 > 0)
+        closing_pressure_ = std::min(closing_pressure_, -sn0 / (1 + sn1));
       const double d0 = perforation_jump(static_cast<int>(e), xi, 0.0, PerforationBranch::open)[0];
       const double d1 = perforation_jump(static_cast<int>(e), xi, 1.0, PerforationBranch::open)[0] - d0;
-      if (d0 < 0) opening_pressure_ = d1 > 0 ? std::max(opening_pressure_, -d0 / d1) : std::numeric_limits<double>::infinity();
+      if (d0 < 0)
+        opening_pressure_ = d1 > 0 ? std::max(opening_pressure_, -d0 / d1) : std::numeric_limits<double>::infinity();
     }
   }
 }
 
 Eigen::Matrix2d QuasiStaticField::vertex_stress(int v, double p, PerforationBranch b) const {
   const Branch& f = branch(b);
-  const Eigen::Vector3d s =
-      wellbore_initial_state(spec_, mesh_.vertices[v]).head<3>() + f.in_situ.vertex_stress(v) + p * f.unit.vertex_stress(v);
+  const Eigen::Vector3d s = wellbore_initial_state(spec_, mesh_.vertices[v]).head<3>() + f.in_situ.vertex_stress(v) +
+                            p * f.unit.vertex_stress(v);
   return as_matrix(s);
 }
 
@@ -175,7 +182,8 @@ NucleationPrediction predict_first_nucleation(const QuasiStaticField& field, con
     return std::nan("");
   };
   auto requests_at = [&](int v, double p, PerforationBranch b, double line) {
-    auto r = fracture::crack_requests(field.vertex_stress(v, p, b), fracture::shear_criterion(spec.damage), strength[v]);
+    auto r =
+        fracture::crack_requests(field.vertex_stress(v, p, b), fracture::shear_criterion(spec.damage), strength[v]);
     if (std::isfinite(line))
       std::erase_if(r, [&](const auto& q) { return fracture::line_misalignment(q.crack_angle, line) <= served_angle; });
     return !r.empty();
@@ -192,7 +200,8 @@ NucleationPrediction predict_first_nucleation(const QuasiStaticField& field, con
   for (int v = 0; v < static_cast<int>(m.vertex_count()); ++v) {
     const std::uint32_t tag = m.vertex_tags[v];
     if (tag & mesh::vertex_outer_boundary) continue;  // no requests there (run_realisation)
-    const bool through = (tag & mesh::vertex_perforation) && !(tag & (mesh::vertex_perforation_tip | mesh::vertex_wellbore_wall));
+    const bool through =
+        (tag & mesh::vertex_perforation) && !(tag & (mesh::vertex_perforation_tip | mesh::vertex_wellbore_wall));
     const double line = through ? perforation_line(v) : std::nan("");
     double lo = -1, hi = -1;
     for (int k = 0; k <= steps; ++k) {

@@ -11,7 +11,6 @@
 #include "sdgfrac/engine/field_recorder.hpp"
 #include "sdgfrac/engine/network_options.hpp"
 #include "sdgfrac/engine/quasi_static_start.hpp"
-#include "sdgfrac/engine/network_options.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
@@ -29,9 +28,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 /// Energy history on every flat front (strain energy relative to the
 /// initial Kirsch state); a non-finite energy fails the run.
@@ -98,7 +95,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     growth.check_tent(tent, front);
   };
   setup.edge_model = &crack_model;
-  setup.predictor_corrector = spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
+  setup.predictor_corrector =
+      spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
   setup.keep_going = keep_going;
 
   // Quasi-static start (docs/quasi-static-start.md): the run begins at t_0,
@@ -136,8 +134,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   // Flat fronts for the energy history (activation times come from the
   // edges' damaged_at, at the end): every
   // energy_interval, or 40 per run when none is asked for.
-  const double interval =
-      spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
+  const double interval = spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
   for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
   for (double t : stop_rules.check_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
   std::erase_if(flat_times, [start_time](double t) { return t <= start_time; });  // before a quasi-static start
@@ -176,7 +173,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     for (double d : run.ledger().inflow_dissipation) a.inflow_dissipation += d;
     for (int e : cracks.crack_edges()) a.crack_facet_dissipation += run.ledger().facet_dissipation[e];
     // Wall work = Delta(K + U) + numerical dissipation + interface work (the interface's s*.w holds the fluid work).
-    a.closure = run.boundary_work() - (final_energy.total() - initial.total()) - a.numerical_dissipation - a.interface_work;
+    a.closure =
+        run.boundary_work() - (final_energy.total() - initial.total()) - a.numerical_dissipation - a.interface_work;
     a.interface_bookkeeping = (m.dissipated_energy - cracks.fluid_work()) - a.interface_work;
   }
 
@@ -188,8 +186,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   result.cracks = cracks.network();
   fracture::assign_perforations(mesh, result.cracks, network);
   fracture::network_metrics(mesh, result.cracks, network, m);
-  fracture::activation_from_damage_times(mesh, result.cracks, network,
-                                         [&spec](double t) { return spec.loading.pressure(t); }, m);
+  fracture::activation_from_damage_times(
+      mesh, result.cracks, network, [&spec](double t) { return spec.loading.pressure(t); }, m);
   m.wall_time = seconds_since(start);
   if (observer) observer->progress(m.simulated_time, m.tents);
   return result;

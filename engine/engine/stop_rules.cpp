@@ -46,8 +46,8 @@ bool StopRules::should_stop(double t) {
       const std::vector<double> growth = fracture::perforation_growth(mesh_, network, options);
       if (std::any_of(growth.begin(), growth.end(), [&](double g) { return g >= options.activation_length; })) {
         Metrics m;
-        fracture::activation_from_damage_times(mesh_, network, options,
-                                               [this](double s) { return spec_.loading.pressure(s); }, m);
+        fracture::activation_from_damage_times(
+            mesh_, network, options, [this](double s) { return spec_.loading.pressure(s); }, m);
         double first = std::numeric_limits<double>::infinity();
         for (const PerforationMetrics& p : m.perforations)
           if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);

@@ -12,7 +12,7 @@ sdg::BoundaryConditions wellbore_boundary(const RealisationSpec& spec) {
   const Loading loading = spec.loading;
   sdg::BoundaryConditions bc;
   bc.outer = spec.numerics.outer_boundary == OuterBoundary::absorbing ? sdg::BoundaryCondition::absorbing(kirsch)
-                                                                       : sdg::BoundaryCondition::traction_of(kirsch);
+                                                                      : sdg::BoundaryCondition::traction_of(kirsch);
   bc.wellbore = sdg::BoundaryCondition::pressure([loading](double t) { return loading.pressure(t); });
   if (spec.numerics.curved_wall) bc.wellbore.true_normal = wellbore_wall_normal;
   bc.perforation = sdg::PerforationFaces::pressurised;

@@ -15,8 +15,7 @@ const char* to_string(ContactMode mode) {
   return "?";
 }
 
-RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& minus,
-                                  const Eigen::Vector2d& traction) {
+RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& minus, const Eigen::Vector2d& traction) {
   RiemannTarget t;
   t.traction = traction;
   t.velocity_plus = plus.velocity + ((traction - plus.traction).array() / plus.impedance.array()).matrix();
@@ -44,8 +43,8 @@ RiemannTarget contact_from_stick(const RiemannTarget& stick, const RiemannSide& 
 }
 }  // namespace
 
-RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus,
-                             const Eigen::Vector2d& open_traction, double friction, ContactMode* mode) {
+RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus, const Eigen::Vector2d& open_traction,
+                             double friction, ContactMode* mode) {
   // contact-stick = bonded, eq. (3)
   return contact_from_stick(sdg::bonded_target(plus, minus), plus, minus, open_traction, friction, mode);
 }
@@ -54,9 +53,8 @@ bool faces_open(const RiemannTarget& bonded, const Eigen::Vector2d& open_tractio
   return bonded.traction[0] > open_traction[0];
 }
 
-RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus,
-                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode,
-                              double opening) {
+RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus, const Eigen::Vector2d& open_traction,
+                              double friction, ContactMode* mode, double opening) {
   const RiemannTarget bonded = sdg::bonded_target(plus, minus);
   if (opening > 0.0 || faces_open(bonded, open_traction)) {
     if (mode) *mode = ContactMode::separation;
@@ -104,7 +102,7 @@ RiemannTarget debonded_target_in_mode(const RiemannSide& plus, const RiemannSide
   switch (mode.mode) {
     case ContactMode::separation: return sdg::separation_target(plus, minus, open_traction);  // eq. (4)
     case ContactMode::bonded:
-    case ContactMode::contact_stick: return sdg::bonded_target(plus, minus);                 // eq. (3)
+    case ContactMode::contact_stick: return sdg::bonded_target(plus, minus);  // eq. (3)
     case ContactMode::contact_slip: break;
   }
   const RiemannTarget stick = sdg::bonded_target(plus, minus);
@@ -156,8 +154,8 @@ sdg::AffineTarget debonded_affine_in_mode(const Eigen::Vector2d& z_plus, const E
   return a;
 }
 
-sdg::AffineTarget interface_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
-                                           double damage, const Eigen::Vector2d& open_traction, double friction,
+sdg::AffineTarget interface_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus, double damage,
+                                           const Eigen::Vector2d& open_traction, double friction,
                                            const DebondedMode& mode) {
   return sdg::blend_affine(sdg::bonded_affine(z_plus, z_minus),
                            debonded_affine_in_mode(z_plus, z_minus, open_traction, friction, mode),

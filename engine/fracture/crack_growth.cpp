@@ -26,7 +26,9 @@ std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, in
 }
 
 CrackGrowth::CrackGrowth(CrackInterface& cracks, GrowthOptions options)
-    : cracks_(&cracks), options_(options), made_at_(cracks.mesh().edge_count(), std::numeric_limits<double>::infinity()),
+    : cracks_(&cracks),
+      options_(options),
+      made_at_(cracks.mesh().edge_count(), std::numeric_limits<double>::infinity()),
       arrival_(cracks.mesh().vertex_count()) {
   if (!(options_.max_tip_speed > 0))
     throw std::invalid_argument("CrackGrowth: max_tip_speed must be positive (infinity: no limit)");
@@ -91,7 +93,8 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   const mesh::Mesh& m = cracks_->mesh();
   // V's record: edges made at V by its neighbours since its last tent are in now.
   arrival_[static_cast<std::size_t>(vertex)] = arrival_from_edges(vertex);
-  if (!options_.requests_on_outer_boundary && (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
+  if (!options_.requests_on_outer_boundary &&
+      (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
     return made;
   const double strength = cracks_->vertex_strength()[vertex];
   const auto requests = crack_requests(stress, shear_criterion(cracks_->model()), strength, options_.samples);

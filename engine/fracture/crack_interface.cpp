@@ -14,7 +14,10 @@ namespace sdgfrac::fracture {
 
 CrackInterface::CrackInterface(const mesh::Mesh& mesh, const DamageModel& model, const sdg::Loading& loading,
                                std::vector<double> vertex_strength, int points_per_edge)
-    : mesh_(&mesh), model_(model), loading_(loading), strength_(std::move(vertex_strength)),
+    : mesh_(&mesh),
+      model_(model),
+      loading_(loading),
+      strength_(std::move(vertex_strength)),
       rule_(gauss_legendre(points_per_edge)) {
   validate(model_);
   if (strength_.size() != mesh.vertex_count())
@@ -161,7 +164,6 @@ bool CrackInterface::uniform_state(int edge, sdg::DamageView view) const {
          all_equal(p.size(), [&](std::size_t i) { return same_mode(p[i].mode, p[0].mode); });
 }
 
-
 sdg::AffineTarget CrackInterface::affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
                                                              double damage) const {
   return interface_affine_in_mode(z, z, damage, open_traction(edge, t), model_.friction, mode_at(edge, xi));
@@ -171,7 +173,6 @@ sdg::AffineTarget CrackInterface::affine_targets(int edge, double xi, double t, 
                                                  sdg::DamageView view) const {
   return affine_targets_with_damage(edge, xi, t, z, damage_at(edge, xi, view));
 }
-
 
 std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const IntervalFunction& interval,
                                                             const TraceFunction& traces, DamageTargetRule rule,
@@ -204,9 +205,8 @@ std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, const Inte
   return out;
 }
 
-std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, int pitched_vertex, double t_bottom,
-                                                            double t_top, double far_time,
-                                                            const TraceFunction& traces,
+std::vector<InterfacePoint> CrackInterface::advanced_points(int edge, int pitched_vertex, double t_bottom, double t_top,
+                                                            double far_time, const TraceFunction& traces,
                                                             DamageTargetRule rule) const {
   const auto& ev = mesh_->edges.at(static_cast<std::size_t>(edge)).vertices;
   if (pitched_vertex != ev[0] && pitched_vertex != ev[1])
@@ -258,12 +258,9 @@ void CrackInterface::predict(int edge, const IntervalFunction& interval, const T
   }
 }
 
-
-
 void CrackInterface::correct(int edge, const IntervalFunction& interval, const TraceFunction& traces) {
   Prediction& p = predictions_.at(static_cast<std::size_t>(edge));
-  if (p.predicted.empty())
-    throw std::logic_error("correct: crack edge " + std::to_string(edge) + " has no prediction");
+  if (p.predicted.empty()) throw std::logic_error("correct: crack edge " + std::to_string(edge) + " has no prediction");
   commit(edge, advanced_points(edge, interval, traces, DamageTargetRule::trapezoidal, &p.corrected));
   p.predicted.clear();
   p.corrected.clear();

@@ -17,7 +17,8 @@ void CrackInterface::start_perforations(double time, const std::function<Eigen::
         throw std::logic_error("CrackInterface::start_perforations: the perforation has already been advanced");
       p.jump = jump(e, rule_.points[q]);
       p.time = time;
-      p.mode = p.jump[0] > 0.0 ? DebondedMode{ContactMode::separation, 0.0} : DebondedMode{ContactMode::contact_stick, 0.0};
+      p.mode =
+          p.jump[0] > 0.0 ? DebondedMode{ContactMode::separation, 0.0} : DebondedMode{ContactMode::contact_stick, 0.0};
     }
   }
 }

@@ -28,13 +28,13 @@ struct UnionFind {
 
 // The crack graph: which network edges belong to it, and its components.
 struct CrackGraph {
-  std::vector<int> mesh_edge;    // per network edge
-  std::vector<bool> in_graph;    // perforation, or new with D >= crack_damage
-  std::vector<bool> perforation; // pre-existing
-  std::vector<int> component;    // per network edge (of the graph), -1 if not in the graph
+  std::vector<int> mesh_edge;                     // per network edge
+  std::vector<bool> in_graph;                     // perforation, or new with D >= crack_damage
+  std::vector<bool> perforation;                  // pre-existing
+  std::vector<int> component;                     // per network edge (of the graph), -1 if not in the graph
   std::vector<std::vector<int>> perforations_of;  // per component root: its perforations, ascending
-  std::vector<int> degree;       // per mesh vertex
-  std::vector<std::vector<int>> incident;  // per mesh vertex: graph edges (network indices)
+  std::vector<int> degree;                        // per mesh vertex
+  std::vector<std::vector<int>> incident;         // per mesh vertex: graph edges (network indices)
 };
 
 bool on_wall(const mesh::Mesh& mesh, int v) { return mesh.vertex_tags[v] & mesh::vertex_wellbore_wall; }
@@ -64,7 +64,8 @@ CrackGraph build_graph(const mesh::Mesh& mesh, const CrackNetwork& net, const Ne
   g.perforations_of.assign(n, {});
   auto attach = [&](int component, int k) {
     auto& list = g.perforations_of[component];
-    if (std::find(list.begin(), list.end(), k) == list.end()) list.insert(std::upper_bound(list.begin(), list.end(), k), k);
+    if (std::find(list.begin(), list.end(), k) == list.end())
+      list.insert(std::upper_bound(list.begin(), list.end(), k), k);
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.in_graph[i]) continue;

@@ -60,9 +60,10 @@ double combine_target_damage(double traction_damage, double jump_damage) {
   return std::min(std::hypot(traction_damage, jump_damage), 1.0);  // eq. (11)
 }
 
-double target_damage(const Eigen::Vector2d& bonded_traction, const Eigen::Vector2d& jump,
-                     const DamageModel& model, double strength) {
-  const double ds = traction_target_damage(effective_stress(bonded_traction, shear_criterion(model)), model.s_lo, strength);
+double target_damage(const Eigen::Vector2d& bonded_traction, const Eigen::Vector2d& jump, const DamageModel& model,
+                     double strength) {
+  const double ds =
+      traction_target_damage(effective_stress(bonded_traction, shear_criterion(model)), model.s_lo, strength);
   const double dd = jump_target_damage(effective_jump(jump, model.beta_delta), model.delta_lo, model.delta_bar);
   return combine_target_damage(ds, dd);
 }
@@ -97,8 +98,7 @@ void validate(const DamageModel& m) {
   if (!(m.relaxation_time > 0)) throw InputError(src, "damage.relaxation_time", str(m.relaxation_time), "must be > 0");
   if (!(m.h_decay > 0)) throw InputError(src, "damage.h_decay", str(m.h_decay), "must be > 0");
   if (!(m.beta_s >= 0)) throw InputError(src, "damage.beta_s", str(m.beta_s), "must be >= 0");
-  if (!(m.shear_friction >= 0))
-    throw InputError(src, "damage.mu_s", str(m.shear_friction), "must be >= 0");
+  if (!(m.shear_friction >= 0)) throw InputError(src, "damage.mu_s", str(m.shear_friction), "must be >= 0");
   if (!(m.beta_delta >= 0)) throw InputError(src, "damage.beta_delta", str(m.beta_delta), "must be >= 0");
   if (!(m.s_lo >= 0)) throw InputError(src, "damage.s_lo", str(m.s_lo), "must be >= 0");
   if (!(m.delta_lo >= 0)) throw InputError(src, "damage.delta_lo", str(m.delta_lo), "must be >= 0");

@@ -52,7 +52,7 @@ InterfacePoint advance_point(const InterfacePoint& p, const InterfaceTargets& st
   if (dt < 0) throw std::invalid_argument("advance_point: t_end before the point's time");
   InterfacePoint q = p;
   q.time = t_end;
-  q.jump = p.jump + 0.5 * dt * (start.jump_rate() + end.jump_rate());  // delta = integral of v*- - v*+
+  q.jump = p.jump + 0.5 * dt * (start.jump_rate() + end.jump_rate());             // delta = integral of v*- - v*+
   double target = target_damage(start.bonded.traction, p.jump, model, strength);  // D_t, eq. (11)
   if (rule == DamageTargetRule::trapezoidal)
     target = 0.5 * (target + target_damage(end.bonded.traction, q.jump, model, strength));
@@ -90,11 +90,13 @@ double interpolate(const EdgeQuadrature& rule, DamageOf damage, double xi) {
 }  // namespace
 
 double interpolate_damage(const EdgeQuadrature& rule, const std::vector<InterfacePoint>& points, double xi) {
-  return interpolate(rule, [&points](std::size_t i) { return points[i].damage; }, xi);
+  return interpolate(
+      rule, [&points](std::size_t i) { return points[i].damage; }, xi);
 }
 
 double interpolate_damage(const EdgeQuadrature& rule, const std::vector<double>& damage, double xi) {
-  return interpolate(rule, [&damage](std::size_t i) { return damage[i]; }, xi);
+  return interpolate(
+      rule, [&damage](std::size_t i) { return damage[i]; }, xi);
 }
 
 }  // namespace sdgfrac::fracture

@@ -106,7 +106,8 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
   const double tol = 1e-9 * fmax;
   auto make = [&](double theta, double width) {
     theta = wrap_pi(theta);
-    return EffectiveStressMaximum{theta, wrap_pi(theta + pi / 2), plane_effective_stress(stress, theta, criterion), width};
+    return EffectiveStressMaximum{theta, wrap_pi(theta + pi / 2), plane_effective_stress(stress, theta, criterion),
+                                  width};
   };
   if (fmax - fmin <= tol) {
     maxima.push_back(make(0.0, pi));
@@ -121,11 +122,15 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
     maxima.push_back(make(0.0, pi));
     return maxima;
   }
-  struct Run { int first, last; };
+  struct Run {
+    int first, last;
+  };
   std::vector<Run> runs;
   for (int k = start; k < start + n; ++k) {
-    if (runs.empty() || std::abs(at(k) - at(k - 1)) > tol) runs.push_back({k, k});
-    else runs.back().last = k;
+    if (runs.empty() || std::abs(at(k) - at(k - 1)) > tol)
+      runs.push_back({k, k});
+    else
+      runs.back().last = k;
   }
   const std::vector<double> candidates = candidate_planes(m, r, sxy, criterion);
   for (const Run& run : runs) {
@@ -152,8 +157,7 @@ std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2
       maxima.push_back(make(0.5 * (run.first + run.last) * h, (run.last - run.first) * h));
     }
   }
-  std::sort(maxima.begin(), maxima.end(),
-            [](const auto& a, const auto& b) { return a.normal_angle < b.normal_angle; });
+  std::sort(maxima.begin(), maxima.end(), [](const auto& a, const auto& b) { return a.normal_angle < b.normal_angle; });
   return maxima;
 }
 

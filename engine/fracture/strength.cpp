@@ -50,8 +50,7 @@ void validate(const Nucleation& law) {
     throw InputError(src, "nucleation.weibull_modulus", str(law.weibull_modulus), "must be > 0");
   if (!(law.weibull_scale > 0))
     throw InputError(src, "nucleation.weibull_scale", str(law.weibull_scale), "must be > 0");
-  if (!(law.weibull_min >= 0))
-    throw InputError(src, "nucleation.weibull_min", str(law.weibull_min), "must be >= 0");
+  if (!(law.weibull_min >= 0)) throw InputError(src, "nucleation.weibull_min", str(law.weibull_min), "must be >= 0");
   if (!(law.weibull_reference_area > 0))
     throw InputError(src, "nucleation.weibull_reference_area", str(law.weibull_reference_area), "must be > 0");
 }

@@ -29,8 +29,8 @@ std::size_t element_count(const std::vector<std::size_t>& dims) {
   return std::accumulate(dims.begin(), dims.end(), std::size_t{1}, std::multiplies<>());
 }
 
-void write_dataset(hid_t file, const std::filesystem::path& name, const std::string& path, hid_t type,
-                   const void* data, std::size_t size, const std::vector<std::size_t>& dims) {
+void write_dataset(hid_t file, const std::filesystem::path& name, const std::string& path, hid_t type, const void* data,
+                   std::size_t size, const std::vector<std::size_t>& dims) {
   if (element_count(dims) != size) fail(name, path + ": data size does not match its shape");
   if (H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0) H5Ldelete(file, path.c_str(), H5P_DEFAULT);
   std::vector<hsize_t> hdims(dims.begin(), dims.end());
@@ -119,8 +119,8 @@ void Hdf5File::write_attribute(const std::string& object, const std::string& nam
   Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(type.id, std::max<std::size_t>(value.size(), 1));
   Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-  Handle attr{H5Acreate_by_name(as_hid(id_), object.c_str(), name.c_str(), type.id, space.id, H5P_DEFAULT,
-                                H5P_DEFAULT, H5P_DEFAULT),
+  Handle attr{H5Acreate_by_name(as_hid(id_), object.c_str(), name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT,
+                                H5P_DEFAULT),
               H5Aclose};
   if (attr.id < 0) fail(path_, "cannot create attribute " + object + "@" + name);
   std::string padded = value.empty() ? std::string(1, '\0') : value;
@@ -132,8 +132,8 @@ void Hdf5File::write_attribute(const std::string& object, const std::string& nam
   if (H5Aexists_by_name(as_hid(id_), object.c_str(), name.c_str(), H5P_DEFAULT) > 0)
     H5Adelete_by_name(as_hid(id_), object.c_str(), name.c_str(), H5P_DEFAULT);
   Handle space{H5Screate(H5S_SCALAR), H5Sclose};
-  Handle attr{H5Acreate_by_name(as_hid(id_), object.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space.id,
-                                H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  Handle attr{H5Acreate_by_name(as_hid(id_), object.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT,
+                                H5P_DEFAULT, H5P_DEFAULT),
               H5Aclose};
   if (attr.id < 0) fail(path_, "cannot create attribute " + object + "@" + name);
   H5Awrite(attr.id, H5T_NATIVE_DOUBLE, &value);

@@ -22,7 +22,8 @@ void write_mesh(io::Hdf5File& file, const Mesh& mesh) {
   }
   std::vector<std::int32_t> vtags(mesh.vertex_tags.begin(), mesh.vertex_tags.end());
   std::vector<double> angle(nt);
-  for (std::size_t t = 0; t < nt; ++t) angle[t] = triangle_min_angle(mesh, static_cast<int>(t)) * 180 / std::numbers::pi;
+  for (std::size_t t = 0; t < nt; ++t)
+    angle[t] = triangle_min_angle(mesh, static_cast<int>(t)) * 180 / std::numbers::pi;
   std::vector<std::int32_t> tips(mesh.perforation_tips.begin(), mesh.perforation_tips.end());
   std::vector<std::int32_t> roots(mesh.perforation_roots.begin(), mesh.perforation_roots.end());
 
@@ -68,11 +69,21 @@ void write_mesh_files(const std::filesystem::path& h5_path, const Mesh& mesh) {
     write_mesh(file, mesh);
   }
   const std::size_t nv = mesh.vertex_count(), nt = mesh.triangle_count(), ne = mesh.edge_count();
-  io::XdmfGrid triangles{"mesh", "Triangle", "/mesh/triangles", nt, "/mesh/vertices", nv,
+  io::XdmfGrid triangles{"mesh",
+                         "Triangle",
+                         "/mesh/triangles",
+                         nt,
+                         "/mesh/vertices",
+                         nv,
                          {{"patch_area", "Node", "/mesh/patch_area", {nv}, false},
                           {"vertex_tag", "Node", "/mesh/vertex_tags", {nv}, true},
                           {"min_angle_deg", "Cell", "/mesh/triangle_min_angle", {nt}, false}}};
-  io::XdmfGrid edges{"edges", "Polyline", "/mesh/edge_vertices", ne, "/mesh/vertices", nv,
+  io::XdmfGrid edges{"edges",
+                     "Polyline",
+                     "/mesh/edge_vertices",
+                     ne,
+                     "/mesh/vertices",
+                     nv,
                      {{"edge_tag", "Cell", "/mesh/edge_tags", {ne}, true},
                       {"perforation", "Cell", "/mesh/edge_perforation", {ne}, true}}};
   std::filesystem::path xdmf = h5_path;

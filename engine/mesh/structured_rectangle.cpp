@@ -11,8 +11,7 @@ Mesh structured_rectangle(double x0, double y0, double width, double height, int
   Mesh mesh;
   auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      mesh.vertices.emplace_back(x0 + width * i / nx, y0 + height * j / ny);
+    for (int i = 0; i <= nx; ++i) mesh.vertices.emplace_back(x0 + width * i / nx, y0 + height * j / ny);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);

@@ -67,7 +67,8 @@ double estimated_triangle_count(const WellboreGeometry& g, const MeshOptions& m)
   // Rings around the wall: circumference 2 pi r, the part inside the square.
   const double rings = integral(corner - g.wellbore_radius, [&](double d) {
     const double r = g.wellbore_radius + d;
-    const double inside = r <= half ? 1.0 : std::max(0.0, 1 - 4 / std::numbers::pi * std::acos(std::min(1.0, half / r)));
+    const double inside =
+        r <= half ? 1.0 : std::max(0.0, 1 - 4 / std::numbers::pi * std::acos(std::min(1.0, half / r)));
     return 2 * std::numbers::pi * r * inside;
   });
   // Discs around the tips: what their refinement adds to the background
@@ -105,8 +106,7 @@ void validate(const WellboreGeometry& g, const MeshOptions& m) {
   if (g.perforation_count < 0 || g.perforation_count > 64)
     refuse("geometry.perforation_count", g.perforation_count, "must be between 0 and 64");
   if (g.perforation_count > 0) {
-    if (!(g.perforation_length > 0))
-      refuse("geometry.perforation_length", g.perforation_length, "must be positive");
+    if (!(g.perforation_length > 0)) refuse("geometry.perforation_length", g.perforation_length, "must be positive");
     // The tip must stay inside the square with room for at least one element.
     for (int k = 0; k < g.perforation_count; ++k) {
       Point tip = (g.wellbore_radius + g.perforation_length) * perforation_direction(g, k);

@@ -63,8 +63,7 @@ class GradedCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
       const CgalPoint& pa = fh->vertex(0)->point();
       const CgalPoint& pb = fh->vertex(1)->point();
       const CgalPoint& pc = fh->vertex(2)->point();
-      double l[3] = {CGAL::to_double(CGAL::squared_distance(pb, pc)),
-                     CGAL::to_double(CGAL::squared_distance(pc, pa)),
+      double l[3] = {CGAL::to_double(CGAL::squared_distance(pb, pc)), CGAL::to_double(CGAL::squared_distance(pc, pa)),
                      CGAL::to_double(CGAL::squared_distance(pa, pb))};
       std::sort(l, l + 3);
       Point centroid((pa.x() + pb.x() + pc.x()) / 3, (pa.y() + pb.y() + pc.y()) / 3);
@@ -100,8 +99,8 @@ struct Constraint {
 };
 
 /// The boundary and perforation segments, subdivided at about h(x).
-std::vector<Constraint> input_constraints(const WellboreGeometry& g, const MeshOptions& m,
-                                          std::vector<Point>& tips, std::vector<Point>& roots) {
+std::vector<Constraint> input_constraints(const WellboreGeometry& g, const MeshOptions& m, std::vector<Point>& tips,
+                                          std::vector<Point>& roots) {
   std::vector<Constraint> out;
   const double half = g.domain_size / 2;
   const Point corner[4] = {{-half, -half}, {half, -half}, {half, half}, {-half, half}};
@@ -120,8 +119,8 @@ std::vector<Constraint> input_constraints(const WellboreGeometry& g, const MeshO
     wall[static_cast<std::size_t>(i)] = g.wellbore_radius * Point(std::cos(angle), std::sin(angle));
   }
   for (int i = 0; i < n; ++i)
-    out.push_back({wall[static_cast<std::size_t>(i)], wall[static_cast<std::size_t>((i + 1) % n)],
-                   EdgeTag::wellbore_wall, -1});
+    out.push_back(
+        {wall[static_cast<std::size_t>(i)], wall[static_cast<std::size_t>((i + 1) % n)], EdgeTag::wellbore_wall, -1});
   for (int k = 0; k < g.perforation_count; ++k) {
     Point root = wall[static_cast<std::size_t>(k) * static_cast<std::size_t>(n / per)];
     Point tip = (g.wellbore_radius + g.perforation_length) * perforation_direction(g, k);

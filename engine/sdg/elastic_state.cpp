@@ -11,9 +11,7 @@ namespace sdgfrac::sdg {
 double ElasticMedium::dilatational_speed() const { return std::sqrt((lambda + 2 * mu) / density); }
 double ElasticMedium::shear_speed() const { return std::sqrt(mu / density); }
 
-Eigen::Vector2d ElasticMedium::impedance() const {
-  return {density * dilatational_speed(), density * shear_speed()};
-}
+Eigen::Vector2d ElasticMedium::impedance() const { return {density * dilatational_speed(), density * shear_speed()}; }
 
 Eigen::Vector3d ElasticMedium::compliance(const Eigen::Vector3d& s) const {
   // Plane strain: sigma = lambda tr(eps) I + 2 mu eps with eps_zz = 0, so
@@ -69,8 +67,7 @@ void validate(const Material& m) {
     throw InputError("material", "material.youngs_modulus", std::to_string(m.youngs_modulus), "must be positive");
   if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
     throw InputError("material", "material.poisson_ratio", std::to_string(m.poisson_ratio), "must lie in (-1, 0.5)");
-  if (!(m.density > 0))
-    throw InputError("material", "material.density", std::to_string(m.density), "must be positive");
+  if (!(m.density > 0)) throw InputError("material", "material.density", std::to_string(m.density), "must be positive");
 }
 
 }  // namespace sdgfrac::sdg

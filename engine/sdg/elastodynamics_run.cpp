@@ -46,10 +46,15 @@ namespace {
 
 class RunCallback final : public TentSolveCallback {
  public:
-  RunCallback(const TentSolver& solver, FrontSolution& front, EdgeLedger& ledger,
-              std::function<void(double)> on_flat, const RunSetup& setup, double end_time)
-      : solver_(solver), front_(front), ledger_(ledger), on_flat_(std::move(on_flat)), setup_(setup),
-        end_time_(end_time), start_(std::chrono::steady_clock::now()) {}
+  RunCallback(const TentSolver& solver, FrontSolution& front, EdgeLedger& ledger, std::function<void(double)> on_flat,
+              const RunSetup& setup, double end_time)
+      : solver_(solver),
+        front_(front),
+        ledger_(ledger),
+        on_flat_(std::move(on_flat)),
+        setup_(setup),
+        end_time_(end_time),
+        start_(std::chrono::steady_clock::now()) {}
 
   void solve(const Tent& tent) override {
     solver_.solve(tent, front_, &ledger_);
@@ -154,7 +159,8 @@ double ElastodynamicsRun::energy_norm_error(const std::function<State(const mesh
     double local = 0;
     for (std::size_t q = 0; q < rule.points.size(); ++q) {
       const Eigen::Vector3d l = rule.points[q].head<3>();
-      const mesh::Point x = l[0] * mesh_.vertices[tri[0]] + l[1] * mesh_.vertices[tri[1]] + l[2] * mesh_.vertices[tri[2]];
+      const mesh::Point x =
+          l[0] * mesh_.vertices[tri[0]] + l[1] * mesh_.vertices[tri[1]] + l[2] * mesh_.vertices[tri[2]];
       local += rule.weights[q] * 2 * medium_.energy_density(front_.evaluate(static_cast<int>(t), l) - exact(x, time));
     }
     sum += area * local;
@@ -162,7 +168,8 @@ double ElastodynamicsRun::energy_norm_error(const std::function<State(const mesh
   return std::sqrt(sum);
 }
 
-double ElastodynamicsRun::energy_norm(const std::function<State(const mesh::Point&, double)>& field, double time) const {
+double ElastodynamicsRun::energy_norm(const std::function<State(const mesh::Point&, double)>& field,
+                                      double time) const {
   const SimplexQuadrature rule = triangle_quadrature(2 * order() + 4);
   double sum = 0;
   for (std::size_t t = 0; t < mesh_.triangle_count(); ++t) {
@@ -170,7 +177,8 @@ double ElastodynamicsRun::energy_norm(const std::function<State(const mesh::Poin
     double local = 0;
     for (std::size_t q = 0; q < rule.points.size(); ++q) {
       const Eigen::Vector3d l = rule.points[q].head<3>();
-      const mesh::Point x = l[0] * mesh_.vertices[tri[0]] + l[1] * mesh_.vertices[tri[1]] + l[2] * mesh_.vertices[tri[2]];
+      const mesh::Point x =
+          l[0] * mesh_.vertices[tri[0]] + l[1] * mesh_.vertices[tri[1]] + l[2] * mesh_.vertices[tri[2]];
       local += rule.weights[q] * 2 * medium_.energy_density(field(x, time));
     }
     sum += triangle_area(mesh_, static_cast<int>(t)) * local;

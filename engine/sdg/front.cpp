@@ -27,8 +27,7 @@ std::array<Eigen::Vector2d, 3> barycentric_gradients(const mesh::Point& p0, cons
   return g;
 }
 
-Eigen::Vector2d time_gradient(const std::array<Eigen::Vector2d, 3>& grad_lambda,
-                              const std::array<double, 3>& t) {
+Eigen::Vector2d time_gradient(const std::array<Eigen::Vector2d, 3>& grad_lambda, const std::array<double, 3>& t) {
   // Subtract a reference time first: grad lambda sums to zero, so the result
   // is unchanged, and differences of nearby times lose no digits.
   const double t0 = t[0];
@@ -37,8 +36,7 @@ Eigen::Vector2d time_gradient(const std::array<Eigen::Vector2d, 3>& grad_lambda,
 
 double causal_slope(double c_max, double safety) {
   if (!(c_max > 0.0) || !std::isfinite(c_max)) {
-    throw std::invalid_argument("causal_slope: wave speed must be positive and finite, got " +
-                                std::to_string(c_max));
+    throw std::invalid_argument("causal_slope: wave speed must be positive and finite, got " + std::to_string(c_max));
   }
   if (!(safety > 0.0 && safety <= 1.0)) {
     throw std::invalid_argument("causal_slope: safety must lie in (0, 1], got " + std::to_string(safety));
@@ -46,16 +44,15 @@ double causal_slope(double c_max, double safety) {
   return safety / c_max;
 }
 
-double causal_time_limit(const std::array<Eigen::Vector2d, 3>& grad_lambda,
-                         const std::array<double, 3>& t, int i, double slope) {
+double causal_time_limit(const std::array<Eigen::Vector2d, 3>& grad_lambda, const std::array<double, 3>& t, int i,
+                         double slope) {
   // With u = t_new - t_i:  grad tau(u) = u g + w,  g = grad lambda_i,
   // w = grad tau at u = 0 = sum_{j != i} (t_j - t_i) grad lambda_j.
   // |u g + w|^2 = slope^2  <=>  a u^2 + 2 b u + c = 0 with
   // a = |g|^2, b = g.w, c = |w|^2 - slope^2.
   const Eigen::Vector2d& g = grad_lambda[i];
   const int j = (i + 1) % 3, k = (i + 2) % 3;
-  const Eigen::Vector2d w = (t[j] - t[i]) * grad_lambda[j] +
-                            (t[k] - t[i]) * grad_lambda[k];
+  const Eigen::Vector2d w = (t[j] - t[i]) * grad_lambda[j] + (t[k] - t[i]) * grad_lambda[k];
   const double a = g.squaredNorm();
   const double b = g.dot(w);
   const double c = w.squaredNorm() - slope * slope;
@@ -73,24 +70,20 @@ double causal_time_limit(const std::array<Eigen::Vector2d, 3>& grad_lambda,
   return t[i] + u;
 }
 
-double edge_slope_time_limit(const std::array<mesh::Point, 3>& x, const std::array<double, 3>& t,
-                             int i, double slope) {
+double edge_slope_time_limit(const std::array<mesh::Point, 3>& x, const std::array<double, 3>& t, int i, double slope) {
   double limit = std::numeric_limits<double>::infinity();
   for (int d = 1; d <= 2; ++d) {
     const int j = (i + d) % 3;
-    limit = std::min(limit, t[j] +
-                                slope * (x[i] - x[j]).norm());
+    limit = std::min(limit, t[j] + slope * (x[i] - x[j]).norm());
   }
   return limit;
 }
 
-Front::Front(const mesh::Mesh& mesh, double initial_time)
-    : mesh_(&mesh), tau_(mesh.vertex_count(), initial_time) {
+Front::Front(const mesh::Mesh& mesh, double initial_time) : mesh_(&mesh), tau_(mesh.vertex_count(), initial_time) {
   grad_lambda_.reserve(mesh.triangle_count());
   for (const auto& tri : mesh.triangles) {
-    grad_lambda_.push_back(sdg::barycentric_gradients(mesh.vertices[tri[0]],
-                                                      mesh.vertices[tri[1]],
-                                                      mesh.vertices[tri[2]]));
+    grad_lambda_.push_back(
+        sdg::barycentric_gradients(mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]));
   }
 }
 

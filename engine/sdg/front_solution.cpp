@@ -15,7 +15,8 @@ namespace sdgfrac::sdg {
 FrontSolution::FrontSolution(int order, std::size_t triangle_count)
     : order_(order), face_size_(triangle_basis_size(order)) {
   if (order < 1 || order > 3)
-    throw InputError("numerics", "numerics.order", std::to_string(order), "the spacetime basis degree must be 1, 2 or 3");
+    throw InputError("numerics", "numerics.order", std::to_string(order),
+                     "the spacetime basis degree must be 1, 2 or 3");
   coefficients_.assign(triangle_count * 5 * face_size_, 0.0);
 }
 

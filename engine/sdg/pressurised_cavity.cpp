@@ -23,8 +23,7 @@ DelayFreeTransfer delay_free_transfer(const PressurisedCavity& cavity, double r,
   const Complex e0a = scaled_bessel_k(0, k * a), e1a = scaled_bessel_k(1, k * a);
   const Complex e0r = scaled_bessel_k(0, k * r), e1r = scaled_bessel_k(1, k * r);
   const Complex wall = (lambda + 2 * mu) * k * e0a + 2 * mu * e1a / a;  // A(s) = p(s) e^{ka} / wall
-  return {-((lambda + 2 * mu) * k * e0r + 2 * mu * e1r / r) / wall,
-          (-lambda * k * e0r + 2 * mu * e1r / r) / wall,
+  return {-((lambda + 2 * mu) * k * e0r + 2 * mu * e1r / r) / wall, (-lambda * k * e0r + 2 * mu * e1r / r) / wall,
           e1r / wall};
 }
 
@@ -64,7 +63,10 @@ CavityResponse cavity_response(const PressurisedCavity& cavity, double r, double
     for (int component = 0; component < 4; ++component) {
       const LaplaceTransform f = [&, component](Complex s) -> Complex {
         const DelayFreeTransfer g = delay_free_transfer(cavity, r, s);
-        const Complex per_load = component == 0 ? g.sigma_rr : component == 1 ? g.sigma_tt : component == 2 ? g.u_r : s * g.u_r;
+        const Complex per_load = component == 0   ? g.sigma_rr
+                                 : component == 1 ? g.sigma_tt
+                                 : component == 2 ? g.u_r
+                                                  : s * g.u_r;
         return per_load / (power == 1 ? s : s * s);
       };
       const double value = method == InversionMethod::talbot ? invert_talbot(f, t_after) : invert_euler(f, t_after);

@@ -14,11 +14,11 @@ RiemannTarget bonded_target(const RiemannSide& plus, const RiemannSide& minus) {
     const double zp = plus.impedance[i], zm = minus.impedance[i];
     const double sum = zp + zm;
     // s* = (Z- s+ + Z+ s-)/(Z+ + Z-) + Z+ Z- (v- - v+)/(Z+ + Z-): eq. (3a), corrected (docs/design.md, "Formulation")
-    target.traction[i] = (zm * plus.traction[i] + zp * minus.traction[i]) / sum +
-                         zp * zm * (minus.velocity[i] - plus.velocity[i]) / sum;
+    target.traction[i] =
+        (zm * plus.traction[i] + zp * minus.traction[i]) / sum + zp * zm * (minus.velocity[i] - plus.velocity[i]) / sum;
     // v* = (s- - s+)/(Z+ + Z-) + (Z+ v+ + Z- v-)/(Z+ + Z-): eq. (3b)
-    const double v = (minus.traction[i] - plus.traction[i]) / sum +
-                     (zp * plus.velocity[i] + zm * minus.velocity[i]) / sum;
+    const double v =
+        (minus.traction[i] - plus.traction[i]) / sum + (zp * plus.velocity[i] + zm * minus.velocity[i]) / sum;
     target.velocity_plus[i] = v;
     target.velocity_minus[i] = v;
   }
@@ -41,8 +41,8 @@ RiemannTarget boundary_traction_target(const RiemannSide& interior, const Eigen:
   RiemannTarget target;
   for (int i = 0; i < 2; ++i) {
     target.traction[i] = prescribed_traction[i];  // s* = S, eq. (4a)
-    target.velocity_plus[i] =
-        interior.velocity[i] + (prescribed_traction[i] - interior.traction[i]) / interior.impedance[i];  // eq. (4b), side +
+    target.velocity_plus[i] = interior.velocity[i] + (prescribed_traction[i] - interior.traction[i]) /
+                                                         interior.impedance[i];  // eq. (4b), side +
   }
   target.velocity_minus = target.velocity_plus;  // no exterior body: the one velocity of the edge
   return target;

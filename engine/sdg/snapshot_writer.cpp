@@ -9,8 +9,10 @@
 namespace sdgfrac::sdg {
 
 SnapshotWriter::SnapshotWriter(const std::filesystem::path& h5_path, const mesh::Mesh& mesh)
-    : file_(h5_path, io::Hdf5File::Mode::create_truncate), h5_path_(h5_path),
-      vertices_(mesh.vertex_count()), triangles_(mesh.triangle_count()) {
+    : file_(h5_path, io::Hdf5File::Mode::create_truncate),
+      h5_path_(h5_path),
+      vertices_(mesh.vertex_count()),
+      triangles_(mesh.triangle_count()) {
   std::vector<double> xy;
   for (const auto& v : mesh.vertices) xy.insert(xy.end(), {v.x(), v.y()});
   std::vector<std::int32_t> tri;
@@ -30,7 +32,8 @@ void SnapshotWriter::flat_front(const ElastodynamicsRun& run, double t) {
   const SimplexQuadrature rule = triangle_quadrature(2 * run.order());
   for (std::size_t k = 0; k < triangles_; ++k)
     for (std::size_t q = 0; q < rule.points.size(); ++q)
-      e[k] += rule.weights[q] * run.medium().energy_density(run.evaluate(static_cast<int>(k), rule.points[q].head<3>()));
+      e[k] +=
+          rule.weights[q] * run.medium().energy_density(run.evaluate(static_cast<int>(k), rule.points[q].head<3>()));
   file_.write(group + "/velocity", v, {triangles_, 2});
   file_.write(group + "/stress", s, {triangles_, 3});
   file_.write(group + "/energy_density", e, {triangles_});

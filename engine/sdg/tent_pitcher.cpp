@@ -105,15 +105,14 @@ VertexStar vertex_star(const mesh::Mesh& mesh, int v) {
       star.edge_triangles[n] = {star_index(left), star_index(right)};
     }
     if (star.edges[n] < 0) {
-      throw std::invalid_argument("vertex_star: no mesh edge between vertices " + std::to_string(v) +
-                                  " and " + std::to_string(star.neighbours[n]));
+      throw std::invalid_argument("vertex_star: no mesh edge between vertices " + std::to_string(v) + " and " +
+                                  std::to_string(star.neighbours[n]));
     }
   }
   return star;
 }
 
-double pitch_limit(const Front& front, const VertexStar& star, int v, double slope,
-                   double progress_factor) {
+double pitch_limit(const Front& front, const VertexStar& star, int v, double slope, double progress_factor) {
   double limit = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < star.triangles.size(); ++k) {
     const int triangle = star.triangles[k];
@@ -149,8 +148,8 @@ void validate(const PitchOptions& options) {
   for (double t : options.flat_times) {
     if (!(t >= options.start_time && t < options.end_time)) {
       throw InputError(source, "flat_times", to_text(t),
-                       "must lie in [start_time = " + to_text(options.start_time) + ", end_time = " +
-                           to_text(options.end_time) + ")");
+                       "must lie in [start_time = " + to_text(options.start_time) +
+                           ", end_time = " + to_text(options.end_time) + ")");
     }
     if (!(t > previous)) {
       throw InputError(source, "flat_times", to_text(t), "must be strictly ascending");

@@ -16,9 +16,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int batch_size = 64;               // tents pitched between polls of keep_going()
+constexpr int batch_size = 64;                     // tents pitched between polls of keep_going()
 constexpr std::int64_t window_size = tent_window;  // tents pitched but not yet retired (memory bound)
-constexpr double progress_period = 0.5;      // [s] of wall time between progress() calls
+constexpr double progress_period = 0.5;            // [s] of wall time between progress() calls
 
 /// Calls progress() about every progress_period seconds.
 class ProgressReporter {
@@ -103,7 +103,10 @@ class ParallelRun {
       std::int64_t room;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        help_until(lock, [this] { retire(); return next_id_ - oldest_ <= window_size - batch_size; });
+        help_until(lock, [this] {
+          retire();
+          return next_id_ - oldest_ <= window_size - batch_size;
+        });
         room = window_size - (next_id_ - oldest_);
       }
       // 2. Pitch into free slots (no worker looks at them yet).
@@ -152,7 +155,7 @@ class ParallelRun {
  private:
   struct Slot {
     Tent tent;
-    int waiting = 0;                       // predecessors not yet completed
+    int waiting = 0;  // predecessors not yet completed
     bool done = true;
     std::vector<std::int64_t> successors;  // tents waiting for this one
   };
@@ -270,8 +273,8 @@ class ParallelRun {
   std::mutex mutex_;
   std::condition_variable work_cv_, coordinator_cv_;
   std::priority_queue<std::int64_t, std::vector<std::int64_t>, std::greater<std::int64_t>> ready_;
-  std::int64_t next_id_ = 0;   // next tent id to register
-  std::int64_t oldest_ = 0;    // oldest tent id not yet retired
+  std::int64_t next_id_ = 0;  // next tent id to register
+  std::int64_t oldest_ = 0;   // oldest tent id not yet retired
   std::int64_t completed_ = 0;
   std::int64_t tetrahedra_ = 0;
   bool stop_ = false;
@@ -281,8 +284,7 @@ class ParallelRun {
 
 }  // namespace
 
-PitchStatistics advance_front(const mesh::Mesh& mesh, const PitchOptions& options,
-                              TentSolveCallback& callback) {
+PitchStatistics advance_front(const mesh::Mesh& mesh, const PitchOptions& options, TentSolveCallback& callback) {
   const auto start = Clock::now();
   TentPitcher pitcher(mesh, options);
   PitchStatistics stats;

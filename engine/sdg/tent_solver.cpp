@@ -73,7 +73,7 @@ enum class FacetKind { bonded, pressurised, boundary_traction, boundary_absorbin
 /// Spatial frame of an edge: n from side + (triangles[0]) to side -, tangent n rotated +90 degrees.
 struct EdgeFrame {
   Eigen::Vector2d n, tangent;
-  Eigen::Matrix2d R;  ///< columns n, tangent: global = R local
+  Eigen::Matrix2d R;   ///< columns n, tangent: global = R local
   Eigen::Matrix2d zg;  ///< R diag(Z) R^T: the impedance in global components
 };
 
@@ -98,8 +98,14 @@ class TentKernel final : public TentSolver {
 
  public:
   explicit TentKernel(const TentSolverSetup& setup)
-      : ref_(Ref::get()), mesh_(*setup.mesh), medium_(setup.medium), bc_(*setup.boundary),
-        model_(setup.edge_model), view_(setup.damage_view), report_(setup.report), dense_(setup.dense_reference) {
+      : ref_(Ref::get()),
+        mesh_(*setup.mesh),
+        medium_(setup.medium),
+        bc_(*setup.boundary),
+        model_(setup.edge_model),
+        view_(setup.damage_view),
+        report_(setup.report),
+        dense_(setup.dense_reference) {
     a_ = medium_.time_matrix();
     z_ = medium_.impedance();
     // Edge frames and the (constant) affine maps of the default targets.
@@ -136,11 +142,11 @@ class TentKernel final : public TentSolver {
   /// Vertical facet j of tetrahedron k: one of the three kinds below.
   INLINE_PHASE void assemble_facet(const Geometry& g, int k, int j, System& system) const;
   INLINE_PHASE void assemble_curved_facet(const Geometry& g, const Facet& f, const FluxMatrix& phin, Block& diag,
-                             Vector& rhs) const;
+                                          Vector& rhs) const;
   INLINE_PHASE void assemble_constant_facet(const Geometry& g, const Facet& f, int k, int j, const FluxMatrix& phin,
-                               System& system) const;
+                                            System& system) const;
   INLINE_PHASE void assemble_model_facet(const Geometry& g, const Facet& f, int k, int j, const FluxMatrix& phin,
-                            System& system) const;
+                                         System& system) const;
   INLINE_PHASE void write_top(const std::vector<Geometry>& geo, const System& system, FrontSolution& front) const;
   /// The energy audit of a solved tent (EdgeLedger), from the front still holding the tent's inflow.
   void audit_energy(const std::vector<Geometry>& geo, const System& system, const FrontSolution& front,
@@ -149,15 +155,15 @@ class TentKernel final : public TentSolver {
   /// Hands the model what this tent did on each of its edges (EdgeTargetModel::advance).
   INLINE_PHASE void report_sweeps(const Tent& tent, const std::vector<Geometry>& geo, const System& system) const;
   INLINE_PHASE EdgeSweep edge_sweep(const Tent& tent, const Geometry& g, const Facet& f, const Vector& plus_side,
-                       const Vector& minus_side) const;
+                                    const Vector& minus_side) const;
   struct Facet {
-    int face = -1;       ///< 2 (edge VA) or 1 (edge VB)
+    int face = -1;  ///< 2 (edge VA) or 1 (edge VB)
     int edge = -1;
     bool plus = true;    ///< this tetrahedron is the edge's side +
     int neighbour = -1;  ///< local index of the tetrahedron across, -1 on the boundary
     FacetKind kind = FacetKind::bonded;
     EdgeFrame frame;
-    double area = 0;     ///< |f| = |edge| (t_top - t_bottom) / 2
+    double area = 0;  ///< |f| = |edge| (t_top - t_bottom) / 2
   };
   /// Facet operators of an overridden edge at one quadrature point (facet_operators()).
   struct ModelPoint {
@@ -166,11 +172,11 @@ class TentKernel final : public TentSolver {
     State data;
   };
   struct Geometry {
-    int triangle = -1, r = 0;        ///< V = triangles[triangle][r]
-    std::array<Eigen::Vector3d, 4> p;  ///< P0..P3 in (x, y, t)
-    double det = 0;                  ///< 6 |K|
+    int triangle = -1, r = 0;             ///< V = triangles[triangle][r]
+    std::array<Eigen::Vector3d, 4> p;     ///< P0..P3 in (x, y, t)
+    double det = 0;                       ///< 6 |K|
     std::array<Eigen::Vector3d, 4> grad;  ///< grad lambda_k
-    std::array<Facet, 2> facets;     ///< [0]: face 2 (VA), [1]: face 1 (VB)
+    std::array<Facet, 2> facets;          ///< [0]: face 2 (VA), [1]: face 1 (VB)
   };
 
   FacetKind kind_of(int e) const {
@@ -180,7 +186,8 @@ class TentKernel final : public TentSolver {
   FacetKind default_kind(int e) const {
     const auto& ed = mesh_.edges[e];
     if (ed.triangles[1] < 0)
-      return bc_.on(ed.tag).kind == BoundaryKind::absorbing ? FacetKind::boundary_absorbing : FacetKind::boundary_traction;
+      return bc_.on(ed.tag).kind == BoundaryKind::absorbing ? FacetKind::boundary_absorbing
+                                                            : FacetKind::boundary_traction;
     if (ed.tag == mesh::EdgeTag::perforation && bc_.perforation == PerforationFaces::pressurised)
       return FacetKind::pressurised;
     return FacetKind::bonded;
@@ -208,13 +215,12 @@ class TentKernel final : public TentSolver {
       case FacetKind::boundary_absorbing: {
         const BoundaryCondition& bc = bc_.on(mesh_.edges[f.edge].tag);
         const State ext = bc.exterior ? bc.exterior(at.x, at.t) : State::Zero();
-        RiemannSide exterior{f.frame.R.transpose() * traction(ext, f.frame.n), f.frame.R.transpose() * velocity(ext), z_};
+        RiemannSide exterior{f.frame.R.transpose() * traction(ext, f.frame.n), f.frame.R.transpose() * velocity(ext),
+                             z_};
         t = boundary_absorbing_target(plus, exterior);  // eq. (3) against the exterior state
         break;
       }
-      case FacetKind::model:
-        t = model_->target(at, plus, minus, view_);
-        break;
+      case FacetKind::model: t = model_->target(at, plus, minus, view_); break;
     }
     return t;
   }
@@ -225,8 +231,9 @@ class TentKernel final : public TentSolver {
     const AffineTarget local =
         f.kind == FacetKind::model
             ? model_->affine_target(at, z_, view_)
-            : probe_affine([&](const RiemannSide& plus, const RiemannSide& minus) { return local_target(f, at, plus, minus); },
-                           z_);
+            : probe_affine(
+                  [&](const RiemannSide& plus, const RiemannSide& minus) { return local_target(f, at, plus, minus); },
+                  z_);
     to_global(local, f.frame.R, jac, offset);
   }
 
@@ -515,7 +522,8 @@ void TentKernel<P>::audit_energy(const std::vector<Geometry>& geo, const System&
           y = jac * x + offset;
         }
         const auto s = y.template segment<2>(0), vp = y.template segment<2>(2), vm = y.template segment<2>(4);
-        double d = (s - x.template segment<2>(0)).dot(vp - x.template segment<2>(2));  // riemann.hpp's interface_dissipation
+        double d =
+            (s - x.template segment<2>(0)).dot(vp - x.template segment<2>(2));  // riemann.hpp's interface_dissipation
         if (!boundary) d -= (s - x.template segment<2>(4)).dot(vm - x.template segment<2>(6));
         const double wq = rule.weights[q] * f.area;
         dissipation += wq * d;
@@ -550,7 +558,10 @@ void TentKernel<P>::solve(const Tent& tent, FrontSolution& front, EdgeLedger* le
     for (int j = 0; j < 2; ++j) assemble_facet(g, k, j, system);
   }
 
-  if (dense_) system.solve_dense(); else system.solve();
+  if (dense_)
+    system.solve_dense();
+  else
+    system.solve();
   if (ledger && ledger->audit()) audit_energy(geo, system, front, *ledger);  // before the front is overwritten
 
   write_top(geo, system, front);
@@ -661,14 +672,16 @@ void TentKernel<P>::assemble_curved_facet(const Geometry& g, const Facet& f, con
   FluxMatrix own;
   State data;
   for (int l = 0; l < nf; ++l)
-    for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+    for (int m = 0; m < nf; ++m)
+      diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
   for (int q = 0; q < nq; ++q) {
     curved_operators(f, point_on(g, f, rule.points[q]), own, data);
     const double wq = rule.weights[q] * f.area;
     for (int l = 0; l < nf; ++l) {
       const double wl = wq * rule.face_basis(l, q);
       rhs.template segment<5>(5 * ffk[l]) -= wl * data;
-      for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += wl * rule.face_basis(m, q) * own;
+      for (int m = 0; m < nf; ++m)
+        diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += wl * rule.face_basis(m, q) * own;
     }
   }
 }
@@ -732,7 +745,8 @@ void TentKernel<P>::assemble_model_facet(const Geometry& g, const Facet& f, int 
   auto& diag = system.diagonal(k);
   auto& rhs = system.rhs(k);
   for (int l = 0; l < nf; ++l)
-    for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
+    for (int m = 0; m < nf; ++m)
+      diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) -= f.area * ref_.face_mass(l, m) * phin;
   // The model's affine map at every quadrature point; the coupling has
   // rank 2 when every point hears the neighbour through the same
   // characteristic (always, for crack targets), so the tent keeps the
@@ -779,12 +793,14 @@ void TentKernel<P>::write_top(const std::vector<Geometry>& geo, const System& sy
     const Geometry& g = geo[k];
     const auto& c = system.solution(static_cast<int>(k));
     double* top = front.coefficients(g.triangle);
-    for (int l = 0; l < nf; ++l) Eigen::Map<State>(top + 5 * ref_.top_to_mesh[g.r][l]) = c.template segment<5>(5 * ff0[l]);
+    for (int l = 0; l < nf; ++l)
+      Eigen::Map<State>(top + 5 * ref_.top_to_mesh[g.r][l]) = c.template segment<5>(5 * ff0[l]);
   }
 }
 
 template <int P>
-void TentKernel<P>::add_boundary_work(const std::vector<Geometry>& geo, const System& system, EdgeLedger& ledger) const {
+void TentKernel<P>::add_boundary_work(const std::vector<Geometry>& geo, const System& system,
+                                      EdgeLedger& ledger) const {
   // Boundary work int s*.v* on boundary facets (outward n, so s* acts on the body).
   for (std::size_t k = 0; k < geo.size(); ++k) {
     const Geometry& g = geo[k];
@@ -812,14 +828,15 @@ void TentKernel<P>::report_sweeps(const Tent& tent, const std::vector<Geometry>&
     const Geometry& g = geo[k];
     for (const Facet& f : g.facets) {
       if (f.kind != FacetKind::model || !f.plus) continue;  // once per edge: from its side +
-      model_->report(report_, edge_sweep(tent, g, f, system.solution(static_cast<int>(k)), system.solution(f.neighbour)));
+      model_->report(report_,
+                     edge_sweep(tent, g, f, system.solution(static_cast<int>(k)), system.solution(f.neighbour)));
     }
   }
 }
 
 template <int P>
-EdgeSweep TentKernel<P>::edge_sweep(const Tent& tent, const Geometry& g, const Facet& f,
-                                    const Vector& plus_side, const Vector& minus_side) const {
+EdgeSweep TentKernel<P>::edge_sweep(const Tent& tent, const Geometry& g, const Facet& f, const Vector& plus_side,
+                                    const Vector& minus_side) const {
   const int nface = f.face == 2 ? 1 : 2;
   EdgeSweep sweep;
   sweep.edge = f.edge;
@@ -863,7 +880,8 @@ std::unique_ptr<TentSolver> make_tent_solver(int order, const TentSolverSetup& s
     case 2: return std::make_unique<TentKernel<2>>(setup);
     case 3: return std::make_unique<TentKernel<3>>(setup);
     default:
-      throw InputError("numerics", "numerics.order", std::to_string(order), "the spacetime basis degree must be 1, 2 or 3");
+      throw InputError("numerics", "numerics.order", std::to_string(order),
+                       "the spacetime basis degree must be 1, 2 or 3");
   }
 }
 

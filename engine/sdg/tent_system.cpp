@@ -122,8 +122,7 @@ void TentSystem<ND, NF>::solve() {
     total += static_cast<std::size_t>(ND) * cols;
   }
   if (solved_.size() < total) solved_.resize(total);
-  for (int k = 0; k < n; ++k)
-    with_columns<NF>(columns_[k], [&](auto c) { solve_block<decltype(c)::value>(k); });
+  for (int k = 0; k < n; ++k) with_columns<NF>(columns_[k], [&](auto c) { solve_block<decltype(c)::value>(k); });
   order_ring();
   if (!ring_.empty()) {
     if (uniform)
@@ -172,18 +171,22 @@ struct BlockLU<Mat, true> {
   void compute(const Mat& a) { lu.compute(a); }  // row-major -> column-major copy
   void solve(Mat& x) const { lu.template solve_in_place<B>(x.data()); }
   template <class Vec>
-  void solve_vector(Vec& x) const { lu.template solve_in_place<1>(x.data()); }
+  void solve_vector(Vec& x) const {
+    lu.template solve_in_place<1>(x.data());
+  }
 };
 
 template <class Mat>
 struct BlockLU<Mat, false> {
-  using ColMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Mat::MaxRowsAtCompileTime,
-                               Mat::MaxColsAtCompileTime>;
+  using ColMat =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Mat::MaxRowsAtCompileTime, Mat::MaxColsAtCompileTime>;
   Eigen::PartialPivLU<ColMat> lu;
   void compute(const Mat& a) { lu.compute(ColMat(a)); }
   void solve(Mat& x) const { x = lu.solve(ColMat(x)); }
   template <class Vec>
-  void solve_vector(Vec& x) const { x = lu.solve(x); }
+  void solve_vector(Vec& x) const {
+    x = lu.solve(x);
+  }
 };
 
 /// out -= l x (fill: out = -l x) for blocks of the capacitance system: by

@@ -13,8 +13,8 @@ namespace {
 
 // Three-point rule of degree 2 on a triangle (barycentric points, weights sum to 1).
 constexpr double q_a = 2.0 / 3.0, q_b = 1.0 / 6.0;
-const std::array<Eigen::Vector3d, 3> stiffness_points = {
-    Eigen::Vector3d(q_a, q_b, q_b), Eigen::Vector3d(q_b, q_a, q_b), Eigen::Vector3d(q_b, q_b, q_a)};
+const std::array<Eigen::Vector3d, 3> stiffness_points = {Eigen::Vector3d(q_a, q_b, q_b), Eigen::Vector3d(q_b, q_a, q_b),
+                                                         Eigen::Vector3d(q_b, q_b, q_a)};
 
 // Six-point rule of degree 4 (Strang & Fix) for the momentum gauge.
 std::array<std::pair<Eigen::Vector3d, double>, 6> degree4_rule() {

@@ -119,7 +119,7 @@ TEST_F(SqlStore, MetricSummariesSkipNullValues) {
   ASSERT_NE(cracks, nullptr);
   EXPECT_EQ(cracks->summary.count, 3);
   EXPECT_EQ(cracks->summary.missing, 1);
-  EXPECT_DOUBLE_EQ(cracks->summary.mean, 5.0);                      // (3 + 4 + 8) / 3
+  EXPECT_DOUBLE_EQ(cracks->summary.mean, 5.0);                           // (3 + 4 + 8) / 3
   EXPECT_DOUBLE_EQ(cracks->summary.standard_deviation, std::sqrt(7.0));  // (4 + 1 + 9) / 2
   const auto* reach = tables_.points[1].metric("perforation_3.radial_reach");
   ASSERT_NE(reach, nullptr);
@@ -129,7 +129,8 @@ TEST_F(SqlStore, MetricSummariesSkipNullValues) {
 
 TEST_F(SqlStore, RequirementsUseTheWilsonSampleSize) {
   const auto& reqs = tables_.points[1].requirements;
-  const auto it = std::find_if(reqs.begin(), reqs.end(), [](const sa::Requirement& q) { return q.quantity == "P(K = 2)"; });
+  const auto it =
+      std::find_if(reqs.begin(), reqs.end(), [](const sa::Requirement& q) { return q.quantity == "P(K = 2)"; });
   ASSERT_NE(it, reqs.end());
   EXPECT_EQ(it->required, sa::realisations_for_proportion(0.75, 0.05));
   EXPECT_EQ(it->additional(), it->required - 4);

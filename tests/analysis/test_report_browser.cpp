@@ -2,6 +2,7 @@
 // also for a store with failures and missing data, and says what is missing.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +10,6 @@
 #include <regex>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "sdgfrac/analysis/report.hpp"
 
@@ -33,7 +33,8 @@ std::string capture(const std::string& command) {
 class ReportBrowser : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(chromium)) GTEST_SKIP() << chromium << " is absent (scripts/setup.sh installs it with SDGFRAC_WITH_BROWSER=1)";
+    if (!fs::exists(chromium))
+      GTEST_SKIP() << chromium << " is absent (scripts/setup.sh installs it with SDGFRAC_WITH_BROWSER=1)";
     if (std::string(SDGFRAC_PYTHON).empty()) GTEST_SKIP() << "no Python with numpy/matplotlib/h5py found by CMake";
     dir_ = fs::temp_directory_path() / ("sdgfrac_report_browser_" + std::to_string(::getpid()) + "_" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -67,9 +68,9 @@ class ReportBrowser : public ::testing::Test {
     fs::create_directories(profile);
     return std::string("timeout 180 ") + chromium +
            " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
-           " --disable-component-update --disable-sync --user-data-dir=" + profile.string() +
-           " --virtual-time-budget=10000 --window-size=1280,4000 " + mode + " file://" + html.string() +
-           " 2>/dev/null";
+           " --disable-component-update --disable-sync --user-data-dir=" +
+           profile.string() + " --virtual-time-budget=10000 --window-size=1280,4000 " + mode + " file://" +
+           html.string() + " 2>/dev/null";
   }
 
   // The DOM after load: the page's script sets the title to "figures-ok <loaded>/<images>".
@@ -96,9 +97,9 @@ class ReportBrowser : public ::testing::Test {
     const fs::path png = dir_ / "screenshot.png";
     capture(chromium_command("--screenshot=" + png.string(), html));
     ASSERT_TRUE(fs::exists(png)) << "chromium wrote no screenshot";
-    const std::string spread = capture(std::string(SDGFRAC_PYTHON) +
-                                       " -c \"import matplotlib.image as m; print(float(m.imread('" + png.string() +
-                                       "')[..., :3].std()))\"");
+    const std::string spread =
+        capture(std::string(SDGFRAC_PYTHON) + " -c \"import matplotlib.image as m; print(float(m.imread('" +
+                png.string() + "')[..., :3].std()))\"");
     ASSERT_FALSE(spread.empty());
     EXPECT_GT(std::stod(spread), 0.05) << "the screenshot is (nearly) blank";
   }
@@ -131,9 +132,9 @@ TEST_F(ReportBrowser, StoreWithFailuresAndMissingDataRendersAndSaysWhatIsMissing
   const auto [loaded, total] = figures_loaded(dom);
   EXPECT_GE(total, 6);
   EXPECT_EQ(loaded, total);
-  for (const char* said : {"failed (RunAborted: wall-time limit)", "bulk HDF5 file missing",
-                           "in_situ.anisotropy is absent", "queued or running",
-                           "metric radial_reach is missing", "active_perforations unknown"})
+  for (const char* said :
+       {"failed (RunAborted: wall-time limit)", "bulk HDF5 file missing", "in_situ.anisotropy is absent",
+        "queued or running", "metric radial_reach is missing", "active_perforations unknown"})
     EXPECT_NE(dom.find(said), std::string::npos) << "the page does not say: " << said;
   expect_nonblank_screenshot(outcome.html);
 }

@@ -41,9 +41,12 @@ TEST(Wilson, ZeroOfHundredIsZeroToThreePointSevenPercent) {
 
 TEST(Wilson, MatchesNewcombe1998TableOne) {
   // Newcombe, Stat. Med. 17 (1998) 857, Table I, method 3 (score interval).
-  struct Case { int k, n; double lo, hi; };
-  for (const Case c : {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605},
-                       Case{0, 20, 0.0, 0.1611}, Case{1, 29, 0.0061, 0.1718}}) {
+  struct Case {
+    int k, n;
+    double lo, hi;
+  };
+  for (const Case c : {Case{81, 263, 0.2553, 0.3662}, Case{15, 148, 0.0624, 0.1605}, Case{0, 20, 0.0, 0.1611},
+                       Case{1, 29, 0.0061, 0.1718}}) {
     const auto ci = sa::wilson_interval(c.k, c.n);
     EXPECT_NEAR(ci.lower, c.lo, 6e-5) << c.k << "/" << c.n;
     EXPECT_NEAR(ci.upper, c.hi, 6e-5) << c.k << "/" << c.n;
@@ -72,9 +75,12 @@ TEST(ClopperPearson, ThreeOfFiftyMatchesPublishedBetaQuantiles) {
 
 TEST(ClopperPearson, MatchesNewcombe1998TableOne) {
   // Newcombe (1998), Table I, method 5 (exact).
-  struct Case { int k, n; double lo, hi; };
-  for (const Case c : {Case{81, 263, 0.2527, 0.3676}, Case{15, 148, 0.0578, 0.1617},
-                       Case{0, 20, 0.0, 0.1684}, Case{1, 29, 0.0009, 0.1776}}) {
+  struct Case {
+    int k, n;
+    double lo, hi;
+  };
+  for (const Case c : {Case{81, 263, 0.2527, 0.3676}, Case{15, 148, 0.0578, 0.1617}, Case{0, 20, 0.0, 0.1684},
+                       Case{1, 29, 0.0009, 0.1776}}) {
     const auto ci = sa::clopper_pearson_interval(c.k, c.n);
     EXPECT_NEAR(ci.lower, c.lo, 6e-5) << c.k << "/" << c.n;
     EXPECT_NEAR(ci.upper, c.hi, 6e-5) << c.k << "/" << c.n;
@@ -126,8 +132,8 @@ TEST(Moments, AgreeWithGslOnRandomData) {
     EXPECT_NEAR(sa::standard_deviation(x), gsl_stats_sd(x.data(), 1, n), 1e-12);
     EXPECT_NEAR(sa::standard_error(x), gsl_stats_sd(x.data(), 1, n) / std::sqrt(double(n)), 1e-12);
     for (double p : {0.0, 0.05, 0.25, 0.5, 0.75, 0.95, 1.0}) {
-      EXPECT_NEAR(sa::quantile_sorted(sorted, p), gsl_stats_quantile_from_sorted_data(sorted.data(), 1, n, p),
-                  1e-13) << "n = " << n << ", p = " << p;
+      EXPECT_NEAR(sa::quantile_sorted(sorted, p), gsl_stats_quantile_from_sorted_data(sorted.data(), 1, n, p), 1e-13)
+          << "n = " << n << ", p = " << p;
     }
     const auto s = sa::summarize(x);
     EXPECT_EQ(s.count, static_cast<std::int64_t>(n));
@@ -166,7 +172,8 @@ TEST(SampleSize, ProportionIsTheRootOfTheWilsonHalfWidthQuadratic) {
   const double z = 1.959963984540054;
   for (double p : {0.0, 0.06, 0.3, 0.5, 0.97}) {
     for (double w : {0.02, 0.05, 0.1}) {
-      const double a = w * w, b = 2 * w * w * z * z - z * z * p * (1 - p), c = w * w * z * z * z * z - z * z * z * z / 4;
+      const double a = w * w, b = 2 * w * w * z * z - z * z * p * (1 - p),
+                   c = w * w * z * z * z * z - z * z * z * z / 4;
       const double root = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
       EXPECT_EQ(sa::realisations_for_proportion(p, w), static_cast<std::int64_t>(std::ceil(root)))
           << "p = " << p << ", W = " << w;
@@ -180,7 +187,9 @@ TEST(SampleSize, MeanUsesStudentTAndBracketsTheTarget) {
   for (double s : {0.5, 1.0, 3.0}) {
     for (double w : {0.1, 0.4}) {
       const auto n = sa::realisations_for_mean(s, w);
-      const auto half = [&](std::int64_t m) { return gsl_cdf_tdist_Pinv(0.975, double(m - 1)) * s / std::sqrt(double(m)); };
+      const auto half = [&](std::int64_t m) {
+        return gsl_cdf_tdist_Pinv(0.975, double(m - 1)) * s / std::sqrt(double(m));
+      };
       EXPECT_LE(half(n), w);
       if (n > 2) {
         EXPECT_GT(half(n - 1), w);

@@ -71,7 +71,8 @@ TEST(CampaignSpec, GridIsTheFullFactorialInTheOrderWrittenFirstFactorSlowest) {
 [grid]
 "nucleation.model" = ["weibull", "deterministic"]
 "loading.ramp_time" = ["10us", "1ms", "100ms"]
-)", "g.toml");
+)",
+                                        "g.toml");
   ASSERT_EQ(spec.grid.size(), 2u);
   EXPECT_EQ(spec.grid[0].key, "nucleation.model");
   EXPECT_EQ(spec.design_point_count(), 6);
@@ -113,7 +114,8 @@ TEST(CampaignSpec, SampledValuesFollowTheDistributionAndAreReproducible) {
 distribution = "uniform"
 low = "15GPa"
 high = "30GPa"
-)", "s.toml");
+)",
+                                        "s.toml");
   const auto points = design_points(spec);
   for (int r = 0; r < 3; ++r) {
     const auto p1 = plan_realisation(spec, points[0], r);
@@ -140,7 +142,8 @@ TEST(CampaignSpec, UnknownKeyInFixedSpecIsRefusedWithItsLine) {
 
 TEST(CampaignSpec, WrongTypesAreRefused) {
   expect_error("[campaign]\nmaster_seed = \"seven\"\nrealisations_per_point = 2\n", 2, "campaign.master_seed", "seven");
-  expect_error("[campaign]\nmaster_seed = 1\nrealisations_per_point = 2.5\n", 3, "campaign.realisations_per_point", "2.5");
+  expect_error("[campaign]\nmaster_seed = 1\nrealisations_per_point = 2.5\n", 3, "campaign.realisations_per_point",
+               "2.5");
   expect_error(base + "[grid]\n\"loading.ramp_time\" = \"10us\"\n", 13, "grid.loading.ramp_time", "10us");
   expect_error(base + "[grid]\n\"loading.ramp_time\" = [\"10 parsecs\"]\n", 13, "loading.ramp_time", "10 parsecs");
 }
@@ -149,7 +152,8 @@ TEST(CampaignSpec, ImpossibleValuesAreRefused) {
   // nu >= 0.5 as a fixed value, as a grid level, and reached by a sampled distribution.
   expect_error(base + "[material]\npoisson_ratio = 0.5\n", 13, "material.poisson_ratio", "0.5");
   expect_error(base + "[grid]\n\"material.poisson_ratio\" = [0.2, 0.6]\n", 13, "material.poisson_ratio", "0.6");
-  const std::string sampled = error_of(base + "[sample.\"material.poisson_ratio\"]\ndistribution = \"uniform\"\nlow = 0.3\nhigh = 0.7\n");
+  const std::string sampled =
+      error_of(base + "[sample.\"material.poisson_ratio\"]\ndistribution = \"uniform\"\nlow = 0.3\nhigh = 0.7\n");
   EXPECT_NE(sampled.find("bad.toml:12"), std::string::npos) << sampled;
   EXPECT_NE(sampled.find("material.poisson_ratio"), std::string::npos) << sampled;
   // Negative times.
@@ -166,10 +170,11 @@ TEST(CampaignSpec, EmptyGridIsRefused) {
 TEST(CampaignSpec, BadDistributionsAreRefused) {
   expect_error(base + "[sample.\"loading.peak_pressure\"]\ndistribution = \"gaussian\"\nmean = 1\n", 13,
                "sample.loading.peak_pressure.distribution", "gaussian");
-  expect_error(base + "[sample.\"loading.peak_pressure\"]\ndistribution = \"uniform\"\nlow = \"40MPa\"\nhihg = \"50MPa\"\n",
-               15, "sample.loading.peak_pressure.hihg", "50MPa");
-  const std::string reversed =
-      error_of(base + "[sample.\"loading.peak_pressure\"]\ndistribution = \"uniform\"\nlow = \"50MPa\"\nhigh = \"40MPa\"\n");
+  expect_error(
+      base + "[sample.\"loading.peak_pressure\"]\ndistribution = \"uniform\"\nlow = \"40MPa\"\nhihg = \"50MPa\"\n", 15,
+      "sample.loading.peak_pressure.hihg", "50MPa");
+  const std::string reversed = error_of(
+      base + "[sample.\"loading.peak_pressure\"]\ndistribution = \"uniform\"\nlow = \"50MPa\"\nhigh = \"40MPa\"\n");
   EXPECT_NE(reversed.find("bad.toml:12"), std::string::npos) << reversed;
   EXPECT_NE(reversed.find("low < high"), std::string::npos) << reversed;
   expect_error(base + "[sample.\"nucleation.model\"]\ndistribution = \"uniform\"\nlow = 1\nhigh = 2\n", 12,
@@ -220,7 +225,8 @@ TEST(CampaignSpec, LinkedKeysVaryTogetherAsOneFactorInTheOrderWritten) {
 [linked.ramp]
 "loading.ramp_time" = ["10us", "1ms", "100ms"]
 "numerics.end_time" = ["800us", "800us", "145ms"]
-)", "l.toml");
+)",
+                                        "l.toml");
   ASSERT_EQ(spec.grid.size(), 3u);
   EXPECT_EQ(spec.design_point_count(), 6);  // 2 models x 3 columns, not 2 x 3 x 2
   const auto points = design_points(spec);
@@ -236,7 +242,8 @@ TEST(CampaignSpec, LinkedKeysVaryTogetherAsOneFactorInTheOrderWritten) {
 "nucleation.model" = ["weibull", "deterministic"]
 "loading.ramp_time" = ["10us", "1ms", "100ms"]
 "numerics.end_time" = ["800us", "145ms"]
-)", "g.toml");
+)",
+                                           "g.toml");
   EXPECT_EQ(crossed.design_point_count(), 12);
   EXPECT_NE(crossed.hash, spec.hash);
 }
@@ -244,8 +251,10 @@ TEST(CampaignSpec, LinkedKeysVaryTogetherAsOneFactorInTheOrderWritten) {
 TEST(CampaignSpec, BadLinkedGroupsAreOneLineErrorsNamingFileLineKeyAndValue) {
   expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"1ms\"]\n\"numerics.end_time\" = [\"1ms\"]\n",
                14, "linked.ramp.numerics.end_time", "[1ms]");
-  expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"10us\"]\n\"numerics.end_time\" = [\"1ms\", \"1ms\"]\n",
-               13, "linked.ramp", "loading.ramp_time=10us numerics.end_time=1ms");
+  expect_error(
+      base +
+          "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"10us\"]\n\"numerics.end_time\" = [\"1ms\", \"1ms\"]\n",
+      13, "linked.ramp", "loading.ramp_time=10us numerics.end_time=1ms");
   expect_error(base + "[linked.ramp]\n\"loading.ramp_tim\" = [\"10us\"]\n", 13, "linked.ramp.loading.ramp_tim", "");
   expect_error(base + "[linked.ramp]\n\"loading.ramp_time\" = [\"10us\", \"-1ms\"]\n", 13, "loading.ramp_time", "-1ms");
   expect_error(base + "[grid]\n\"loading.ramp_time\" = [\"10us\"]\n[linked.ramp]\n\"loading.ramp_time\" = [\"1ms\"]\n",

@@ -40,9 +40,9 @@ sdg::State pulse(const mesh::Point& x) {
 struct FrontCopy : sdg::FlatFrontObserver {
   FieldRecorder* recorder = nullptr;
   std::vector<double> times;
-  std::vector<std::vector<double>> coefficients;    ///< FrontSolution::data() per flat front
+  std::vector<std::vector<double>> coefficients;                ///< FrontSolution::data() per flat front
   std::vector<std::vector<Eigen::Matrix2d>> nucleation_stress;  ///< fracture::vertex_stress per vertex
-  std::vector<double> strain_energy, kinetic_energy;  ///< the run's energy() [J/m]
+  std::vector<double> strain_energy, kinetic_energy;            ///< the run's energy() [J/m]
 
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     recorder->flat_front(run, t);
@@ -65,13 +65,14 @@ Eigen::Vector3d plane_strain(double sxx, double syy, double sxy) {
 }
 
 /// Checks a state row (velocity, strain, stress, energies) read back against q (5 components).
-void expect_row(const std::string& what, const std::vector<double>* read, std::size_t row, const Eigen::Matrix<double, 5, 1>& q,
-                double sed, double ked) {
+void expect_row(const std::string& what, const std::vector<double>* read, std::size_t row,
+                const Eigen::Matrix<double, 5, 1>& q, double sed, double ked) {
   const double stress_scale = 1e6, strain_scale = stress_scale / youngs_modulus, energy_scale = 10.0;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(read[2][3 * row + c], q[c], 1e-9 * stress_scale) << what << " stress " << row;
   for (int c = 0; c < 2; ++c) EXPECT_NEAR(read[0][2 * row + c], q[3 + c], 1e-12) << what << " velocity " << row;
   const Eigen::Vector3d eps = plane_strain(q[0], q[1], q[2]);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(read[1][3 * row + c], eps[c], 1e-9 * strain_scale) << what << " strain " << row;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(read[1][3 * row + c], eps[c], 1e-9 * strain_scale) << what << " strain " << row;
   EXPECT_NEAR(read[3][row], sed, 1e-9 * energy_scale) << what << " strain energy density " << row;
   EXPECT_NEAR(read[4][row], ked, 1e-9 * energy_scale) << what << " kinetic energy density " << row;
 }
@@ -90,7 +91,8 @@ TEST(FieldSnapshots, BulkFileHoldsTheFrontPolynomialsAtEachSnapshotTime) {
   // Interior vertices moved: triangles of different areas, so that the star mean's weights matter.
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
     if (mesh.vertex_tags[v] == mesh::vertex_interior)
-      mesh.vertices[v] += 0.05 * mesh::Point(std::sin(7 * mesh.vertices[v].y() + 1), std::cos(5 * mesh.vertices[v].x()));
+      mesh.vertices[v] +=
+          0.05 * mesh::Point(std::sin(7 * mesh.vertices[v].y() + 1), std::cos(5 * mesh.vertices[v].x()));
   sdg::RunSetup setup;
   setup.mesh = &mesh;
   setup.order = p;
@@ -135,7 +137,8 @@ TEST(FieldSnapshots, BulkFileHoldsTheFrontPolynomialsAtEachSnapshotTime) {
     std::vector<double> cell[5], corner[5], vertex[5];
     for (int f = 0; f < 5; ++f) {
       cell[f] = file.read_doubles(g + "/cell/" + names[f], &dims);
-      const std::vector<std::size_t> expected = columns[f] == 1 ? std::vector<std::size_t>{T} : std::vector<std::size_t>{T, columns[f]};
+      const std::vector<std::size_t> expected =
+          columns[f] == 1 ? std::vector<std::size_t>{T} : std::vector<std::size_t>{T, columns[f]};
       EXPECT_EQ(dims, expected);
       corner[f] = file.read_doubles(g + "/corner/" + names[f], &dims);
       EXPECT_EQ(dims[0], 3 * T);
@@ -193,7 +196,8 @@ TEST(FieldSnapshots, BulkFileHoldsTheFrontPolynomialsAtEachSnapshotTime) {
   std::ifstream x(dir / "bulk/realisation_3.xdmf");
   const std::string text((std::istreambuf_iterator<char>(x)), {});
   EXPECT_NE(text.find("<Grid Name=\"front\" GridType=\"Collection\" CollectionType=\"Temporal\">"), std::string::npos);
-  EXPECT_NE(text.find("<Grid Name=\"corners\" GridType=\"Collection\" CollectionType=\"Temporal\">"), std::string::npos);
+  EXPECT_NE(text.find("<Grid Name=\"corners\" GridType=\"Collection\" CollectionType=\"Temporal\">"),
+            std::string::npos);
   EXPECT_EQ(text.find("front_cracks"), std::string::npos);  // no crack edges at any time
   const std::regex time_value("<Time Value=\"([^\"]+)\"/>");
   std::vector<double> times;

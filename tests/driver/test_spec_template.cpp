@@ -22,7 +22,9 @@ RealisationSpec every_key_changed() {
   for (const auto& k : spec::realisation_keys()) {
     const std::string now = spec::get_key(d, k.key);
     switch (k.kind) {
-      case spec::ValueKind::number: spec::set_number(s, k.key, std::strtod(now.c_str(), nullptr) * 0.7 + 0.11, "t"); break;
+      case spec::ValueKind::number:
+        spec::set_number(s, k.key, std::strtod(now.c_str(), nullptr) * 0.7 + 0.11, "t");
+        break;
       case spec::ValueKind::integer: spec::set_key(s, k.key, std::to_string(std::stoll(now) % 2 + 2), "t"); break;
       case spec::ValueKind::boolean: spec::set_key(s, k.key, now == "true" ? "false" : "true", "t"); break;
       case spec::ValueKind::choice: spec::set_key(s, k.key, k.choices.at(k.choices.at(0) == now ? 1 : 0), "t"); break;
@@ -56,8 +58,10 @@ TEST(SpecTemplate, EveryKeyOnceWithItsMeaningUnitAndDefault) {
   std::istringstream in(text);
   std::string line, table, comment;
   while (std::getline(in, line)) {
-    if (line.rfind("[", 0) == 0) table = line.substr(1, line.size() - 2);
-    else if (line.rfind("# ", 0) == 0) comment = line;
+    if (line.rfind("[", 0) == 0)
+      table = line.substr(1, line.size() - 2);
+    else if (line.rfind("# ", 0) == 0)
+      comment = line;
     else if (const auto eq = line.find(" = "); eq != std::string::npos) {
       const std::string key = table + "." + line.substr(0, eq);
       ++seen[key];

@@ -71,7 +71,8 @@ std::string scalar(const fs::path& db, const std::string& sql) {
   sqlite3_stmt* s = nullptr;
   sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr);
   std::string out;
-  if (sqlite3_step(s) == SQLITE_ROW && sqlite3_column_text(s, 0)) out = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+  if (sqlite3_step(s) == SQLITE_ROW && sqlite3_column_text(s, 0))
+    out = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
   sqlite3_finalize(s);
   sqlite3_close(h);
   return out;
@@ -85,7 +86,9 @@ TEST(Store, CreatesTheContractTablesInWalMode) {
   const auto db = dir / "campaign.sqlite";
   EXPECT_EQ(scalar(db, "PRAGMA journal_mode"), "wal");
   for (const char* t : {"campaign", "design_points", "design_point_factors", "realisations", "metrics", "perforations"})
-    EXPECT_EQ(scalar(db, std::string("SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='") + t + "'"), "1") << t;
+    EXPECT_EQ(scalar(db, std::string("SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='") + t + "'"),
+              "1")
+        << t;
   EXPECT_EQ(scalar(db, "SELECT COUNT(*) FROM realisations WHERE status='queued'"), "4");
   EXPECT_EQ(scalar(db, "SELECT value IS NULL FROM design_point_factors WHERE name='nucleation.model'"), "1");
   EXPECT_TRUE(fs::is_directory(dir / "bulk"));

@@ -54,7 +54,8 @@ realisations_per_point = 2
 "loading.ramp_time" = ["10us", "100ms", "1ms"]
 "numerics.end_time" = ["800us", "120ms", "1.1ms"]
 "numerics.stop_after_breakdown" = ["0s", "2ms", "0s"]
-)", "t.toml");
+)",
+                                        "t.toml");
   const auto points = design_points(spec);
   const auto costs = design_point_costs(spec, points);
   ASSERT_EQ(costs.size(), 3u);

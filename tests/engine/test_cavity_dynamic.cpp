@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sdgfrac/statics/triangle_locator.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
@@ -18,6 +17,7 @@
 #include "sdgfrac/sdg/front_fields.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
 #include "sdgfrac/sdg/pressurised_cavity.hpp"
+#include "sdgfrac/statics/triangle_locator.hpp"
 
 using namespace sdgfrac;
 using namespace sdgfrac::sdg;
@@ -114,10 +114,12 @@ CavityErrors compare_with_exact_cavity(MeshSize size, int order, double pressure
   for (int k = 1; k < 20; ++k) flats.push_back(0.5 * k * unit);
   ElastodynamicsRun run(wellbore_run_setup(spec, mesh));
   run.run(10 * unit, flats, &obs);
-  std::printf("[ cavity   ] h_min %g, p = %d: largest error / P over 0.5..10 a/c_d: wall vertex hoop %.4f, wall mean hoop %.4f, "
-              "r = 2a %.4f (%.4f while the ramp front passes)\n",
-              size.h_min, order, obs.errors.wall_vertex_hoop, obs.errors.wall_mean_hoop, obs.errors.ring_stress,
-              obs.errors.ring_front);
+  std::printf(
+      "[ cavity   ] h_min %g, p = %d: largest error / P over 0.5..10 a/c_d: wall vertex hoop %.4f, wall mean hoop "
+      "%.4f, "
+      "r = 2a %.4f (%.4f while the ramp front passes)\n",
+      size.h_min, order, obs.errors.wall_vertex_hoop, obs.errors.wall_mean_hoop, obs.errors.ring_stress,
+      obs.errors.ring_front);
   return obs.errors;
 }
 

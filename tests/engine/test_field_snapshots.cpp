@@ -44,7 +44,8 @@ Eigen::Vector3d kirsch(double sigma_H, double sigma_h, double a, const mesh::Poi
 
 double integral(const mesh::Mesh& mesh, const std::vector<double>& density) {
   double sum = 0;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) sum += mesh::triangle_area(mesh, static_cast<int>(t)) * density[t];
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    sum += mesh::triangle_area(mesh, static_cast<int>(t)) * density[t];
   return sum;
 }
 

@@ -173,7 +173,8 @@ std::vector<TipStep> tip_steps(const FinishedRun& r, const std::vector<int>& edg
     s.t_from = reached_before(r, s.from, ev);
     EXPECT_TRUE(std::isfinite(s.t_from)) << "a tip event at a vertex on no crack";
     EXPECT_EQ(ev.from_vertex, s.from) << "the event names another crack vertex";
-    s.length = (mesh.vertices[static_cast<std::size_t>(ends[0])] - mesh.vertices[static_cast<std::size_t>(ends[1])]).norm();
+    s.length =
+        (mesh.vertices[static_cast<std::size_t>(ends[0])] - mesh.vertices[static_cast<std::size_t>(ends[1])]).norm();
     s.t_to = ev.time;
     steps.push_back(s);
   }
@@ -268,11 +269,12 @@ SpeedSummary tip_speeds(const RealisationSpec& spec, const FinishedRun& r, doubl
   }
   std::sort(speeds.begin(), speeds.end());
   if (!speeds.empty()) out.median = speeds[speeds.size() / 2];
-  std::printf("tip steps %zu (%zu of them a nucleus joining a crack): faster than c_R = %.1f m/s: %zu, above "
-              "c_d = %.1f m/s: %zu; median %.1f m/s, fastest %.1f m/s; %zu of the step edges fully damaged at the "
-              "end; %lld requests deferred by the tip-speed limit\n",
-              out.steps, out.joining, c_r, out.too_fast, spec.material.dilatational_speed(), out.above_cd,
-              out.median, out.fastest, out.fully_damaged, static_cast<long long>(r.result.deferred_growth));
+  std::printf(
+      "tip steps %zu (%zu of them a nucleus joining a crack): faster than c_R = %.1f m/s: %zu, above "
+      "c_d = %.1f m/s: %zu; median %.1f m/s, fastest %.1f m/s; %zu of the step edges fully damaged at the "
+      "end; %lld requests deferred by the tip-speed limit\n",
+      out.steps, out.joining, c_r, out.too_fast, spec.material.dilatational_speed(), out.above_cd, out.median,
+      out.fastest, out.fully_damaged, static_cast<long long>(r.result.deferred_growth));
   return out;
 }
 
@@ -310,9 +312,10 @@ ConeSummary cone(const RealisationSpec& spec, const FinishedRun& run, double min
     if (on_wall(mesh, edge.vertices[0]) || on_wall(mesh, edge.vertices[1])) ++at_wall;
   }
   std::printf("new crack edges: %zu, %zu of them at the wellbore wall\n", all_new, at_wall);
-  std::printf("perforation 0: %zu new crack edges connected, reach ahead of the tip %.3f m, widest angle from "
-              "the axis beyond %.3f m of the tip %.1f deg\n",
-              out.new_edges, out.reach, min_distance, out.widest * 180 / std::numbers::pi);
+  std::printf(
+      "perforation 0: %zu new crack edges connected, reach ahead of the tip %.3f m, widest angle from "
+      "the axis beyond %.3f m of the tip %.1f deg\n",
+      out.new_edges, out.reach, min_distance, out.widest * 180 / std::numbers::pi);
   return out;
 }
 
@@ -428,10 +431,11 @@ TEST(FractureRunChecks, EnergyBalanceOfAFracturingRun) {
   for (const RealisationResult* r : {&fr, &nr}) {
     const EnergyAudit& a = r->energy_audit;
     const double w = r->metrics.input_work;
-    std::printf("audit: numerical %.4f (inflow %.4f, crack facets %.4f), interface work %.4f, bookkeeping %.3e, "
-                "closure %.3e J/m\n",
-                a.numerical_dissipation, a.inflow_dissipation, a.crack_facet_dissipation, a.interface_work,
-                a.interface_bookkeeping, a.closure);
+    std::printf(
+        "audit: numerical %.4f (inflow %.4f, crack facets %.4f), interface work %.4f, bookkeeping %.3e, "
+        "closure %.3e J/m\n",
+        a.numerical_dissipation, a.inflow_dissipation, a.crack_facet_dissipation, a.interface_work,
+        a.interface_bookkeeping, a.closure);
     ASSERT_TRUE(a.computed);
     EXPECT_GT(a.numerical_dissipation, 0.0);
     EXPECT_LT(std::abs(a.closure), 1e-9 * w);

@@ -96,7 +96,8 @@ struct StaticLimit : sdg::FlatFrontObserver {
       const Eigen::Vector2d s = static_polar(spec, x);
       if (std::getenv("WALL_STATIC_VERBOSE"))
         std::printf("    vertex %zu at %.1f deg: hoop %.4f p (static %.4f p), radial %.4f p (static %.4f p)\n", v,
-                    std::atan2(x.y(), x.x()) * 180 / M_PI, h[1] / pressure, s[1] / pressure, h[0] / pressure, s[0] / pressure);
+                    std::atan2(x.y(), x.x()) * 180 / M_PI, h[1] / pressure, s[1] / pressure, h[0] / pressure,
+                    s[0] / pressure);
       e.wall_radial = std::max(e.wall_radial, std::abs(h[0] - s[0]) / pressure);
       e.wall_hoop = std::max(e.wall_hoop, std::abs(h[1] - s[1]) / pressure);
     }
@@ -137,7 +138,8 @@ TEST(WallStaticLimit, ReferenceIsMeshConverged) {
   for (double angle = 0; angle < 2 * M_PI; angle += 0.1)
     for (double r : {0.1 * (1 + 1e-9), 0.2}) {
       const mesh::Point x = r * mesh::Point(std::cos(angle), std::sin(angle));
-      worst = std::max(worst, (static_polar(spec, x, 0.006) - static_polar(spec, x, 0.003)).cwiseAbs().maxCoeff() / pressure);
+      worst = std::max(worst,
+                       (static_polar(spec, x, 0.006) - static_polar(spec, x, 0.003)).cwiseAbs().maxCoeff() / pressure);
     }
   std::printf("  largest difference 6 mm vs 3 mm reference: %.2e p\n", worst);
   EXPECT_LT(worst, 1e-3);
@@ -168,7 +170,8 @@ double best_linear_wall_error(double h_min, double h_max) {
   const double a = spec.geometry.wellbore_radius;
   const sdg::SimplexQuadrature rule = sdg::triangle_quadrature(8);
   auto exact = [&](const mesh::Point& x) {
-    return reference(0.006).stress(spec.in_situ, pressure, x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
+    return reference(0.006).stress(spec.in_situ, pressure,
+                                   x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
   };
   auto corner_value = [&](int t, int corner) {  // the P1 projection on t at its vertex `corner`
     const auto& tri = m.triangles[static_cast<std::size_t>(t)];
@@ -200,8 +203,9 @@ double best_linear_wall_error(double h_min, double h_max) {
     q.head<3>() = sum / area;
     worst = std::max(worst, std::abs(sdg::polar_stress(q, x)[1] - static_polar(spec, x)[1]) / pressure);
   }
-  std::printf("  best linear stress per triangle (P1 projection of the static state): wall hoop %.4f (max |error| / p)\n",
-              worst);
+  std::printf(
+      "  best linear stress per triangle (P1 projection of the static state): wall hoop %.4f (max |error| / p)\n",
+      worst);
   return worst;
 }
 

@@ -43,8 +43,8 @@ inline GridCracks make_grid_cracks(int n, int perforations, int length) {
   std::vector<mesh::TaggedEdge> tagged;
   for (int p = 0; p < perforations; ++p)
     for (int k = 0; k < length; ++k)
-      tagged.push_back({g.id(c + k * dirs[p][0], c + k * dirs[p][1]), g.id(c + (k + 1) * dirs[p][0], c + (k + 1) * dirs[p][1]),
-                        mesh::EdgeTag::perforation, p});
+      tagged.push_back({g.id(c + k * dirs[p][0], c + k * dirs[p][1]),
+                        g.id(c + (k + 1) * dirs[p][0], c + (k + 1) * dirs[p][1]), mesh::EdgeTag::perforation, p});
   mesh::build_topology(g.mesh, tagged);
   g.mesh.vertex_tags[g.centre()] |= mesh::vertex_wellbore_wall;
   for (int p = 0; p < perforations; ++p) {

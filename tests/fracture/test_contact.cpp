@@ -78,7 +78,7 @@ TEST(Contact, SlipTangentialTractionEqualsCoulombLimit) {
   ContactMode mode;
   const RiemannTarget t = contact_target(p, m, Vector2d::Zero(), mu, &mode);
   EXPECT_EQ(mode, ContactMode::contact_slip);
-  EXPECT_NEAR(t.traction[0], -2e6, 1e-6);             // normal part bonded
+  EXPECT_NEAR(t.traction[0], -2e6, 1e-6);                // normal part bonded
   EXPECT_NEAR(std::abs(t.traction[1]), mu * 2e6, 1e-6);  // |s_t| = mu_f |s_n|
   const double slip = t.velocity_minus[1] - t.velocity_plus[1];
   EXPECT_GT(slip, 0.0);
@@ -86,7 +86,8 @@ TEST(Contact, SlipTangentialTractionEqualsCoulombLimit) {
   EXPECT_DOUBLE_EQ(t.velocity_plus[0], t.velocity_minus[0]);
   expect_characteristics(p, m, t);
   // Mirror: the opposite slip gives the opposite friction traction.
-  const RiemannTarget r = contact_target(side({-2e6, 0.0}, {0.0, 1.0}), side({-2e6, 0.0}, {0.0, -1.0}), Vector2d::Zero(), mu);
+  const RiemannTarget r =
+      contact_target(side({-2e6, 0.0}, {0.0, 1.0}), side({-2e6, 0.0}, {0.0, -1.0}), Vector2d::Zero(), mu);
   EXPECT_NEAR(r.traction[1], -t.traction[1], 1e-6);
 }
 
@@ -96,7 +97,8 @@ TEST(Contact, SlipSwitchesToStickExactlyAtTheConeEdge) {
   const double w_edge = 2 * mu * std::abs(sn) / z;  // jump giving |s_ST^2| = mu |s_n|
   ContactMode below, above;
   contact_target(side({sn, 0}, {0, 0}), side({sn, 0}, {0, 0.99 * w_edge}), Vector2d::Zero(), mu, &below);
-  const RiemannTarget t = contact_target(side({sn, 0}, {0, 0}), side({sn, 0}, {0, 1.01 * w_edge}), Vector2d::Zero(), mu, &above);
+  const RiemannTarget t =
+      contact_target(side({sn, 0}, {0, 0}), side({sn, 0}, {0, 1.01 * w_edge}), Vector2d::Zero(), mu, &above);
   EXPECT_EQ(below, ContactMode::contact_stick);
   EXPECT_EQ(above, ContactMode::contact_slip);
   EXPECT_NEAR(t.traction[1], mu * std::abs(sn), 1e-6);
@@ -128,8 +130,8 @@ TEST(Contact, MacroscopicTargetsInterpolateBondedAndDebonded) {
   EXPECT_TRUE(t1.macroscopic.traction.isApprox(S) || t1.macroscopic.traction.norm() < 1e-9);
   EXPECT_TRUE(t1.macroscopic.velocity_plus.isApprox(d.velocity_plus));
   for (int i = 0; i < 2; ++i) {
-    EXPECT_NEAR(tq.macroscopic.traction[i], 0.75 * b.traction[i] + 0.25 * d.traction[i], 1e-6);          // (5a)
-    EXPECT_NEAR(tq.macroscopic.velocity_plus[i], 0.75 * b.velocity_plus[i] + 0.25 * d.velocity_plus[i], 1e-12);    // (5b)
+    EXPECT_NEAR(tq.macroscopic.traction[i], 0.75 * b.traction[i] + 0.25 * d.traction[i], 1e-6);                  // (5a)
+    EXPECT_NEAR(tq.macroscopic.velocity_plus[i], 0.75 * b.velocity_plus[i] + 0.25 * d.velocity_plus[i], 1e-12);  // (5b)
     EXPECT_NEAR(tq.macroscopic.velocity_minus[i], 0.75 * b.velocity_minus[i] + 0.25 * d.velocity_minus[i], 1e-12);
   }
   // Blends of two characteristic-consistent states are consistent (the relations are linear).
@@ -172,10 +174,10 @@ TEST(LaggedMode, TargetsInAFixedModeAreAffineInTheTraces) {
 TEST(LaggedMode, FixedModeEqualsSelectedSolutionWhenTheModeIsRight) {
   const Vector2d S(-1e6, 0.0);
   const RiemannSide cases[][2] = {
-      {side({2e6, 1e5}, {0, 0}), side({1e6, 0}, {0, 0})},          // opens
-      {side({-5e6, 1e6}, {0, 0}), side({-5e6, 1e6}, {0, 0})},      // stick
-      {side({-3e6, 0}, {0, -1}), side({-3e6, 0}, {0, 1})},         // slip, +
-      {side({-3e6, 0}, {0, 1}), side({-3e6, 0}, {0, -1})},         // slip, -
+      {side({2e6, 1e5}, {0, 0}), side({1e6, 0}, {0, 0})},      // opens
+      {side({-5e6, 1e6}, {0, 0}), side({-5e6, 1e6}, {0, 0})},  // stick
+      {side({-3e6, 0}, {0, -1}), side({-3e6, 0}, {0, 1})},     // slip, +
+      {side({-3e6, 0}, {0, 1}), side({-3e6, 0}, {0, -1})},     // slip, -
   };
   for (const auto& c : cases) {
     const DebondedMode mode = select_debonded_mode(c[0], c[1], S, 0.6);

@@ -6,15 +6,15 @@
 // open by twice the pulse's displacement.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "tensile_pulse.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/plane_wave.hpp"
+#include "tensile_pulse.hpp"
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
@@ -40,7 +40,8 @@ TEST(CrackEdgeModelInKernel, UndamagedCrackLineIsInvisibleToAPlaneWave) {
   ASSERT_EQ(s.line.size(), 16u);
   auto run_with = [&](bool with_cracks) {
     Loading loading;
-    CrackInterface cracks(s.mesh, DamageModel{}, loading, std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
+    CrackInterface cracks(s.mesh, DamageModel{}, loading,
+                          std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
     for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
     CrackEdgeModel model(cracks);
     sdg::RunSetup setup;
@@ -63,7 +64,8 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
   CrackLine s(true);
   Loading loading;
   loading.peak_pressure = 0.0;  // dry faces: S = 0
-  CrackInterface cracks(s.mesh, DamageModel{}, loading, std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
+  CrackInterface cracks(s.mesh, DamageModel{}, loading,
+                        std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
   CrackEdgeModel model(cracks);
   auto exact = [&](const mesh::Point& x, double t) -> State {
     if (x.x() > x_crack) return State::Zero();
@@ -135,6 +137,6 @@ TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
   double max_damage = 0;
   for (std::size_t i = 0; i + 1 < one.size(); i += 6) max_damage = std::max(max_damage, one[i]);
   std::printf("damaging crack line: max D %.3f, dissipated %.4e J/m\n", max_damage, one.back());
-  EXPECT_GT(max_damage, 0.1);       // the pulse (0.22 MPa) damages the 0.1 MPa-strong line
-  EXPECT_GT(one.back(), 0.0);       // and that dissipates energy
+  EXPECT_GT(max_damage, 0.1);  // the pulse (0.22 MPa) damages the 0.1 MPa-strong line
+  EXPECT_GT(one.back(), 0.0);  // and that dissipates energy
 }

@@ -257,7 +257,7 @@ TEST(CrackGrowth, NucleusDoesNotJoinATipFromBehind) {
   CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
   CrackGrowth growth(cracks);
   const int tip = g.mesh.perforation_tips[0], V = g.id(7, 7);  // above and behind the tip; (7,7)-(8,6) is a diagonal
-  const double line = 3 * pi / 4;                            // the crack line through (7,7) and (8,6)
+  const double line = 3 * pi / 4;                              // the crack line through (7,7) and (8,6)
   const auto choice = best_aligned_edge(g.mesh, V, line, cracks.cracked_edges());
   ASSERT_TRUE(choice.has_value());
   ASSERT_EQ(choice->far_vertex, tip) << "set-up: the tie-break must take the diagonal to the tip";

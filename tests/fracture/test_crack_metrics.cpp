@@ -59,12 +59,12 @@ TEST(CrackMetrics, UngrownPerforationsGiveNoCracksAndTheirOwnReach) {
 
 TEST(CrackMetrics, HandBuiltNetworkWithGrowthBranchingMicrocrackAndPartialDamage) {
   Builder b;
-  b.path(8, 6, 1, 0, 2);          // perforation 0 (+x, tip (8,6)) grows straight 2 cells
-  b.path(6, 8, 0, 1, 1);          // perforation 1 (+y, tip (6,8)) grows 1 cell to (6,9) ...
-  b.path(6, 9, -1, 0, 2);         // ... and branches left ...
-  b.path(6, 9, 1, 0, 2);          // ... and right: a T at (6,9)
-  b.path(1, 1, 1, 0, 2);          // a microcrack far from everything
-  b.path(4, 6, -1, 0, 1, 0.5);    // half-damaged edge at perforation 2's tip (4,6)
+  b.path(8, 6, 1, 0, 2);        // perforation 0 (+x, tip (8,6)) grows straight 2 cells
+  b.path(6, 8, 0, 1, 1);        // perforation 1 (+y, tip (6,8)) grows 1 cell to (6,9) ...
+  b.path(6, 9, -1, 0, 2);       // ... and branches left ...
+  b.path(6, 9, 1, 0, 2);        // ... and right: a T at (6,9)
+  b.path(1, 1, 1, 0, 2);        // a microcrack far from everything
+  b.path(4, 6, -1, 0, 1, 0.5);  // half-damaged edge at perforation 2's tip (4,6)
   NetworkMetrics m;
   network_metrics(b.g.mesh, b.net, options(), m);
   EXPECT_EQ(m.active_perforations, 2);
@@ -72,23 +72,23 @@ TEST(CrackMetrics, HandBuiltNetworkWithGrowthBranchingMicrocrackAndPartialDamage
   EXPECT_TRUE(m.perforations[1].active);
   EXPECT_FALSE(m.perforations[2].active);  // D = 0.5 is not part of the crack graph
   EXPECT_FALSE(m.perforations[3].active);
-  EXPECT_EQ(m.crack_count, 1 + 3);         // straight crack; stem + two branches
+  EXPECT_EQ(m.crack_count, 1 + 3);  // straight crack; stem + two branches
   EXPECT_EQ(m.microcracks, 1);
-  EXPECT_EQ(m.branching_events, 1);        // (6,9)
-  EXPECT_NEAR(m.fracture_length, 9 * h, 1e-12);               // 2 + 5 + 2 cells, D = 1
-  EXPECT_NEAR(m.damage_weighted_length, 9.5 * h, 1e-12);      // + 0.5 x one cell
+  EXPECT_EQ(m.branching_events, 1);                       // (6,9)
+  EXPECT_NEAR(m.fracture_length, 9 * h, 1e-12);           // 2 + 5 + 2 cells, D = 1
+  EXPECT_NEAR(m.damage_weighted_length, 9.5 * h, 1e-12);  // + 0.5 x one cell
   EXPECT_NEAR(m.perforations[0].fracture_length, 2 * h, 1e-12);
   EXPECT_NEAR(m.perforations[1].fracture_length, 5 * h, 1e-12);
-  EXPECT_NEAR(m.perforations[0].radial_reach, 4 * h, 1e-12);  // (10,6)
+  EXPECT_NEAR(m.perforations[0].radial_reach, 4 * h, 1e-12);                // (10,6)
   EXPECT_NEAR(m.perforations[1].radial_reach, std::sqrt(13.0) * h, 1e-12);  // (4,9) and (8,9)
   EXPECT_NEAR(m.perforations[2].radial_reach, 2 * h, 1e-12);
   EXPECT_NEAR(m.radial_reach, 4 * h, 1e-12);  // the microcrack does not count
   // Edge ownership.
   assign_perforations(b.g.mesh, b.net, options());
   const std::size_t n = b.net.edges.size();
-  EXPECT_EQ(b.net.perforation[8], 0);      // first grown edge
-  EXPECT_EQ(b.net.perforation[n - 3], -1); // microcrack
-  EXPECT_EQ(b.net.perforation[n - 1], 2);  // the half-damaged edge touches perforation 2
+  EXPECT_EQ(b.net.perforation[8], 0);       // first grown edge
+  EXPECT_EQ(b.net.perforation[n - 3], -1);  // microcrack
+  EXPECT_EQ(b.net.perforation[n - 1], 2);   // the half-damaged edge touches perforation 2
   const auto growth = perforation_growth(b.g.mesh, b.net, options());
   EXPECT_NEAR(growth[0], 2 * h, 1e-12);
   EXPECT_NEAR(growth[1], 5 * h, 1e-12);
@@ -166,11 +166,13 @@ TEST(CrackMetrics, NoGrowthMeansNoActivationAndNoBreakdown) {
   Builder b;
   b.net.damaged_at.assign(b.net.edges.size(), 0.0);
   NetworkMetrics m;
-  activation_from_damage_times(b.g.mesh, b.net, options(), [](double) { return 1.0; }, m);
+  activation_from_damage_times(
+      b.g.mesh, b.net, options(), [](double) { return 1.0; }, m);
   EXPECT_TRUE(std::isnan(m.breakdown_pressure));
   for (const auto& p : m.perforations) EXPECT_TRUE(std::isnan(p.activation_time));
   Builder untimed;
-  EXPECT_THROW(activation_from_damage_times(untimed.g.mesh, untimed.net, options(), [](double) { return 1.0; }, m),
+  EXPECT_THROW(activation_from_damage_times(
+                   untimed.g.mesh, untimed.net, options(), [](double) { return 1.0; }, m),
                std::invalid_argument);
 }
 
@@ -271,7 +273,8 @@ TEST(CrackMetrics, ActivationTimeOfACrackStartedAheadOfTheTip) {
   b.path(9, 6, 1, 0, 1), b.net.damaged_at.push_back(2e-4);  // one element ahead of tip 0
   b.path(10, 6, 1, 0, 1), b.net.damaged_at.push_back(3e-4);
   NetworkMetrics m;
-  activation_from_damage_times(b.g.mesh, b.net, with_process_zone(), [](double t) { return 1e11 * t; }, m);
+  activation_from_damage_times(
+      b.g.mesh, b.net, with_process_zone(), [](double t) { return 1e11 * t; }, m);
   EXPECT_DOUBLE_EQ(m.perforations[0].activation_time, 3e-4);  // growth h at 2e-4, 2 h >= 1.5 h at 3e-4
   EXPECT_DOUBLE_EQ(m.breakdown_pressure, 30e6);
   EXPECT_TRUE(std::isnan(m.perforations[1].activation_time));

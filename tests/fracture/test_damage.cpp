@@ -102,10 +102,10 @@ TEST(Damage, InvalidArgumentsThrowInputError) {
 TEST(TargetDamage, TractionRampKinksAtOnsetAndStrength) {
   const double lo = 1e6, bar = 3e6;
   EXPECT_DOUBLE_EQ(traction_target_damage(0.999e6, lo, bar), 0.0);
-  EXPECT_DOUBLE_EQ(traction_target_damage(lo, lo, bar), 0.0);      // s = s_lo: start of the ramp
+  EXPECT_DOUBLE_EQ(traction_target_damage(lo, lo, bar), 0.0);  // s = s_lo: start of the ramp
   EXPECT_DOUBLE_EQ(traction_target_damage(2e6, lo, bar), 0.5);
   EXPECT_NEAR(traction_target_damage(bar * (1 - 1e-12), lo, bar), 1.0, 1e-11);
-  EXPECT_DOUBLE_EQ(traction_target_damage(bar, lo, bar), 1.0);     // s = s_bar: full target
+  EXPECT_DOUBLE_EQ(traction_target_damage(bar, lo, bar), 1.0);  // s = s_bar: full target
   EXPECT_DOUBLE_EQ(traction_target_damage(10 * bar, lo, bar), 1.0);
 }
 
@@ -119,15 +119,15 @@ TEST(TargetDamage, JumpRampKinksAtOnsetAndFullJump) {
 
 TEST(TargetDamage, CombinationIsCappedHypotenuseEq11) {
   EXPECT_DOUBLE_EQ(combine_target_damage(0.3, 0.4), 0.5);
-  EXPECT_DOUBLE_EQ(combine_target_damage(0.6, 0.8), 1.0);   // exactly on the cap
-  EXPECT_DOUBLE_EQ(combine_target_damage(0.8, 0.8), 1.0);   // sqrt(1.28) capped by min(., 1)
+  EXPECT_DOUBLE_EQ(combine_target_damage(0.6, 0.8), 1.0);  // exactly on the cap
+  EXPECT_DOUBLE_EQ(combine_target_damage(0.8, 0.8), 1.0);  // sqrt(1.28) capped by min(., 1)
   EXPECT_DOUBLE_EQ(combine_target_damage(0.0, 0.7), 0.7);
 }
 
 TEST(TargetDamage, EffectiveStressIgnoresCompressionAndWeighsShear) {
   EXPECT_DOUBLE_EQ(effective_stress({3e6, 4e6}, 1.0), 5e6);
-  EXPECT_DOUBLE_EQ(effective_stress({-3e6, 4e6}, 1.0), 4e6);  // <s^1>_+ = 0 under compression
-  EXPECT_DOUBLE_EQ(effective_stress({-3e6, -4e6}, 0.5), 2e6); // shear counts either way, times beta_s
+  EXPECT_DOUBLE_EQ(effective_stress({-3e6, 4e6}, 1.0), 4e6);   // <s^1>_+ = 0 under compression
+  EXPECT_DOUBLE_EQ(effective_stress({-3e6, -4e6}, 0.5), 2e6);  // shear counts either way, times beta_s
   EXPECT_DOUBLE_EQ(effective_stress({-1e6, 0.0}, 1.0), 0.0);
 }
 
@@ -137,12 +137,12 @@ TEST(TargetDamage, FrictionalShearDriveEqualsThePapersInTensionAndLosesMuTimesPr
   const auto f = ShearCriterion::frictional(1.0, 0.6);
   EXPECT_DOUBLE_EQ(effective_stress({3e6, 4e6}, f), 5e6);  // s_n >= 0: (8) as printed
   EXPECT_DOUBLE_EQ(effective_stress({3e6, 4e6}, f), effective_stress({3e6, 4e6}, 1.0));
-  EXPECT_DOUBLE_EQ(effective_stress({0.0, -4e6}, f), 4e6);  // no friction without contact pressure
+  EXPECT_DOUBLE_EQ(effective_stress({0.0, -4e6}, f), 4e6);     // no friction without contact pressure
   EXPECT_NEAR(effective_stress({-3e6, 4e6}, f), 2.2e6, 1e-6);  // 4 - 0.6 * 3
   EXPECT_NEAR(effective_stress({-3e6, -4e6}, ShearCriterion::frictional(0.5, 0.6)), 1.1e6, 1e-6);
   EXPECT_DOUBLE_EQ(effective_stress({-10e6, 4e6}, f), 0.0);  // friction 6 MPa holds 4 MPa of shear
   EXPECT_DOUBLE_EQ(effective_stress({-3e6, 4e6}, ShearCriterion::paper(1.0)), 4e6);  // paper: no friction
-  EXPECT_DOUBLE_EQ(shear_drive(-3e6, -4e6, ShearCriterion::paper(0.5)), 4e6);  // drive is before beta_s
+  EXPECT_DOUBLE_EQ(shear_drive(-3e6, -4e6, ShearCriterion::paper(0.5)), 4e6);        // drive is before beta_s
 }
 
 // The damage model's keys reach the target damage (10a): 2.2 MPa of

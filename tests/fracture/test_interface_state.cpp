@@ -10,9 +10,9 @@
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
+using Eigen::Vector2d;
 using sdg::Loading;
 using sdg::Material;
-using Eigen::Vector2d;
 
 namespace {
 const Vector2d Z(2500 * 2981.0, 2500 * 1826.0);
@@ -93,7 +93,7 @@ TEST(InterfacePointUpdate, ConstantTargetsGiveExactJumpDamageAndDissipation) {
 
 TEST(InterfacePointUpdate, TrapezoidalRuleAveragesStartAndEndTargetDamage) {
   DamageModel model;
-  model.delta_bar = 1.0;  // jump damage negligible here
+  model.delta_bar = 1.0;                  // jump damage negligible here
   model.shear_drive = ShearDrive::paper;  // shear counts whatever the compression
   model.beta_s = 1.0;
   const auto p0 = side({-5e6, 0.6e6}, {0, 0}), p1 = side({-5e6, 1.8e6}, {0, 0});  // stick contact: w = 0
@@ -189,14 +189,12 @@ TEST(Perforations, AreFullyDebondedAndCarryTheWellborePressure) {
   // Fluid work over a facet of an opening perforation: the pressure working on the opening.
   loading.ramp_time = 1e-12;  // p = 40 MPa at once
   CrackInterface flat(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
-  flat.advance_facet(e, v, 0.0, 1e-6, 0.0, traces);      // closed -> selects separation
-  flat.advance_facet(e, v, 1e-6, 2e-6, 0.0, [&](double xi, double t) {
-    return std::pair{rock, rock};
-  });
+  flat.advance_facet(e, v, 0.0, 1e-6, 0.0, traces);  // closed -> selects separation
+  flat.advance_facet(e, v, 1e-6, 2e-6, 0.0, [&](double xi, double t) { return std::pair{rock, rock}; });
   // Second facet: points at xi swept [(1-s) 1us, (1-s) 2us] in separation, p = 40 MPa:
   // fluid work p w^1 (1-s) 1us per length, mean (1-s) over the Gauss points = 1/2.
   const double w = 2 * (40e6 - 2.425e6) / Z[0];  // opening rate of the separation solution
-  const double first = 0.0;  // first facet: stick contact, no opening
+  const double first = 0.0;                      // first facet: stick contact, no opening
   EXPECT_NEAR(flat.fluid_work(), first + 40e6 * w * 0.5e-6 * edge_frame(g.mesh, e).length, 1e-9);
   EXPECT_NEAR(flat.dissipated_energy(), 0.0, 1e-12);  // s* = S: no dissipation
 }
@@ -206,8 +204,8 @@ TEST(Perforations, PressureEntersNewCracksOnlyWhenConnectedAndEnabled) {
   Loading loading;
   loading.peak_pressure = 40e6;
   const std::vector<double> strength(g.mesh.vertex_count(), 3e6);
-  const int grown = g.edge(6, 4, 7, 4);      // continues perforation 0 from its tip
-  const int isolated = g.edge(2, 7, 3, 7);   // a microcrack
+  const int grown = g.edge(6, 4, 7, 4);     // continues perforation 0 from its tip
+  const int isolated = g.edge(2, 7, 3, 7);  // a microcrack
   CrackInterface off(g.mesh, DamageModel{}, loading, strength);
   off.add_crack(grown, 0, 0);
   off.add_crack(isolated, 0, 0);

@@ -77,7 +77,7 @@ TEST(Nucleation, UniaxialCompressionGivesTwoConjugateShearRequests) {
   EXPECT_NEAR(requests[1].normal_angle, 3 * pi / 4, 1e-12);
   EXPECT_NEAR(requests[0].effective_stress, C / 2, 1e-6);
   EXPECT_NEAR(requests[1].effective_stress, C / 2, 1e-6);
-  EXPECT_TRUE(crack_requests(s, ShearCriterion::paper(1.0), 6e6).empty());  // below the strength: no request
+  EXPECT_TRUE(crack_requests(s, ShearCriterion::paper(1.0), 6e6).empty());      // below the strength: no request
   EXPECT_TRUE(effective_stress_maxima(s, ShearCriterion::paper(0.0)).empty());  // beta_s = 0: nothing drives damage
 }
 
@@ -145,12 +145,15 @@ TEST(Nucleation, BoundIsAboveEveryPlaneAndTightForUniaxialTension) {
     s << g(rng), xy, xy, g(rng);
     for (double beta : {0.0, 1.0, 2.0}) {
       const double bound = effective_stress_bound(s, ShearCriterion::paper(beta));
-      for (int i = 0; i < 180; ++i) ASSERT_LE(plane_effective_stress(s, i * pi / 180, ShearCriterion::paper(beta)), bound * (1 + 1e-12));
+      for (int i = 0; i < 180; ++i)
+        ASSERT_LE(plane_effective_stress(s, i * pi / 180, ShearCriterion::paper(beta)), bound * (1 + 1e-12));
       // The sampled maxima agree with a brute-force scan of 20000 planes.
       double brute = 0;
-      for (int i = 0; i < 20000; ++i) brute = std::max(brute, plane_effective_stress(s, i * pi / 20000, ShearCriterion::paper(beta)));
+      for (int i = 0; i < 20000; ++i)
+        brute = std::max(brute, plane_effective_stress(s, i * pi / 20000, ShearCriterion::paper(beta)));
       double best = 0;
-      for (const auto& m : effective_stress_maxima(s, ShearCriterion::paper(beta))) best = std::max(best, m.effective_stress);
+      for (const auto& m : effective_stress_maxima(s, ShearCriterion::paper(beta)))
+        best = std::max(best, m.effective_stress);
       ASSERT_NEAR(best, brute, 1e-6 * std::max(brute, 1.0)) << "beta " << beta;
     }
   }
@@ -254,7 +257,7 @@ TEST(Nucleation, FrictionalDriveBreaksTheHoleInTensionAtTheHubbertWillisPressure
     const auto at_axis = crack_requests(wall_stress(0.0, sigma_H, sigma_h, p_b * (1 + 1e-3)), criterion, T);
     ASSERT_EQ(at_axis.size(), 1u) << r_s;
     EXPECT_NEAR(line_misalignment(at_axis[0].crack_angle, 0.0), 0.0, 1e-9) << r_s;  // radial, along sigma_H
-    EXPECT_NEAR(at_axis[0].effective_stress, T + p_b * 1e-3, 1e-3 * T) << r_s;  // sigma_tt itself
+    EXPECT_NEAR(at_axis[0].effective_stress, T + p_b * 1e-3, 1e-3 * T) << r_s;      // sigma_tt itself
     // Across sigma_H (theta = 90 deg) the wall is still in compression.
     EXPECT_TRUE(crack_requests(wall_stress(pi / 2, sigma_H, sigma_h, p_b), criterion, T).empty()) << r_s;
   }

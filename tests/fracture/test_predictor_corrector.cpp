@@ -17,11 +17,11 @@
 #include <limits>
 #include <vector>
 
-#include "tensile_pulse.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
 #include "sdgfrac/fracture/damage.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/plane_wave.hpp"
+#include "tensile_pulse.hpp"
 
 using namespace sdgfrac;
 using namespace sdgfrac::fracture;
@@ -44,11 +44,11 @@ using pulse_test::CrackLine;
 }
 
 struct LineRun {
-  std::vector<double> front;   ///< the final front solution
-  std::vector<double> damage;  ///< D at every point of the line at the end time, edge by edge
-  std::vector<double> opening; ///< delta^1 at the same points [m]
-  std::vector<double> state;   ///< every field of every point, then the crack energies
-  double balance = 0;          ///< (E0 + W - K - U - D_diss) / E0
+  std::vector<double> front;    ///< the final front solution
+  std::vector<double> damage;   ///< D at every point of the line at the end time, edge by edge
+  std::vector<double> opening;  ///< delta^1 at the same points [m]
+  std::vector<double> state;    ///< every field of every point, then the crack energies
+  double balance = 0;           ///< (E0 + W - K - U - D_diss) / E0
   double max_damage = 0;
   double seconds = 0;
   double tents_per_vertex = 0;
@@ -56,15 +56,15 @@ struct LineRun {
 
 struct LineOptions {
   bool predictor_corrector = false;
-  bool trapezoidal_target = false;       ///< single solve, D_t by the trapezoidal rule (DamageModel flag alone)
+  bool trapezoidal_target = false;  ///< single solve, D_t by the trapezoidal rule (DamageModel flag alone)
   double safety = 0.9;
   int threads = 1;
-  double strength = 0.3e6;               ///< s_bar on every vertex [Pa]
-  double relaxation_time = 30e-6;        ///< tau_r [s]
-  bool add_cracks = true;                ///< the line's edges are bonded (D = 0) crack edges
-  bool tag_as_perforation = false;       ///< the line is a fully debonded perforation instead
+  double strength = 0.3e6;          ///< s_bar on every vertex [Pa]
+  double relaxation_time = 30e-6;   ///< tau_r [s]
+  bool add_cracks = true;           ///< the line's edges are bonded (D = 0) crack edges
+  bool tag_as_perforation = false;  ///< the line is a fully debonded perforation instead
   int n = 16;
-  int order = 1;                         ///< p of the spacetime basis
+  int order = 1;  ///< p of the spacetime basis
 };
 
 LineRun run_line(const LineOptions& o) {
@@ -167,8 +167,9 @@ TEST(PredictorCorrectorInterface, PredictionChangesNothingCommittedAndCorrectorU
     EXPECT_DOUBLE_EQ(predicted[q], advance_damage(0.0, 1.0, dt, damage.relaxation_time, damage.h_decay));
   }
   EXPECT_GT(predicted[0], 0.1);
-  EXPECT_DOUBLE_EQ(cracks.damage_at(e, 0.3, sdg::DamageView::predicted), 0.5 * predicted[0]);  // (D_old + D_pred)/2, D_old = 0
-  EXPECT_EQ(cracks.damage_at(e, 0.3), 0.0);                                 // the lagged damage is untouched
+  EXPECT_DOUBLE_EQ(cracks.damage_at(e, 0.3, sdg::DamageView::predicted),
+                   0.5 * predicted[0]);      // (D_old + D_pred)/2, D_old = 0
+  EXPECT_EQ(cracks.damage_at(e, 0.3), 0.0);  // the lagged damage is untouched
   cracks.correct(e, interval, traces);
   EXPECT_FALSE(cracks.has_prediction(e));
   for (const auto& p : cracks.crack(e).points) {
@@ -250,9 +251,10 @@ TEST(PredictorCorrectorSolve, DamageAndOpeningConvergeAtSecondOrderInTimeWhereTh
       d_err[scheme][level] = rms_difference(r.damage, reference.damage);
       w_err[scheme][level] = rms_difference(r.opening, reference.opening) / opening_scale;
       f_err[scheme][level] = front_difference(r.front, reference.front, z);
-      std::printf("safety %.3f (%2.0f tents per vertex) %-11s: D error %.3e, opening error %.3e, front error %.3e (%.1f s)\n",
-                  o.safety, r.tents_per_vertex, names[scheme], d_err[scheme][level], w_err[scheme][level],
-                  f_err[scheme][level], r.seconds);
+      std::printf(
+          "safety %.3f (%2.0f tents per vertex) %-11s: D error %.3e, opening error %.3e, front error %.3e (%.1f s)\n",
+          o.safety, r.tents_per_vertex, names[scheme], d_err[scheme][level], w_err[scheme][level], f_err[scheme][level],
+          r.seconds);
     }
   }
   // Observed orders over s -> s/4 (two halvings).
@@ -296,9 +298,10 @@ TEST(PredictorCorrectorSolve, EnergyBalanceOfAFracturingRunIsNoWorse) {
   const LineRun lagged = run_line(o);
   o.predictor_corrector = true;
   const LineRun pc = run_line(o);
-  std::printf("energy balance residual (E0 + W - K - U - D)/E0: intact %.4e; fracturing line (max D %.3f / %.3f): "
-              "lagged %.4e, predictor-corrector %.4e\n",
-              intact.balance, lagged.max_damage, pc.max_damage, lagged.balance, pc.balance);
+  std::printf(
+      "energy balance residual (E0 + W - K - U - D)/E0: intact %.4e; fracturing line (max D %.3f / %.3f): "
+      "lagged %.4e, predictor-corrector %.4e\n",
+      intact.balance, lagged.max_damage, pc.max_damage, lagged.balance, pc.balance);
   EXPECT_GT(pc.max_damage, 0.9);
   // The residual is the upwind scheme's numerical dissipation plus the
   // time quadrature of the interface bookkeeping; the corrector must not add to it.
@@ -317,8 +320,6 @@ TEST(PredictorCorrectorSolve, OneAndTwoThreadsGiveTheSameBits) {
   ASSERT_TRUE(same_bits(one.front, two.front));
   EXPECT_GT(one.max_damage, 0.1);
 }
-
-
 
 TEST(PredictorCorrectorSolve, RunRefusesAnEdgeModelThatCannotPredict) {
   // A model with only the single-solve interface (can_predict() false): the

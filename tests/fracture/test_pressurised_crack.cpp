@@ -30,7 +30,8 @@ struct CrackedSquare {
     for (const auto& e : mesh.edges) {
       const auto& p = mesh.vertices[e.vertices[0]];
       const auto& q = mesh.vertices[e.vertices[1]];
-      if (std::abs(p.y()) < 1e-12 && std::abs(q.y()) < 1e-12 && std::abs(p.x()) <= a + 1e-12 && std::abs(q.x()) <= a + 1e-12)
+      if (std::abs(p.y()) < 1e-12 && std::abs(q.y()) < 1e-12 && std::abs(p.x()) <= a + 1e-12 &&
+          std::abs(q.x()) <= a + 1e-12)
         tagged.push_back({e.vertices[0], e.vertices[1], mesh::EdgeTag::perforation, 0});
     }
     mesh::build_topology(mesh, tagged);
@@ -75,12 +76,13 @@ TEST(PressurisedCrack, FluidWorkOnTheOpeningBecomesKineticPlusStrainEnergy) {
     ASSERT_EQ(geo.crack.size(), 8u << level);
     r = run_crack(geo, loading, end);
     residual[level] = (r.fluid_work + r.boundary_work - r.kinetic - r.strain - r.dissipated) / r.fluid_work;
-    std::printf("%dx%d: fluid work %.5e J/m, boundary work %.3e, K + U %.5e, dissipated %.3e; (W - K - U - D)/W = %.4f\n",
-                16 << level, 16 << level, r.fluid_work, r.boundary_work, r.kinetic + r.strain, r.dissipated, residual[level]);
+    std::printf(
+        "%dx%d: fluid work %.5e J/m, boundary work %.3e, K + U %.5e, dissipated %.3e; (W - K - U - D)/W = %.4f\n",
+        16 << level, 16 << level, r.fluid_work, r.boundary_work, r.kinetic + r.strain, r.dissipated, residual[level]);
   }
   const double stored = r.kinetic + r.strain;
-  EXPECT_LT(residual[1], 0.75 * residual[0]);  // the imbalance is discretisation error: it falls with h
-  EXPECT_GT(r.fluid_work, 0.0);  // the pressure works on an opening crack
+  EXPECT_LT(residual[1], 0.75 * residual[0]);           // the imbalance is discretisation error: it falls with h
+  EXPECT_GT(r.fluid_work, 0.0);                         // the pressure works on an opening crack
   EXPECT_NEAR(r.dissipated, 0.0, 1e-9 * r.fluid_work);  // D = 1, s* = S
   // Upwind SDG dissipates a little numerically: stored energy within 5 % below the work.
   EXPECT_LE(stored, 1.001 * (r.fluid_work + r.boundary_work));

@@ -34,8 +34,8 @@ double ks_statistic(std::vector<double> sample, double A, const Nucleation& law)
   const double n = static_cast<double>(sample.size());
   double d = 0.0;
   for (std::size_t i = 0; i < sample.size(); ++i) {
-    const double F = paper_cdf(sample[i], A, law.weibull_modulus, law.weibull_scale, law.weibull_min,
-                               law.weibull_reference_area);
+    const double F =
+        paper_cdf(sample[i], A, law.weibull_modulus, law.weibull_scale, law.weibull_min, law.weibull_reference_area);
     d = std::max({d, (i + 1) / n - F, F - i / n});
   }
   return d;

@@ -9,6 +9,7 @@
 //
 // Corpus: *.toml (campaign or realisation specs) and *.set (one key=value per line).
 // Same seed and iterations => same inputs.
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,7 +19,6 @@
 #include <random>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "sdgfrac/campaign/campaign_spec.hpp"
@@ -38,15 +38,91 @@ struct Seed {
 
 /// Tokens that reach the checks: keys, units, extreme numbers, TOML syntax.
 std::vector<std::string> dictionary() {
-  std::vector<std::string> d = {
-      "1e308", "-1e308", "1e-310", "5e-324", "4294967297", "18446744073709551616", "9223372036854775807",
-      "-9223372036854775808", "0", "-0", "nan", "inf", "-inf", "1e400", "0x10", "1_000", "+", "-", ".",
-      "us", "ms", "ns", "s", "h", "min", "m", "mm", "um", "cm", "Pa", "kPa", "MPa", "GPa", "deg", "rad",
-      "m/s", "km/s", "kg/m^3", "m^2", "\"", "'", "[", "]", "{", "}", "=", ",", "\n", "\t", "\\u0000",
-      "\\n", "[[", "]]", "[grid]", "[sample.", "[campaign]", "[store]", "[seeds]", "distribution = \"uniform\"",
-      "low", "high", "mean", "std_dev", "shape", "scale", "location", "master_seed", "realisations_per_point",
-      "wall_time_limit", "workers", "perturb_mesh", "bulk", "true", "false", "weibull", "deterministic",
-      "absorbing", "traction", "\"fields\"", "#", "\"\"\"", "'''", "\r\n", "\x01", std::string(1, '\0')};
+  std::vector<std::string> d = {"1e308",
+                                "-1e308",
+                                "1e-310",
+                                "5e-324",
+                                "4294967297",
+                                "18446744073709551616",
+                                "9223372036854775807",
+                                "-9223372036854775808",
+                                "0",
+                                "-0",
+                                "nan",
+                                "inf",
+                                "-inf",
+                                "1e400",
+                                "0x10",
+                                "1_000",
+                                "+",
+                                "-",
+                                ".",
+                                "us",
+                                "ms",
+                                "ns",
+                                "s",
+                                "h",
+                                "min",
+                                "m",
+                                "mm",
+                                "um",
+                                "cm",
+                                "Pa",
+                                "kPa",
+                                "MPa",
+                                "GPa",
+                                "deg",
+                                "rad",
+                                "m/s",
+                                "km/s",
+                                "kg/m^3",
+                                "m^2",
+                                "\"",
+                                "'",
+                                "[",
+                                "]",
+                                "{",
+                                "}",
+                                "=",
+                                ",",
+                                "\n",
+                                "\t",
+                                "\\u0000",
+                                "\\n",
+                                "[[",
+                                "]]",
+                                "[grid]",
+                                "[sample.",
+                                "[campaign]",
+                                "[store]",
+                                "[seeds]",
+                                "distribution = \"uniform\"",
+                                "low",
+                                "high",
+                                "mean",
+                                "std_dev",
+                                "shape",
+                                "scale",
+                                "location",
+                                "master_seed",
+                                "realisations_per_point",
+                                "wall_time_limit",
+                                "workers",
+                                "perturb_mesh",
+                                "bulk",
+                                "true",
+                                "false",
+                                "weibull",
+                                "deterministic",
+                                "absorbing",
+                                "traction",
+                                "\"fields\"",
+                                "#",
+                                "\"\"\"",
+                                "'''",
+                                "\r\n",
+                                "\x01",
+                                std::string(1, '\0')};
   for (const auto& k : spec::realisation_keys()) {
     d.push_back(k.key);
     d.push_back("\"" + k.key + "\"");
@@ -76,9 +152,7 @@ class Mutator {
           if (!s.empty()) s.erase(below(s.size()), 1 + below(16));
           break;
         case 3:  // insert a dictionary token
-        case 4:
-          s.insert(at, dict_[below(dict_.size())]);
-          break;
+        case 4: s.insert(at, dict_[below(dict_.size())]); break;
         case 5: {  // replace a number-like run with a dictionary token
           std::size_t b = at;
           while (b < s.size() && (std::isdigit(static_cast<unsigned char>(s[b])) || s[b] == '.' || s[b] == 'e')) ++b;
@@ -125,7 +199,8 @@ std::string exercise(const std::string& input, bool assignments, const fs::path&
         campaign::parse_campaign_spec(input, "fuzz.toml");
         ++accepted;
       } catch (const InputError& e) {
-        if (std::string(e.what()).find('\n') != std::string::npos) return "multi-line message: " + std::string(e.what());
+        if (std::string(e.what()).find('\n') != std::string::npos)
+          return "multi-line message: " + std::string(e.what());
       }
       {
         std::ofstream out(scratch, std::ios::binary | std::ios::trunc);
@@ -158,10 +233,14 @@ int main(int argc, char** argv) {
   fs::path failures = fs::temp_directory_path() / "sdgfrac-fuzz-failures";
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string opt = argv[i], value = argv[i + 1];
-    if (opt == "--iterations") iterations = std::stol(value);
-    else if (opt == "--seconds") seconds = std::stod(value);
-    else if (opt == "--seed") seed = std::stoull(value);
-    else if (opt == "--failures") failures = value;
+    if (opt == "--iterations")
+      iterations = std::stol(value);
+    else if (opt == "--seconds")
+      seconds = std::stod(value);
+    else if (opt == "--seed")
+      seed = std::stoull(value);
+    else if (opt == "--failures")
+      failures = value;
     else {
       std::cerr << "spec_fuzz: unknown option " << opt << "\n";
       return 2;

@@ -27,7 +27,8 @@ TEST(MeshLimits, TriangleEstimateIsWithinAFactorOfTwoOfTheMesh) {
     m.h_max = c.h_max;
     const double estimate = estimated_triangle_count(g, m);
     const double actual = static_cast<double>(make_wellbore_mesh(g, m).triangle_count());
-    std::printf("%g %g %g: estimate %g actual %g ratio %g\n", c.domain_size, c.h_min, c.h_max, estimate, actual, estimate / actual);
+    std::printf("%g %g %g: estimate %g actual %g ratio %g\n", c.domain_size, c.h_min, c.h_max, estimate, actual,
+                estimate / actual);
     EXPECT_GT(estimate, 0.5 * actual) << "domain " << c.domain_size << " h " << c.h_min << ".." << c.h_max;
     EXPECT_LT(estimate, 2.0 * actual) << "domain " << c.domain_size << " h " << c.h_min << ".." << c.h_max;
   }

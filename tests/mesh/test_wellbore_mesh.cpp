@@ -62,7 +62,8 @@ TEST(WellboreMesh, ConformingEveryInteriorEdgeHasTwoTrianglesOfOppositeOrientati
 TEST(WellboreMesh, MinimumAngleAtLeastTwentyFiveDegrees) {
   const Mesh& mesh = default_mesh();
   double smallest = std::numbers::pi;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) smallest = std::min(smallest, triangle_min_angle(mesh, int(t)));
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    smallest = std::min(smallest, triangle_min_angle(mesh, int(t)));
   EXPECT_GE(smallest * 180 / std::numbers::pi, 25.0 - 1e-9);
 }
 
@@ -141,9 +142,7 @@ TEST(WellboreMesh, BoundaryTagsMatchGeometry) {
         wall_length += len;
         break;
       case EdgeTag::interior:
-      case EdgeTag::perforation:
-        EXPECT_NE(e.triangles[1], -1);
-        break;
+      case EdgeTag::perforation: EXPECT_NE(e.triangles[1], -1); break;
     }
   }
   EXPECT_NEAR(outer_length, 8.0, 1e-12);

@@ -52,8 +52,8 @@ TEST(AffineTarget, SeparationMapReproducesSeparationTarget) {
 
 TEST(AffineTarget, ProbingIdentifiesTheClosedForms) {
   const Vector2d z(rho * cd, rho * cs), S(-3e6, 0.0);
-  const AffineTarget probed = probe_affine(
-      [&](const RiemannSide& p, const RiemannSide& m) { return separation_target(p, m, S); }, z);
+  const AffineTarget probed =
+      probe_affine([&](const RiemannSide& p, const RiemannSide& m) { return separation_target(p, m, S); }, z);
   const AffineTarget exact = separation_affine(z, z, S);
   EXPECT_LT((probed.jacobian - exact.jacobian).cwiseAbs().maxCoeff(), 1e-15 * z[0]);
   EXPECT_LT((probed.offset - exact.offset).cwiseAbs().maxCoeff(), 1e-9);

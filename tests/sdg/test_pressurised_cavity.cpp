@@ -86,9 +86,9 @@ TEST(BesselK, ApproachesItsAsymptoticExpansionForLargeArguments) {
 
 TEST(LaplaceInversion, BothMethodsInvertTransformsWithKnownOriginals) {
   const LaplaceTransform unit_step = [](Complex s) { return 1.0 / s; };
-  const LaplaceTransform decay = [](Complex s) { return 1.0 / (s + 2.0); };                  // e^{-2t}
-  const LaplaceTransform root = [](Complex s) { return 1.0 / std::sqrt(s); };                // 1 / sqrt(pi t)
-  const LaplaceTransform ramp_bend = [](Complex s) { return 1.0 / (s * s * (s + 1.0)); };    // t - 1 + e^{-t}
+  const LaplaceTransform decay = [](Complex s) { return 1.0 / (s + 2.0); };                // e^{-2t}
+  const LaplaceTransform root = [](Complex s) { return 1.0 / std::sqrt(s); };              // 1 / sqrt(pi t)
+  const LaplaceTransform ramp_bend = [](Complex s) { return 1.0 / (s * s * (s + 1.0)); };  // t - 1 + e^{-t}
   for (double t : {0.01, 0.5, 2.0, 7.0}) {
     for (auto invert : {invert_talbot, invert_euler}) {
       auto inv = [&](const LaplaceTransform& f) { return invert(f, t, invert == invert_talbot ? 20 : 15); };

@@ -32,7 +32,8 @@ TEST(Riemann, BondedTractionForIdenticalSidesIsAverageTractionPlusHalfImpedanceT
     const RiemannTarget t = sdgfrac::sdg::bonded_target(plus, minus);
     for (int i = 0; i < 2; ++i) {
       const double z = plus.impedance[i];
-      const double expected = 0.5 * (plus.traction[i] + minus.traction[i]) + 0.5 * z * (minus.velocity[i] - plus.velocity[i]);
+      const double expected =
+          0.5 * (plus.traction[i] + minus.traction[i]) + 0.5 * z * (minus.velocity[i] - plus.velocity[i]);
       EXPECT_NEAR(t.traction[i], expected, 1e-9 * std::abs(expected) + 1e-6);
       EXPECT_EQ(t.velocity_plus[i], t.velocity_minus[i]);
     }

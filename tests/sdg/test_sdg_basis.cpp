@@ -61,7 +61,8 @@ TEST(BernsteinBasis, SizesAndPartitionOfUnity) {
     EXPECT_EQ(static_cast<int>(triangle_multi_indices(p).size()), triangle_basis_size(p));
     const Eigen::Vector4d l(0.1, 0.2, 0.3, 0.4);
     EXPECT_NEAR(tet_bernstein(p, l).sum(), 1.0, 1e-14);
-    // The sum of all derivatives w.r.t. lambda_k is the derivative of 1 along... each column sums to p (lambda-homogeneous)
+    // The sum of all derivatives w.r.t. lambda_k is the derivative of 1 along... each column sums to p
+    // (lambda-homogeneous)
     const Eigen::MatrixXd d = tet_bernstein_lambda_derivatives(p, l);
     EXPECT_NEAR((d * l).sum(), p, 1e-12);  // Euler's identity for degree-p homogeneous polynomials
   }
@@ -141,7 +142,8 @@ TEST(PlaneWave, ExactSolutionsSatisfyTheEquationsByFiniteDifferences) {
     const State dy = (wave(x + Eigen::Vector2d(0, h), t) - wave(x - Eigen::Vector2d(0, h), t)) / (2 * h);
     // A dq/dt + Phi_x dq/dx + Phi_y dq/dy = 0
     const State residual = m.time_matrix() * dt + m.flux_matrix({1, 0, 0}) * dx + m.flux_matrix({0, 1, 0}) * dy;
-    const State scale = (m.time_matrix() * dt).cwiseAbs() + (m.flux_matrix({1, 0, 0}) * dx).cwiseAbs() + State::Constant(1e-30);
+    const State scale =
+        (m.time_matrix() * dt).cwiseAbs() + (m.flux_matrix({1, 0, 0}) * dx).cwiseAbs() + State::Constant(1e-30);
     for (int i = 0; i < 5; ++i) EXPECT_LT(std::abs(residual[i]), 1e-5 * scale.maxCoeff()) << i;
   }
 }

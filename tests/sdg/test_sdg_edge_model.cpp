@@ -41,8 +41,9 @@ class MidlineCrack : public EdgeTargetModel {
     swept[sweep.edge] += 0.5 * ((sweep.upper_at_0 - sweep.lower_at_0) + (sweep.upper_at_1 - sweep.lower_at_1));
     RiemannSide p, m;
     sweep.traces(0.5, 0.5 * (sweep.t_old(0.5) + sweep.t_new(0.5)), p, m);
-    max_opening_rate = std::max(max_opening_rate, std::abs(target(EdgePoint{}, p, m, DamageView::committed).velocity_minus[0] -
-                                                           target(EdgePoint{}, p, m, DamageView::committed).velocity_plus[0]));
+    max_opening_rate =
+        std::max(max_opening_rate, std::abs(target(EdgePoint{}, p, m, DamageView::committed).velocity_minus[0] -
+                                            target(EdgePoint{}, p, m, DamageView::committed).velocity_plus[0]));
   }
   std::map<int, double> swept;
   double max_opening_rate = 0;
@@ -53,8 +54,9 @@ class MidlineCrack : public EdgeTargetModel {
   double s_;
 };
 
-std::vector<double> run_with(const Mesh& mesh, EdgeTargetModel* model, std::function<State(const sdgfrac::mesh::Point&)> init,
-                             BoundaryCondition outer, double end_time) {
+std::vector<double> run_with(const Mesh& mesh, EdgeTargetModel* model,
+                             std::function<State(const sdgfrac::mesh::Point&)> init, BoundaryCondition outer,
+                             double end_time) {
   RunSetup setup;
   setup.mesh = &mesh;
   setup.initial = std::move(init);
@@ -145,8 +147,11 @@ double capacitance_vs_dense_difference(const Mesh& mesh, int order, EdgeTargetMo
   fa.project(mesh, pulse);
   fb.project(mesh, pulse);
   TwoSolvers both(*a, *b, fa, fb);
-  PitchOptions options{.wave_speed = fast.medium.dilatational_speed(), .safety = 0.9, .end_time = 0.2 / 2981.0,
-                       .flat_times = {}, .threads = 1};
+  PitchOptions options{.wave_speed = fast.medium.dilatational_speed(),
+                       .safety = 0.9,
+                       .end_time = 0.2 / 2981.0,
+                       .flat_times = {},
+                       .threads = 1};
   advance_front(mesh, options, both);
   return max_relative_difference(fb.data(), fa.data());
 }
@@ -154,8 +159,7 @@ double capacitance_vs_dense_difference(const Mesh& mesh, int order, EdgeTargetMo
 
 TEST(TentSystem, CapacitanceSolveAgreesWithDenseSolveOfTheAssembledTentMatrix) {
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 5, 5);
-  for (int order : {1, 2})
-    EXPECT_LT(capacitance_vs_dense_difference(mesh, order, nullptr), 1e-11) << "order " << order;
+  for (int order : {1, 2}) EXPECT_LT(capacitance_vs_dense_difference(mesh, order, nullptr), 1e-11) << "order " << order;
 }
 
 // A separated crack: its facets do not couple the two sides at all (rank 0).
@@ -167,8 +171,7 @@ TEST(TentSystem, CapacitanceSolveAgreesWithDenseSolveOfTheAssembledTentMatrix) {
 TEST(TentSystem, CapacitanceSolveWithSeparatedModelFacetsAgreesWithDenseSolve) {
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
   MidlineCrack crack(mesh, true, -1e5);
-  for (int order : {1, 2})
-    EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
+  for (int order : {1, 2}) EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
 }
 
 namespace {
@@ -194,8 +197,7 @@ class CrossCoupledCrack : public EdgeTargetModel {
 TEST(TentSystem, CapacitanceSolveWithRankFourModelFacetsAgreesWithDenseSolve) {
   const Mesh mesh = sdgfrac::mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
   CrossCoupledCrack crack(mesh);
-  for (int order : {1, 2})
-    EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
+  for (int order : {1, 2}) EXPECT_LT(capacitance_vs_dense_difference(mesh, order, &crack), 1e-9) << "order " << order;
 }
 
 // A model that declares a uniform jacobian (one map per facet, the kernel's
@@ -206,7 +208,8 @@ class BlendedCrack : public EdgeTargetModel {
   BlendedCrack(const Mesh& m, bool uniform) : mesh_(m), uniform_(uniform) {}
   bool overrides(int e) const override { return on_midline(mesh_, e); }
   bool uniform_jacobian(int, DamageView) const override { return uniform_; }
-  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus, DamageView) const override {
+  RiemannTarget target(const EdgePoint& at, const RiemannSide& plus, const RiemannSide& minus,
+                       DamageView) const override {
     const RiemannTarget b = bonded_target(plus, minus);
     const RiemannTarget s = separation_target(plus, minus, Eigen::Vector2d(-2e5 * (1 + 1e4 * at.t), 0.0));
     RiemannTarget t;  // (5) with D = 0.4

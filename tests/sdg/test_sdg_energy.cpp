@@ -107,7 +107,8 @@ TEST(EnergyBalance, EnergyGainIsTheBoundaryWorkLessANonNegativeSmallDissipation)
   ASSERT_EQ(h.size(), 5u);
   for (std::size_t i = 1; i < h.size(); ++i) {
     const double gain = h[i].kinetic + h[i].strain - h[0].kinetic - h[0].strain;
-    std::printf("  t = %.2f m/c_d: energy gain %.5e J/m, boundary work %.5e J/m\n", h[i].time * cd, gain, h[i].boundary_work);
+    std::printf("  t = %.2f m/c_d: energy gain %.5e J/m, boundary work %.5e J/m\n", h[i].time * cd, gain,
+                h[i].boundary_work);
     EXPECT_GT(h[i].boundary_work, 0.0);
     EXPECT_LE(gain, h[i].boundary_work * (1 + 1e-12));
     EXPECT_GE(gain, 0.95 * h[i].boundary_work);
@@ -146,12 +147,13 @@ AuditedRun audited_run(const sdgfrac::mesh::Mesh& mesh, int order, EdgeTargetMod
   setup.order = order;
   setup.threads = threads;
   setup.initial = pulse;
-  setup.boundary.outer = absorbing ? BoundaryCondition::absorbing([](const sdgfrac::mesh::Point&, double) {
-                                       State q;
-                                       q << -1e6, -2e6, 0.0, 0.0, 0.0;
-                                       return q;
-                                     })
-                                   : BoundaryCondition::pressure([](double t) { return 2e6 * std::min(t / 1e-4, 1.0); });
+  setup.boundary.outer = absorbing
+                             ? BoundaryCondition::absorbing([](const sdgfrac::mesh::Point&, double) {
+                                 State q;
+                                 q << -1e6, -2e6, 0.0, 0.0, 0.0;
+                                 return q;
+                               })
+                             : BoundaryCondition::pressure([](double t) { return 2e6 * std::min(t / 1e-4, 1.0); });
   setup.edge_model = model;
   setup.energy_audit = true;
   ElastodynamicsRun run(setup);

@@ -39,12 +39,17 @@ TEST(Kirsch, HoopStressAtTheWallIsTheClassicalConcentration) {
 
 TEST(Kirsch, StressIsInEquilibriumByFiniteDifferences) {
   const double h = 1e-6;
-  for (const Eigen::Vector2d& x : {Eigen::Vector2d(0.13, 0.05), Eigen::Vector2d(-0.2, 0.31), Eigen::Vector2d(0.05, -0.12)}) {
-    const State dx = (kirsch_state(anisotropic, a, x + Eigen::Vector2d(h, 0)) - kirsch_state(anisotropic, a, x - Eigen::Vector2d(h, 0))) / (2 * h);
-    const State dy = (kirsch_state(anisotropic, a, x + Eigen::Vector2d(0, h)) - kirsch_state(anisotropic, a, x - Eigen::Vector2d(0, h))) / (2 * h);
+  for (const Eigen::Vector2d& x :
+       {Eigen::Vector2d(0.13, 0.05), Eigen::Vector2d(-0.2, 0.31), Eigen::Vector2d(0.05, -0.12)}) {
+    const State dx = (kirsch_state(anisotropic, a, x + Eigen::Vector2d(h, 0)) -
+                      kirsch_state(anisotropic, a, x - Eigen::Vector2d(h, 0))) /
+                     (2 * h);
+    const State dy = (kirsch_state(anisotropic, a, x + Eigen::Vector2d(0, h)) -
+                      kirsch_state(anisotropic, a, x - Eigen::Vector2d(0, h))) /
+                     (2 * h);
     const double scale = anisotropic.sigma_H() / a;  // typical stress gradient
-    EXPECT_NEAR(dx[0] + dy[2], 0.0, 1e-6 * scale);  // d sxx/dx + d sxy/dy
-    EXPECT_NEAR(dx[2] + dy[1], 0.0, 1e-6 * scale);  // d sxy/dx + d syy/dy
+    EXPECT_NEAR(dx[0] + dy[2], 0.0, 1e-6 * scale);   // d sxx/dx + d sxy/dy
+    EXPECT_NEAR(dx[2] + dy[1], 0.0, 1e-6 * scale);   // d sxy/dx + d syy/dy
   }
 }
 
@@ -53,8 +58,12 @@ TEST(Kirsch, LameFieldLoadsTheWallWithThePressureAndIsInEquilibrium) {
   const Eigen::Vector2d n(std::cos(0.7), std::sin(0.7));
   EXPECT_NEAR((traction(lame_pressure_state(p, a, a * n), n) + p * n).norm(), 0.0, 1e-3);
   const Eigen::Vector2d x(0.15, -0.07);
-  const State dx = (lame_pressure_state(p, a, x + Eigen::Vector2d(h, 0)) - lame_pressure_state(p, a, x - Eigen::Vector2d(h, 0))) / (2 * h);
-  const State dy = (lame_pressure_state(p, a, x + Eigen::Vector2d(0, h)) - lame_pressure_state(p, a, x - Eigen::Vector2d(0, h))) / (2 * h);
+  const State dx =
+      (lame_pressure_state(p, a, x + Eigen::Vector2d(h, 0)) - lame_pressure_state(p, a, x - Eigen::Vector2d(h, 0))) /
+      (2 * h);
+  const State dy =
+      (lame_pressure_state(p, a, x + Eigen::Vector2d(0, h)) - lame_pressure_state(p, a, x - Eigen::Vector2d(0, h))) /
+      (2 * h);
   EXPECT_NEAR(dx[0] + dy[2], 0.0, 1e-6 * p / a);
   EXPECT_NEAR(dx[2] + dy[1], 0.0, 1e-6 * p / a);
 }

@@ -42,9 +42,11 @@ RunSetup wellbore_setup(const InSituStress& in_situ, bool absorbing, std::functi
   setup.mesh = &coarse_wellbore_mesh();
   auto kirsch = [in_situ, a](const mesh::Point& x) { return kirsch_state(in_situ, a, x); };
   setup.initial = kirsch;
-  setup.boundary.outer = absorbing ? BoundaryCondition::absorbing([kirsch](const mesh::Point& x, double) { return kirsch(x); })
-                                   : BoundaryCondition::traction_free();
-  setup.boundary.wellbore = wall_pressure ? BoundaryCondition::pressure(wall_pressure) : BoundaryCondition::traction_free();
+  setup.boundary.outer =
+      absorbing ? BoundaryCondition::absorbing([kirsch](const mesh::Point& x, double) { return kirsch(x); })
+                : BoundaryCondition::traction_free();
+  setup.boundary.wellbore =
+      wall_pressure ? BoundaryCondition::pressure(wall_pressure) : BoundaryCondition::traction_free();
   return setup;
 }
 
@@ -54,14 +56,16 @@ TEST(WellboreAtRest, KirschStateWithAbsorbingFarFieldStaysAtRest) {
   const InSituStress in_situ{2.425e6, 1.5};
   ElastodynamicsRun run(wellbore_setup(in_situ, true, {}));
   const Material mat;
-  const double v_scale = in_situ.sigma_H() / (mat.density * mat.dilatational_speed());  // velocity of a wave of amplitude sigma_H
+  const double v_scale =
+      in_situ.sigma_H() / (mat.density * mat.dilatational_speed());  // velocity of a wave of amplitude sigma_H
   MaxVelocity obs;
   run.run(400e-6, {100e-6, 200e-6, 300e-6}, &obs);
   // The P1 projection of the Kirsch field jumps across edges by O(h^2 sigma / a^2)
   // near the hole; those jumps radiate velocities of about (jump) / (2 Z),
   // here < 1 % of sigma_H / Z, which leave through the absorbing boundary.
   for (std::size_t i = 0; i < obs.at.size(); ++i) {
-    std::printf("  t = %3zu us: max |v| = %.3e m/s (%.2e of sigma_H / Z)\n", (i + 1) * 100, obs.at[i], obs.at[i] / v_scale);
+    std::printf("  t = %3zu us: max |v| = %.3e m/s (%.2e of sigma_H / Z)\n", (i + 1) * 100, obs.at[i],
+                obs.at[i] / v_scale);
     EXPECT_LT(obs.at[i], 1.5e-2 * v_scale);
   }
   EXPECT_LT(obs.at.back(), 0.5 * obs.at.front());  // decaying, not growing

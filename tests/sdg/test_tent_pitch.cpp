@@ -26,8 +26,11 @@ constexpr double c_d = 2981.0;  // m/s, docs/design.md, "Problem and defaults"
 class CheckingCallback : public TentSolveCallback {
  public:
   CheckingCallback(const mesh::Mesh& m, const PitchOptions& options, double progress_factor)
-      : mesh_(m), options_(options), slope_(options.safety / options.wave_speed),
-        gamma_(progress_factor), times_(m.vertex_count(), 0.0) {}
+      : mesh_(m),
+        options_(options),
+        slope_(options.safety / options.wave_speed),
+        gamma_(progress_factor),
+        times_(m.vertex_count(), 0.0) {}
 
   void solve(const Tent& tent) override {
     ++tents;
@@ -99,10 +102,11 @@ void expect_causal_progress_to_end(const mesh::Mesh& m, const PitchOptions& opti
   CheckingCallback check(m, options, default_progress_factor);
   const PitchStatistics stats = advance_front(m, options, check);
   const double ideal = ideal_tent_count(m, options.end_time, options.safety / options.wave_speed);
-  std::printf("[ %s ] %zu vertices, %zu triangles: %lld tents (%.2f x ideal), max slope / s = %.15f, "
-              "max raised slope / (gamma s) = %.6f\n",
-              name, m.vertex_count(), m.triangle_count(), static_cast<long long>(stats.tents),
-              stats.tents / ideal, check.max_slope_ratio, check.max_raised_slope_ratio);
+  std::printf(
+      "[ %s ] %zu vertices, %zu triangles: %lld tents (%.2f x ideal), max slope / s = %.15f, "
+      "max raised slope / (gamma s) = %.6f\n",
+      name, m.vertex_count(), m.triangle_count(), static_cast<long long>(stats.tents), stats.tents / ideal,
+      check.max_slope_ratio, check.max_raised_slope_ratio);
   EXPECT_EQ(stats.tents, check.tents);
   EXPECT_EQ(stats.tetrahedra, check.tetrahedra);
   EXPECT_EQ(check.bad_ids, 0);
@@ -125,8 +129,8 @@ void expect_causal_progress_to_end(const mesh::Mesh& m, const PitchOptions& opti
 }
 
 TEST(TentPitch, StarIsCounterClockwiseAndEdgeTrianglesAreLeftAndRight) {
-  for (const mesh::Mesh& m : {testing::poor_mesh(8, 6, 3.0, 0.6, 0.2, 7),
-                              mesh::make_wellbore_mesh({}, {.h_min = 0.02, .h_max = 0.2})}) {
+  for (const mesh::Mesh& m :
+       {testing::poor_mesh(8, 6, 3.0, 0.6, 0.2, 7), mesh::make_wellbore_mesh({}, {.h_min = 0.02, .h_max = 0.2})}) {
     int closed = 0, open = 0;
     for (int v = 0; v < static_cast<int>(m.vertex_count()); ++v) {
       const VertexStar star = vertex_star(m, v);
@@ -189,7 +193,8 @@ TEST(TentPitch, CausalEveryPitchAndReachesEndTimeOnGradedShearedDistortedMesh) {
 TEST(TentPitch, CausalEveryPitchAndReachesEndTimeOnObtuseMesh) {
   const mesh::Mesh m = testing::obtuse_mesh(20, 30, 2.0);
   double largest = 0.0;
-  for (int t = 0; t < static_cast<int>(m.triangle_count()); ++t) largest = std::max(largest, testing::largest_angle(m, t));
+  for (int t = 0; t < static_cast<int>(m.triangle_count()); ++t)
+    largest = std::max(largest, testing::largest_angle(m, t));
   std::printf("[ obtuse mesh ] largest angle %.1f degrees\n", largest * 180 / std::numbers::pi);
   ASSERT_GT(largest, 150.0 * std::numbers::pi / 180);
   PitchOptions options{.wave_speed = c_d, .safety = 1.0, .end_time = 2e-3, .flat_times = {}, .threads = 1};
@@ -198,8 +203,11 @@ TEST(TentPitch, CausalEveryPitchAndReachesEndTimeOnObtuseMesh) {
 
 TEST(TentPitch, FrontIsExactlyFlatAtEveryRequestedFlatTime) {
   const mesh::Mesh m = testing::poor_mesh(10, 10, 2.0, 0.3, 0.2, 11);
-  PitchOptions options{.wave_speed = c_d, .safety = 0.9, .end_time = 1e-3,
-                       .flat_times = {0.0, 1e-4, 2.5e-4, 2.50001e-4, 7e-4}, .threads = 1};
+  PitchOptions options{.wave_speed = c_d,
+                       .safety = 0.9,
+                       .end_time = 1e-3,
+                       .flat_times = {0.0, 1e-4, 2.5e-4, 2.50001e-4, 7e-4},
+                       .threads = 1};
   CheckingCallback check(m, options, default_progress_factor);
   advance_front(m, options, check);
   const std::vector<double> expected{0.0, 1e-4, 2.5e-4, 2.50001e-4, 7e-4, 1e-3};

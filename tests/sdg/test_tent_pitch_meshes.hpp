@@ -18,8 +18,7 @@ namespace sdgfrac::sdg::testing {
 /// triangles), with interior vertices moved randomly by up to `jitter` of
 /// the local spacing (seeded stream). grading = 3 makes the first column
 /// ~ 3 nx^2 times narrower than the last: long slivers next to small cells.
-inline mesh::Mesh poor_mesh(int nx, int ny, double grading, double shear, double jitter,
-                            unsigned seed) {
+inline mesh::Mesh poor_mesh(int nx, int ny, double grading, double shear, double jitter, unsigned seed) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   auto xi = [&](int i) { return std::pow(double(i) / nx, grading); };
@@ -78,8 +77,8 @@ inline mesh::Mesh obtuse_mesh(int nx, int ny, double aspect) {
 
 /// |grad tau| on a triangle from the 2x2 system (x_j - x_0) . g = t_j - t_0,
 /// independent of the pitching code's barycentric formulas.
-inline double slope_by_linear_system(const mesh::Point& x0, const mesh::Point& x1, const mesh::Point& x2,
-                                     double t0, double t1, double t2) {
+inline double slope_by_linear_system(const mesh::Point& x0, const mesh::Point& x1, const mesh::Point& x2, double t0,
+                                     double t1, double t2) {
   Eigen::Matrix2d A;
   A.row(0) = (x1 - x0).transpose();
   A.row(1) = (x2 - x0).transpose();

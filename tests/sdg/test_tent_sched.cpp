@@ -45,7 +45,8 @@ class RecordingCallback : public TentSolveCallback {
 };
 
 PitchOptions options_for(int threads, double end_time = 2e-4) {
-  return PitchOptions{.wave_speed = c_d, .safety = 0.9, .end_time = end_time, .flat_times = {5e-5, 1e-4}, .threads = threads};
+  return PitchOptions{
+      .wave_speed = c_d, .safety = 0.9, .end_time = end_time, .flat_times = {5e-5, 1e-4}, .threads = threads};
 }
 
 const mesh::Mesh& test_mesh() {
@@ -79,8 +80,11 @@ TEST(TentSched, TentSequenceIsIdenticalForOneAndTwoThreadsAndRepeatedRuns) {
 class DependencyCheckingCallback : public TentSolveCallback {
  public:
   DependencyCheckingCallback(const mesh::Mesh& m, const std::vector<TentRecord>& sequence)
-      : sequence_(sequence), finished_(sequence.size()), busy_(m.triangle_count()),
-        value_(m.triangle_count(), 0.0), last_toucher_(m.triangle_count(), -1),
+      : sequence_(sequence),
+        finished_(sequence.size()),
+        busy_(m.triangle_count()),
+        value_(m.triangle_count(), 0.0),
+        last_toucher_(m.triangle_count(), -1),
         predecessors_(sequence.size()) {
     for (auto& f : finished_) f.store(false);
     for (auto& b : busy_) b.store(0);
@@ -171,7 +175,8 @@ TEST(TentSched, IndependentTentsDoNotShareATriangle) {
   for (int v = 0; v < static_cast<int>(m.vertex_count()); ++v) {
     std::vector<bool> near(m.vertex_count(), false);
     near[v] = true;
-    for (int i = m.vertex_neighbour_offset[v]; i < m.vertex_neighbour_offset[v + 1]; ++i) near[m.vertex_neighbours[i]] = true;
+    for (int i = m.vertex_neighbour_offset[v]; i < m.vertex_neighbour_offset[v + 1]; ++i)
+      near[m.vertex_neighbours[i]] = true;
     for (int i = m.vertex_triangle_offset[v]; i < m.vertex_triangle_offset[v + 1]; ++i) {
       for (int w : m.triangles[m.vertex_triangles[i]]) EXPECT_TRUE(near[w]);
     }

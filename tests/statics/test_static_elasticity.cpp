@@ -50,8 +50,7 @@ double polar(const Eigen::Vector3d& stress, const mesh::Point& x, int c) {
 
 // Largest |polar component c of the field - exact| over the wall vertices
 // (star averages), relative to `scale`.
-double wall_vertex_error(const mesh::Mesh& m, const StaticField& field, const StressField& exact, int c,
-                         double scale) {
+double wall_vertex_error(const mesh::Mesh& m, const StaticField& field, const StressField& exact, int c, double scale) {
   double worst = 0;
   for (std::size_t v = 0; v < m.vertex_count(); ++v) {
     if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
@@ -248,8 +247,9 @@ TEST(StaticElasticity, PerforationFacesAreFreeSlitsCarryingThePressure) {
       const std::vector<int> nodes = space.vertex_nodes(static_cast<int>(v));
       ASSERT_EQ(nodes.size(), 2u);
       // The faces open (the pressure pushes them apart) ...
-      const double opening = std::abs((field.nodal_displacement().segment<2>(2 * nodes[0]) -
-                                       field.nodal_displacement().segment<2>(2 * nodes[1])).dot(n));
+      const double opening = std::abs(
+          (field.nodal_displacement().segment<2>(2 * nodes[0]) - field.nodal_displacement().segment<2>(2 * nodes[1]))
+              .dot(n));
       EXPECT_GT(opening, 0.0);
       // ... and each carries the normal traction -p n (sigma_nn = -1 Pa) away from the ends.
       const double r = x.norm();

@@ -35,10 +35,10 @@ struct MetricSummary {
 
 /// How many realisations a quantity needs for the target half-width.
 struct Requirement {
-  std::string quantity;      ///< e.g. "P(K = 2)", "P(perforation 1 active)", "mean crack_count"
-  bool proportion = true;    ///< false: a mean
+  std::string quantity;    ///< e.g. "P(K = 2)", "P(perforation 1 active)", "mean crack_count"
+  bool proportion = true;  ///< false: a mean
   double estimate = 0.0;
-  std::int64_t trials = 0;   ///< realisations used so far
+  std::int64_t trials = 0;  ///< realisations used so far
   double half_width_now = 0.0;
   double target_half_width = 0.0;
   std::int64_t required = -1;  ///< -1: unknown (fewer than two values, or mean = 0)
@@ -72,11 +72,11 @@ struct DesignPointTable {
   int id = 0;
   std::string label;
   std::int64_t total = 0, done = 0, failed = 0, queued = 0, running = 0;
-  std::int64_t count_missing = 0;                 ///< done but active_perforations NULL / absent
-  std::vector<Proportion> active_count;           ///< P(K = k), k = 0 .. perforations
-  std::vector<Proportion> perforation_active;     ///< P(perforation j active)
+  std::int64_t count_missing = 0;                         ///< done but active_perforations NULL / absent
+  std::vector<Proportion> active_count;                   ///< P(K = k), k = 0 .. perforations
+  std::vector<Proportion> perforation_active;             ///< P(perforation j active)
   std::vector<DirectionActivation> direction_activation;  ///< along sigma_H, then across (groups present only)
-  Proportion any_active;                          ///< P(K >= 1)
+  Proportion any_active;                                  ///< P(K >= 1)
   std::vector<MetricSummary> metrics;
   std::vector<Requirement> requirements;
   std::vector<ConvergencePoint> convergence;
@@ -87,10 +87,10 @@ struct DesignPointTable {
 
 /// One cell of a comparison table.
 struct ComparisonEntry {
-  std::string factor;     ///< the compared factor, e.g. nucleation.model
-  std::string group;      ///< the other factors' levels, "loading.ramp_time=10us; in_situ.anisotropy=1"
-  std::string quantity;   ///< "P(K = 4)", "mean crack_count", ...
-  std::string level;      ///< level of the compared factor
+  std::string factor;    ///< the compared factor, e.g. nucleation.model
+  std::string group;     ///< the other factors' levels, "loading.ramp_time=10us; in_situ.anisotropy=1"
+  std::string quantity;  ///< "P(K = 4)", "mean crack_count", ...
+  std::string level;     ///< level of the compared factor
   int design_point_id = 0;
   std::int64_t n = 0;
   double estimate = 0.0;

@@ -23,16 +23,16 @@ std::string summary_text(const StoreSnapshot& store, const CampaignTables& table
 
 struct ReportRequest {
   std::filesystem::path store;
-  std::filesystem::path out;            ///< empty: STORE/report
+  std::filesystem::path out;  ///< empty: STORE/report
   TableOptions tables;
-  std::string python;                   ///< interpreter with numpy, matplotlib, h5py
-  std::filesystem::path script_dir;     ///< folder of sdgfrac_report.py
-  bool figures = true;                  ///< false: tables and manifest only
+  std::string python;                ///< interpreter with numpy, matplotlib, h5py
+  std::filesystem::path script_dir;  ///< folder of sdgfrac_report.py
+  bool figures = true;               ///< false: tables and manifest only
 };
 
 struct ReportOutcome {
   std::filesystem::path out;
-  std::filesystem::path html;           ///< OUT/index.html
+  std::filesystem::path html;  ///< OUT/index.html
   std::string summary;
 };
 

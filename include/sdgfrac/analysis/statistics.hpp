@@ -37,8 +37,7 @@ Interval wilson_interval(std::int64_t successes, std::int64_t trials, double con
 Interval clopper_pearson_interval(std::int64_t successes, std::int64_t trials, double confidence = 0.95);
 
 /// Interval by the chosen method.
-Interval proportion_interval(std::int64_t successes, std::int64_t trials, double confidence,
-                             IntervalMethod method);
+Interval proportion_interval(std::int64_t successes, std::int64_t trials, double confidence, IntervalMethod method);
 
 /// A binomial proportion with its interval (estimate = k / n, NaN when n = 0).
 struct Proportion {
@@ -69,7 +68,7 @@ struct SampleSummary {
   std::int64_t count = 0;    ///< values used
   std::int64_t missing = 0;  ///< NaN values left out
   double mean = 0, standard_deviation = 0, standard_error = 0;
-  Interval mean_interval;    ///< mean -+ t_{n-1} s / sqrt(n) at the requested confidence
+  Interval mean_interval;  ///< mean -+ t_{n-1} s / sqrt(n) at the requested confidence
   double minimum = 0, q05 = 0, q25 = 0, median = 0, q75 = 0, q95 = 0, maximum = 0;
 };
 

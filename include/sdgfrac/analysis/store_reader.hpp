@@ -51,10 +51,10 @@ struct RealisationRecord {
   std::string status;  ///< queued, running, done, failed
   std::string failure_reason;
   std::string host;
-  double wall_time = 0.0;  ///< NaN when NULL
+  double wall_time = 0.0;           ///< NaN when NULL
   std::filesystem::path bulk_file;  ///< absolute; the contract's default path when the column is NULL
   bool bulk_file_exists = false;
-  std::map<std::string, double> metrics;  ///< rows present in `metrics`; NULL -> NaN
+  std::map<std::string, double> metrics;        ///< rows present in `metrics`; NULL -> NaN
   std::vector<PerforationRecord> perforations;  ///< sorted by perforation index
 
   /// Metric value, NaN when the row is absent or NULL.
@@ -81,7 +81,7 @@ struct StoreSnapshot {
   /// at (table stopped_points, docs/campaigns.md); their realisations from
   /// that index on stay queued, not needed.
   std::map<int, std::int64_t> stopped_points;
-  std::vector<SessionInfo> sessions;             ///< by id
+  std::vector<SessionInfo> sessions;  ///< by id
   /// The shard (i, n) of a `--shard i/n` store (table shard); none for a whole campaign.
   std::optional<std::pair<int, int>> shard;
 

@@ -34,10 +34,10 @@ class StoreLock {
 
 struct PreparedStore {
   std::optional<store::Store> store;
-  bool resumed = false;         ///< the store already held this campaign
-  int requeued = 0;             ///< 'running' (and with retry_failed 'failed') realisations queued again
-  int crashed = 0;              ///< 'running' realisations that killed the last run with a signal, now failed
-  std::string moved_aside;      ///< with start_new: where the old contents went ("" if nothing moved)
+  bool resumed = false;     ///< the store already held this campaign
+  int requeued = 0;         ///< 'running' (and with retry_failed 'failed') realisations queued again
+  int crashed = 0;          ///< 'running' realisations that killed the last run with a signal, now failed
+  std::string moved_aside;  ///< with start_new: where the old contents went ("" if nothing moved)
 };
 
 /// - DIR without a store, empty or absent: creates the store.
@@ -51,7 +51,8 @@ PreparedStore prepare_store(const CampaignSpec& spec, const std::filesystem::pat
 /// The store rows of a new campaign.
 store::CampaignRecord campaign_record(const CampaignSpec& spec, const std::filesystem::path& spec_path);
 std::vector<store::DesignPointRecord> design_point_records(const std::vector<DesignPoint>& points);
-std::vector<store::RealisationRecord> queued_realisations(const CampaignSpec& spec, const std::vector<DesignPoint>& points);
+std::vector<store::RealisationRecord> queued_realisations(const CampaignSpec& spec,
+                                                          const std::vector<DesignPoint>& points);
 
 /// Queued realisations of the store, in id order.
 std::vector<Job> pending_jobs(const store::Store& store);
@@ -81,6 +82,5 @@ int record_finished_shared(store::Store& store, const SharedRuns& shared);
 
 /// The pending jobs without the realisations that share another's run.
 std::vector<Job> jobs_to_run(const std::vector<Job>& pending, const SharedRuns& shared);
-
 
 }  // namespace sdgfrac::campaign

@@ -2,10 +2,9 @@
 // Dispatch of a campaign's realisations with dynamic scheduling (run times
 // differ ~100x between ramp times): each free worker takes the next job of
 // the source (the pending realisations, longest first: work_estimate.hpp;
-// with a precision target, only those up to the next look: precision_jobs.hpp). Workers are threads of this process and, under mpirun, the
-// other ranks (rank 0 coordinates and owns the store; each other rank runs
-// one realisation at a time and sends its Outcome to rank 0). All calls of
-// the Sink happen on the calling (coordinating) thread.
+// with a precision target, only those up to the next look: precision_jobs.hpp). Workers are threads of this process
+// and, under mpirun, the other ranks (rank 0 coordinates and owns the store; each other rank runs one realisation at a
+// time and sends its Outcome to rank 0). All calls of the Sink happen on the calling (coordinating) thread.
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -22,8 +22,8 @@ std::uint64_t fnv1a64(std::string_view text);
 
 /// Seed of stream `stream` of realisation `realisation_index` of design point
 /// `design_point`. Never 0 (0 means "no perturbation" for the mesh stream).
-std::uint64_t derive_seed(std::uint64_t master_seed, std::uint64_t design_point,
-                          std::uint64_t realisation_index, std::string_view stream);
+std::uint64_t derive_seed(std::uint64_t master_seed, std::uint64_t design_point, std::uint64_t realisation_index,
+                          std::string_view stream);
 
 /// A sub-stream of a seed named by `name` (one per sampled parameter).
 std::uint64_t derive_substream(std::uint64_t seed, std::string_view name);

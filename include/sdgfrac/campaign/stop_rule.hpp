@@ -36,11 +36,11 @@ struct RuleInput {
 
 /// The intervals of one look over the done realisations with index < count.
 struct LookEstimates {
-  int count = 0;                                 ///< n_j
-  std::int64_t used = 0;                         ///< done realisations among them
-  std::vector<analysis::Interval> activation;    ///< per perforation (CP at per_look_confidence)
+  int count = 0;                               ///< n_j
+  std::int64_t used = 0;                       ///< done realisations among them
+  std::vector<analysis::Interval> activation;  ///< per perforation (CP at per_look_confidence)
   analysis::Interval length{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  bool met = false;                              ///< every requested half-width <= its target
+  bool met = false;  ///< every requested half-width <= its target
 };
 
 LookEstimates estimate_at_look(const PrecisionTarget& target, int max_count, std::span<const RuleInput> by_index,

@@ -15,10 +15,10 @@ struct PointSummary {
   int id = 0;
   std::string label;
   int queued = 0, running = 0, done = 0, failed = 0;
-  int not_needed = 0;       ///< queued beyond the count the precision target stopped it at
-  int stopped_at = 0;       ///< 0: not stopped
-  double mean_wall_time;    ///< over done realisations [s]; NaN if none
-  double mean_active;       ///< mean active_perforations over done ones (NULL skipped); NaN if none
+  int not_needed = 0;     ///< queued beyond the count the precision target stopped it at
+  int stopped_at = 0;     ///< 0: not stopped
+  double mean_wall_time;  ///< over done realisations [s]; NaN if none
+  double mean_active;     ///< mean active_perforations over done ones (NULL skipped); NaN if none
 };
 
 /// By design point id.

@@ -26,9 +26,9 @@
 
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/fracture/crack_interface.hpp"
-#include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/elastic_state.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/statics/static_elasticity.hpp"
 
 namespace sdgfrac {
@@ -102,8 +102,8 @@ struct QuasiStaticRecord {
   int nucleation_vertex = -1;
   double closing_pressure = std::numeric_limits<double>::quiet_NaN();  ///< p_c [Pa]
   double opening_pressure = std::numeric_limits<double>::quiet_NaN();  ///< p_open [Pa]
-  double start_pressure = 0;  ///< p(t_0) [Pa]
-  double start_time = 0;      ///< t_0 [s]
+  double start_pressure = 0;                                           ///< p(t_0) [Pa]
+  double start_time = 0;                                               ///< t_0 [s]
   PerforationBranch branch = PerforationBranch::closed;
 };
 

@@ -26,16 +26,16 @@ struct Metrics : fracture::NetworkMetrics {
   double strain_energy = not_computed;   ///< at the end, relative to the initial state [J/m]
   double dissipated_energy = not_computed;
   double energy_balance_error = not_computed;  ///< |W - K - U - D| / W
-  double weakest_strength = not_computed;  ///< min over vertices of s_bar [Pa]
+  double weakest_strength = not_computed;      ///< min over vertices of s_bar [Pa]
   std::int64_t tents = 0;
   std::int64_t tetrahedra = 0;
-  std::int64_t triangles = 0;            ///< of the space mesh
-  double simulated_time = 0.0;           ///< the time the run ended at [s]
-  double wall_time = 0.0;                ///< [s]
+  std::int64_t triangles = 0;   ///< of the space mesh
+  double simulated_time = 0.0;  ///< the time the run ended at [s]
+  double wall_time = 0.0;       ///< [s]
   // Quasi-static start and stop rules (docs/quasi-static-start.md).
-  int quasi_static_start = 0;            ///< 1 when the run started from the quasi-static state
-  double start_time = 0.0;               ///< t_0, the flat front the dynamic run started from [s]
-  double start_pressure = 0.0;           ///< p(t_0) [Pa]
+  int quasi_static_start = 0;                           ///< 1 when the run started from the quasi-static state
+  double start_time = 0.0;                              ///< t_0, the flat front the dynamic run started from [s]
+  double start_pressure = 0.0;                          ///< p(t_0) [Pa]
   double predicted_nucleation_pressure = not_computed;  ///< p_1 from the static field [Pa]
   int predicted_nucleation_vertex = -1;  ///< the vertex that nucleates first at p_1 (-1: none / not computed)
   int stop_reason = 0;                   ///< 0 end_time, 1 stop_after_breakdown, 2 stop_when_quiet
@@ -57,10 +57,10 @@ struct EnergySample {
 /// dissipation and the error of the interface bookkeeping [J/m].
 struct EnergyAudit {
   bool computed = false;
-  double numerical_dissipation = 0;  ///< upwind dissipation of inflow jumps and facet targets
-  double inflow_dissipation = 0;     ///< its part on the inflow faces (jumps across the old front)
+  double numerical_dissipation = 0;    ///< upwind dissipation of inflow jumps and facet targets
+  double inflow_dissipation = 0;       ///< its part on the inflow faces (jumps across the old front)
   double crack_facet_dissipation = 0;  ///< its part on the vertical facets of crack edges
-  double interface_work = 0;         ///< int s*.w over crack facets, by the tent solves' quadrature
+  double interface_work = 0;           ///< int s*.w over crack facets, by the tent solves' quadrature
   /// Wall work + fluid work - Delta(K + U) - numerical_dissipation - interface_work - fluid work
   /// (zero up to round-off and the quadrature of non-polynomial loads).
   double closure = 0;
@@ -70,8 +70,8 @@ struct EnergyAudit {
 
 struct RealisationResult {
   Metrics metrics;
-  mesh::Mesh mesh;                         ///< the space mesh at the end
-  std::vector<double> vertex_strength;     ///< s_bar per vertex [Pa]
+  mesh::Mesh mesh;                      ///< the space mesh at the end
+  std::vector<double> vertex_strength;  ///< s_bar per vertex [Pa]
   CrackNetwork cracks;
   std::vector<EnergySample> energy_history;
   /// Every crack edge made, sorted by (time, edge): the same for any thread count.

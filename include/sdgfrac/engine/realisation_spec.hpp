@@ -15,13 +15,13 @@ namespace sdgfrac {
 
 // The types of the lower layers that a spec gathers, under their engine-level
 // spellings (driver code names them so).
-using sdg::InSituStress;
-using sdg::Loading;
-using sdg::Material;
 using fracture::DamageModel;
 using fracture::Nucleation;
 using fracture::NucleationModel;
 using fracture::ShearDrive;
+using sdg::InSituStress;
+using sdg::Loading;
+using sdg::Material;
 
 enum class OuterBoundary { absorbing, traction };
 
@@ -35,16 +35,16 @@ struct Numerics {
   double causality_safety = 0.9;  ///< |grad tau| <= safety / c_d
   int threads = 1;
   OuterBoundary outer_boundary = OuterBoundary::absorbing;
-  double wall_time_limit = 0.0;   ///< [s] of wall time; 0 = none
-  bool energy_audit = false;      ///< keep the scheme's energy audit (RealisationResult::energy_audit)
+  double wall_time_limit = 0.0;  ///< [s] of wall time; 0 = none
+  bool energy_audit = false;     ///< keep the scheme's energy audit (RealisationResult::energy_audit)
   /// Load the wellbore wall as the circle it stands for (BoundaryCondition::true_normal,
   /// docs/formulation.md "Curved wall"); false: the inscribed polygon's chords carry -p n
   /// (the old treatment, whose wall stress creeps onto a wrong state under a held load).
   bool curved_wall = true;
   QuasiStaticStart quasi_static_start = QuasiStaticStart::automatic;
-  double quasi_static_gamma = 0.8;   ///< gamma: the dynamic run starts where p = gamma p_1 (docs/quasi-static-start.md)
-  double stop_after_breakdown = 0.0; ///< [s] stop this long after the first perforation activation; 0 = never
-  double stop_when_quiet = 0.0;      ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
+  double quasi_static_gamma = 0.8;  ///< gamma: the dynamic run starts where p = gamma p_1 (docs/quasi-static-start.md)
+  double stop_after_breakdown = 0.0;  ///< [s] stop this long after the first perforation activation; 0 = never
+  double stop_when_quiet = 0.0;       ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
 };
 
 struct Output {
@@ -70,7 +70,7 @@ struct RealisationSpec {
   Numerics numerics;
   Output output;
   Seeds seeds;
-  double activation_length = 0.05;  ///< L_act: growth that makes a perforation active [m] (docs/design.md, "Metrics")
+  double activation_length = 0.05;   ///< L_act: growth that makes a perforation active [m] (docs/design.md, "Metrics")
   double process_zone_length = 0.0;  ///< l_pz of the near-tip process zone [m]; 0 = 2 mesh.h_min
 
   /// l_pz in use: the key, or 2 h_min when it is 0 (docs/fracture.md, "Crack-network metrics").

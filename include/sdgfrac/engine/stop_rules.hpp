@@ -24,7 +24,7 @@ const char* to_string(StopReason reason);
 
 struct StopRecord {
   StopReason reason = StopReason::end_time;
-  double time = 0;  ///< the flat front the run ended on [s]
+  double time = 0;                                                   ///< the flat front the run ended on [s]
   double breakdown_time = std::numeric_limits<double>::quiet_NaN();  ///< t_b when seen [s]
   double last_growth = std::numeric_limits<double>::quiet_NaN();     ///< t_g at the stop (quiet rule) [s]
 };

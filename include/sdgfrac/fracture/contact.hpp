@@ -27,8 +27,7 @@ const char* to_string(ContactMode mode);
 
 /// Target velocities for a given target traction s* from the characteristics
 /// of each side: v*+ = v+ + (s* - s+)/Z+, v*- = v- - (s* - s-)/Z-.
-RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& minus,
-                                  const Eigen::Vector2d& traction);
+RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& minus, const Eigen::Vector2d& traction);
 
 /// Contact with Coulomb friction (coefficient mu_f): the normal components are
 /// bonded (3) (no interpenetration, common normal velocity); the tangential
@@ -39,8 +38,8 @@ RiemannTarget target_for_traction(const RiemannSide& plus, const RiemannSide& mi
 /// 0 in a dry one), so s^1 - S^1 <= 0 is the solid-on-solid contact pressure.
 /// The slip rate w^2 = v*^{2-} - v*^{2+} = (s_ST^2 - s*^2)(1/Z^{2+} + 1/Z^{2-})
 /// then has the sign of the friction traction: friction dissipates.
-RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus,
-                             const Eigen::Vector2d& open_traction, double friction, ContactMode* mode = nullptr);
+RiemannTarget contact_target(const RiemannSide& plus, const RiemannSide& minus, const Eigen::Vector2d& open_traction,
+                             double friction, ContactMode* mode = nullptr);
 
 /// True when the faces of a debonded interface would open under the open-face
 /// traction S: the bonded normal traction is more tensile than S^1, which is
@@ -53,9 +52,8 @@ bool faces_open(const RiemannTarget& bonded, const Eigen::Vector2d& open_tractio
 /// the normal jump delta^1 already there: while it is positive the faces are
 /// apart and cannot touch, so the solution is separation whatever the traction
 /// (contact needs a closed gap).
-RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus,
-                              const Eigen::Vector2d& open_traction, double friction, ContactMode* mode = nullptr,
-                              double opening = 0.0);
+RiemannTarget debonded_target(const RiemannSide& plus, const RiemannSide& minus, const Eigen::Vector2d& open_traction,
+                              double friction, ContactMode* mode = nullptr, double opening = 0.0);
 
 /// Macroscopic targets, eq. (5): s* = (1-D) s_B + D s_D, v*± = (1-D) v_B + D v_D±.
 RiemannTarget blend_targets(const RiemannTarget& bonded, const RiemannTarget& debonded, double damage);
@@ -105,8 +103,8 @@ sdg::AffineTarget debonded_affine_in_mode(const Eigen::Vector2d& z_plus, const E
 /// The affine map of interface_targets_in_mode(...).macroscopic, eq. (5):
 /// (1 - D) bonded + D debonded, in closed form (one evaluation per point
 /// instead of probing).
-sdg::AffineTarget interface_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
-                                           double damage, const Eigen::Vector2d& open_traction, double friction,
+sdg::AffineTarget interface_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus, double damage,
+                                           const Eigen::Vector2d& open_traction, double friction,
                                            const DebondedMode& mode);
 
 }  // namespace sdgfrac::fracture

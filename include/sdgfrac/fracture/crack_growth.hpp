@@ -58,9 +58,9 @@
 namespace sdgfrac::fracture {
 
 struct GrowthOptions {
-  double satisfied_angle = 0.5235987755982988;  ///< pi/6: an existing crack edge this close serves the request
-  double max_misalignment = 1.5707963267948966; ///< edges further off than this are never taken
-  int samples = 360;                            ///< planes sampled by effective_stress_maxima
+  double satisfied_angle = 0.5235987755982988;   ///< pi/6: an existing crack edge this close serves the request
+  double max_misalignment = 1.5707963267948966;  ///< edges further off than this are never taken
+  int samples = 360;                             ///< planes sampled by effective_stress_maxima
   /// c_lim [m/s]: fastest advance of a crack tip (see above); infinity = no
   /// limit. The engine passes nucleation.max_tip_speed, by default c_R.
   double max_tip_speed = std::numeric_limits<double>::infinity();

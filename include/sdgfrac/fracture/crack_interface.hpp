@@ -122,16 +122,16 @@ class CrackInterface {
   sdg::AffineTarget affine_targets_with_damage(int edge, double xi, double t, const Eigen::Vector2d& z,
                                                double damage) const;
   /// The same with a given damage (predictor-corrector re-solve).
-  InterfaceTargets targets_with_damage(int edge, double xi, double t, const RiemannSide& plus,
-                                       const RiemannSide& minus, double damage) const;
+  InterfaceTargets targets_with_damage(int edge, double xi, double t, const RiemannSide& plus, const RiemannSide& minus,
+                                       double damage) const;
 
   /// New states of the points of crack `edge` over a facet that sweeps
   /// interval(xi) at each point. Each point's time must equal the start of
   /// its interval (else std::logic_error: the tent order broke causality
   /// along the crack). The targets over the interval use the point's lagged
   /// mode; the next mode is selected from the end traces. Nothing is changed.
-  std::vector<InterfacePoint> advanced_points(int edge, const IntervalFunction& interval,
-                                              const TraceFunction& traces, DamageTargetRule rule,
+  std::vector<InterfacePoint> advanced_points(int edge, const IntervalFunction& interval, const TraceFunction& traces,
+                                              DamageTargetRule rule,
                                               const std::vector<double>* solve_damage = nullptr) const;
   /// `solve_damage`: the damage per point that the solve's targets used
   /// (default: the committed D), for the jump rates and energies of the
@@ -184,7 +184,7 @@ class CrackInterface {
   sdg::Loading loading_;
   std::vector<double> strength_;
   EdgeQuadrature rule_;
-  std::vector<CrackEdge> slots_;         ///< one per mesh edge; edge = -1 when not a crack
+  std::vector<CrackEdge> slots_;  ///< one per mesh edge; edge = -1 when not a crack
   struct Prediction {
     std::vector<double> predicted;  ///< D_pred per point; empty = none
     std::vector<double> corrected;  ///< corrector_damage(D_old, D_pred) per point

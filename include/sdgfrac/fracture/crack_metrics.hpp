@@ -35,11 +35,12 @@
 namespace sdgfrac::fracture {
 
 struct NetworkOptions {
-  double activation_length = 0.05;  ///< L_act [m]
+  double activation_length = 0.05;      ///< L_act [m]
   double full_damage = fully_damaged;   ///< D of a fully damaged edge
-  double crack_damage = fully_damaged;  ///< D from which a new crack edge belongs to the crack graph (CrackNetwork::damaged_at's threshold)
+  double crack_damage = fully_damaged;  ///< D from which a new crack edge belongs to the crack graph
+                                        ///< (CrackNetwork::damaged_at's threshold)
   Eigen::Vector2d wellbore_centre = Eigen::Vector2d::Zero();
-  double wellbore_radius = 0.1;     ///< R [m]
+  double wellbore_radius = 0.1;      ///< R [m]
   double process_zone_length = 0.0;  ///< l_pz [m] of the near-tip process zone (0: connected cracks only)
   double process_zone_half_angle = 0.5235987755982988;  ///< half-angle of its cone about the perforation [rad] (30 deg)
 };

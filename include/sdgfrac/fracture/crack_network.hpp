@@ -15,9 +15,9 @@ namespace sdgfrac::fracture {
 struct PerforationMetrics {
   int index = 0;
   bool active = false;
-  double fracture_length = 0.0;         ///< fully damaged (D >= 0.99) length connected to the tip [m]
-  double radial_reach = 0.0;            ///< farthest crack point from the wellbore centre minus radius [m]
-  double activation_time = not_computed; ///< time the growth reached L_act [s]
+  double fracture_length = 0.0;           ///< fully damaged (D >= 0.99) length connected to the tip [m]
+  double radial_reach = 0.0;              ///< farthest crack point from the wellbore centre minus radius [m]
+  double activation_time = not_computed;  ///< time the growth reached L_act [s]
 };
 
 /// The metrics of the crack network (network_metrics, activation_from_damage_times).
@@ -26,9 +26,9 @@ struct NetworkMetrics {
   int crack_count = 0;
   int microcracks = 0;
   int branching_events = 0;
-  double fracture_length = 0.0;          ///< total length of edges with D >= 0.99 [m]
-  double damage_weighted_length = 0.0;   ///< sum of D * length over crack edges [m]
-  double radial_reach = 0.0;             ///< [m]
+  double fracture_length = 0.0;              ///< total length of edges with D >= 0.99 [m]
+  double damage_weighted_length = 0.0;       ///< sum of D * length over crack edges [m]
+  double radial_reach = 0.0;                 ///< [m]
   double breakdown_pressure = not_computed;  ///< p(t) at the first activation [Pa]
   std::vector<PerforationMetrics> perforations;
 };

@@ -64,8 +64,8 @@ double jump_target_damage(double effective_jump, double delta_lo, double delta_b
 double combine_target_damage(double traction_damage, double jump_damage);
 
 /// D_t = g(s, delta), eqs. (7)-(11), from the bonded traction and the jump.
-double target_damage(const Eigen::Vector2d& bonded_traction, const Eigen::Vector2d& jump,
-                     const DamageModel& model, double strength);
+double target_damage(const Eigen::Vector2d& bonded_traction, const Eigen::Vector2d& jump, const DamageModel& model,
+                     double strength);
 
 /// Damage rate, eq. (6): (1/tau_r)(1 - exp(-a <D_t - D>_+)) for D < 1, 0 at D = 1.
 double damage_rate(double damage, double target, double relaxation_time, double h_decay);

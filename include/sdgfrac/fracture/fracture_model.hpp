@@ -18,12 +18,12 @@ struct DamageModel {
   double h_decay = 10.0;           ///< a in H(x) = exp(-a x), eq. (6)
   double beta_s = 0.5;             ///< shear stress factor, eq. (8): T / cohesion (docs/fracture.md, "Defaults")
   ShearDrive shear_drive = ShearDrive::frictional;  ///< form of the shear term of (8)
-  double shear_friction = 0.6;     ///< mu_s of the frictional shear drive (not the contact friction)
-  double beta_delta = 1.0;         ///< displacement mode mixity, eq. (9)
-  double s_lo = 0.0;               ///< onset effective stress, eq. (10a) [Pa]
-  double delta_lo = 0.0;           ///< onset effective jump, eq. (10b) [m]
-  double delta_bar = 50e-6;        ///< full-damage effective jump, eq. (10b) [m]
-  double friction = 0.6;           ///< Coulomb coefficient for contact-slip
+  double shear_friction = 0.6;                      ///< mu_s of the frictional shear drive (not the contact friction)
+  double beta_delta = 1.0;                          ///< displacement mode mixity, eq. (9)
+  double s_lo = 0.0;                                ///< onset effective stress, eq. (10a) [Pa]
+  double delta_lo = 0.0;                            ///< onset effective jump, eq. (10b) [m]
+  double delta_bar = 50e-6;                         ///< full-damage effective jump, eq. (10b) [m]
+  double friction = 0.6;                            ///< Coulomb coefficient for contact-slip
   bool predictor_corrector = false;
 };
 
@@ -37,7 +37,8 @@ struct Nucleation {
   double weibull_scale = 3.8e6;           ///< s_0 [Pa]
   double weibull_min = 0.5e6;             ///< s_min [Pa]
   double weibull_reference_area = 1.0;    ///< A_0 [m^2]
-  double max_misalignment = 0.5235987755982988;  ///< largest angle between a requested crack and its mesh edge [rad] (30 deg)
+  double max_misalignment =
+      0.5235987755982988;      ///< largest angle between a requested crack and its mesh edge [rad] (30 deg)
   double max_tip_speed = 0.0;  ///< c_lim: fastest crack-tip advance [m/s]; 0 = the Rayleigh speed c_R of the material
 };
 

@@ -12,11 +12,11 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "sdgfrac/fracture/fracture_model.hpp"
-#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/fracture/contact.hpp"
 #include "sdgfrac/fracture/energy.hpp"
+#include "sdgfrac/fracture/fracture_model.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/material.hpp"
 
 namespace sdgfrac::fracture {
 

@@ -41,8 +41,7 @@ struct EffectiveStressMaximum {
 /// when s vanishes everywhere; one maximum at theta = 0 with plateau_width pi
 /// when s is the same on every plane (isotropic tension).
 std::vector<EffectiveStressMaximum> effective_stress_maxima(const Eigen::Matrix2d& stress,
-                                                            const ShearCriterion& criterion,
-                                                            int samples = 360);
+                                                            const ShearCriterion& criterion, int samples = 360);
 
 /// An upper bound of s(theta) over all planes: the smaller of max(1, beta_s)
 /// max |principal stress| (|sigma n| <= max |lambda_i|) and
@@ -55,8 +54,7 @@ double effective_stress_bound(const Eigen::Matrix2d& stress, const ShearCriterio
 /// strength s_bar (V is then an active crack tip); several give branching.
 /// Returns at once when effective_stress_bound is below s_bar.
 std::vector<EffectiveStressMaximum> crack_requests(const Eigen::Matrix2d& stress, const ShearCriterion& criterion,
-                                                   double strength,
-                                                   int samples = 360);
+                                                   double strength, int samples = 360);
 
 /// Angle between two undirected lines of angles a and b, in [0, pi/2].
 double line_misalignment(double a, double b);

@@ -9,10 +9,10 @@ namespace sdgfrac::io {
 
 struct XdmfAttribute {
   std::string name;
-  std::string center;        ///< "Node" or "Cell"
-  std::string dataset;       ///< path inside the HDF5 file
+  std::string center;   ///< "Node" or "Cell"
+  std::string dataset;  ///< path inside the HDF5 file
   std::vector<std::size_t> dims;
-  bool integer = false;      ///< int32 instead of float64
+  bool integer = false;  ///< int32 instead of float64
 };
 
 struct XdmfGrid {
@@ -20,10 +20,10 @@ struct XdmfGrid {
   std::string topology = "Triangle";  ///< "Triangle" or "Polyline" (2 nodes per element)
   std::string topology_dataset;       ///< element connectivity (elements x nodes, int32)
   std::size_t elements = 0;
-  std::string geometry_dataset;       ///< vertex coordinates (vertices x 2, float64)
+  std::string geometry_dataset;  ///< vertex coordinates (vertices x 2, float64)
   std::size_t vertices = 0;
   std::vector<XdmfAttribute> attributes;
-  double time = -1.0;                 ///< >= 0: part of a temporal collection
+  double time = -1.0;  ///< >= 0: part of a temporal collection
 };
 
 /// A temporal collection of its own: one grid per time (each grid's `time`).

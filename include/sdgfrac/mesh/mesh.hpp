@@ -31,21 +31,21 @@ enum VertexTag : std::uint32_t {
 };
 
 struct Edge {
-  std::array<int, 2> vertices;        ///< ordered so that `triangles[0]` is on the left of v0 -> v1
-  std::array<int, 2> triangles;       ///< left and right triangle; right is -1 on the domain boundary
+  std::array<int, 2> vertices;   ///< ordered so that `triangles[0]` is on the left of v0 -> v1
+  std::array<int, 2> triangles;  ///< left and right triangle; right is -1 on the domain boundary
   EdgeTag tag = EdgeTag::interior;
-  int perforation = -1;               ///< perforation index (0..count-1) for perforation edges
+  int perforation = -1;  ///< perforation index (0..count-1) for perforation edges
 };
 
 struct Mesh {
   std::vector<Point> vertices;
-  std::vector<std::array<int, 3>> triangles;      ///< counter-clockwise vertex triples
+  std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise vertex triples
   std::vector<Edge> edges;
-  std::vector<std::array<int, 3>> triangle_edges; ///< triangle_edges[t][i]: edge opposite vertex i of t
-  std::vector<std::uint32_t> vertex_tags;         ///< VertexTag bit flags per vertex
-  std::vector<double> patch_area;                 ///< area attributed to each vertex (sums to the meshed area)
-  std::vector<int> perforation_tips;              ///< tip vertex of each perforation
-  std::vector<int> perforation_roots;             ///< vertex where each perforation meets the wall
+  std::vector<std::array<int, 3>> triangle_edges;  ///< triangle_edges[t][i]: edge opposite vertex i of t
+  std::vector<std::uint32_t> vertex_tags;          ///< VertexTag bit flags per vertex
+  std::vector<double> patch_area;                  ///< area attributed to each vertex (sums to the meshed area)
+  std::vector<int> perforation_tips;               ///< tip vertex of each perforation
+  std::vector<int> perforation_roots;              ///< vertex where each perforation meets the wall
 
   // Vertex adjacency in compressed rows: the triangles and the neighbour
   // vertices of vertex v are [offset[v], offset[v+1]) of the arrays.

@@ -12,21 +12,21 @@
 namespace sdgfrac::mesh {
 
 struct WellboreGeometry {
-  double domain_size = 2.0;          ///< side of the square domain [m]
-  double wellbore_radius = 0.1;      ///< [m] (not given by the paper)
-  int perforation_count = 4;         ///< at equal phasing (90 deg for 4)
-  double perforation_length = 0.1;   ///< from the wall to the tip [m] (not given by the paper)
-  double perforation_angle = 0.0;    ///< direction of the first perforation [rad], 0 = +x
+  double domain_size = 2.0;         ///< side of the square domain [m]
+  double wellbore_radius = 0.1;     ///< [m] (not given by the paper)
+  int perforation_count = 4;        ///< at equal phasing (90 deg for 4)
+  double perforation_length = 0.1;  ///< from the wall to the tip [m] (not given by the paper)
+  double perforation_angle = 0.0;   ///< direction of the first perforation [rad], 0 = +x
 };
 
 struct MeshOptions {
-  double h_min = 0.0125;               ///< edge length at the wellbore wall and perforation tips [m]
-  double h_max = 0.1;                ///< edge length at the outer boundary [m]
-  double grading_length = 0.0;       ///< distance over which h grows from h_min to h_max; 0 = up to the boundary
-  double min_angle_deg = 25.0;       ///< smallest triangle angle [deg]
+  double h_min = 0.0125;                ///< edge length at the wellbore wall and perforation tips [m]
+  double h_max = 0.1;                   ///< edge length at the outer boundary [m]
+  double grading_length = 0.0;          ///< distance over which h grows from h_min to h_max; 0 = up to the boundary
+  double min_angle_deg = 25.0;          ///< smallest triangle angle [deg]
   std::uint64_t perturbation_seed = 0;  ///< 0: no perturbation; otherwise seeds random Steiner points
-  double perturbation_density = 0.3; ///< random Steiner points per local cell h^2 when perturbed
-  bool wall_on_circle = true;        ///< put every wall vertex, the mesher's Steiner points too, on the circle
+  double perturbation_density = 0.3;    ///< random Steiner points per local cell h^2 when perturbed
+  bool wall_on_circle = true;           ///< put every wall vertex, the mesher's Steiner points too, on the circle
 };
 
 /// Checks the geometry and options; throws InputError naming the option
@@ -36,9 +36,9 @@ struct MeshOptions {
 /// mesher's work and memory are bounded before it starts.
 void validate(const WellboreGeometry& geometry, const MeshOptions& options);
 
-inline constexpr double min_length = 1e-6;        ///< [m], smallest accepted geometry / mesh length
-inline constexpr double max_length = 1e3;         ///< [m], largest accepted geometry / mesh length
-inline constexpr double max_triangles = 4e6;      ///< largest accepted estimated_triangle_count
+inline constexpr double min_length = 1e-6;    ///< [m], smallest accepted geometry / mesh length
+inline constexpr double max_length = 1e3;     ///< [m], largest accepted geometry / mesh length
+inline constexpr double max_triangles = 4e6;  ///< largest accepted estimated_triangle_count
 
 /// Moves every wellbore-wall vertex that is not on the circle of `radius`
 /// (the points the mesher adds when it splits a wall chord lie on the chord,

@@ -33,9 +33,9 @@ namespace sdgfrac::sdg {
 /// A point of an edge in spacetime, where a target is wanted.
 struct EdgePoint {
   int edge = -1;
-  double s = 0;        ///< along the edge, 0 at vertices[0], 1 at vertices[1]
-  mesh::Point x;       ///< position
-  double t = 0;        ///< time
+  double s = 0;   ///< along the edge, 0 at vertices[0], 1 at vertices[1]
+  mesh::Point x;  ///< position
+  double t = 0;   ///< time
 };
 
 /// What one tent did to one overridden edge (docs/design.md, "Formulation" "damage along an

@@ -24,12 +24,12 @@ namespace sdgfrac::sdg {
 struct RunSetup {
   const mesh::Mesh* mesh = nullptr;
   Material material;
-  int order = 1;               ///< p
-  double safety = 0.9;         ///< causality safety factor
+  int order = 1;        ///< p
+  double safety = 0.9;  ///< causality safety factor
   int threads = 1;
   BoundaryConditions boundary;
   std::function<State(const mesh::Point&)> initial;  ///< q at t = start_time (empty: at rest, stress-free)
-  double start_time = 0.0;     ///< the flat front the run starts from [s] (a quasi-static start)
+  double start_time = 0.0;                           ///< the flat front the run starts from [s] (a quasi-static start)
   /// Optional: supplies the targets of some interior edges and is told what
   /// each tent did to them (EdgeTargetModel).
   EdgeTargetModel* edge_model = nullptr;
@@ -41,7 +41,7 @@ struct RunSetup {
   /// Keep the energy audit of the scheme (EdgeLedger::start_audit; costs a
   /// pass over every solved tent's faces).
   bool energy_audit = false;
-  bool progress_line = false;  ///< a progress line on stderr (simulated time, tents/s)
+  bool progress_line = false;        ///< a progress line on stderr (simulated time, tents/s)
   std::function<bool()> keep_going;  ///< optional: false stops the run
   /// Optional: called on every flat front after the observer; true ends the
   /// run there, as a finished run (stop rules), not a stopped one.

@@ -26,8 +26,7 @@ std::array<Eigen::Vector2d, 3> barycentric_gradients(const mesh::Point& p0, cons
 
 /// Gradient of the linear interpolant of the vertex times t on a triangle:
 /// grad tau = sum_i t_i grad lambda_i.
-Eigen::Vector2d time_gradient(const std::array<Eigen::Vector2d, 3>& grad_lambda,
-                              const std::array<double, 3>& t);
+Eigen::Vector2d time_gradient(const std::array<Eigen::Vector2d, 3>& grad_lambda, const std::array<double, 3>& t);
 
 /// The largest slope a causal front may have: safety / c_max [s/m].
 /// Throws std::invalid_argument unless c_max > 0 and 0 < safety <= 1.
@@ -40,15 +39,14 @@ double causal_slope(double c_max, double safety);
 /// quadratic in t; this returns its larger root. Returns -infinity when no
 /// position of vertex i makes the triangle causal (the other two vertices
 /// alone are already too steep).
-double causal_time_limit(const std::array<Eigen::Vector2d, 3>& grad_lambda,
-                         const std::array<double, 3>& t, int i, double slope);
+double causal_time_limit(const std::array<Eigen::Vector2d, 3>& grad_lambda, const std::array<double, 3>& t, int i,
+                         double slope);
 
 /// The edge-slope bound, for comparison only: the largest t with
 /// |t - t_j| <= slope |x_i - x_j| along both edges of vertex i. It is NOT a
 /// causality bound: a triangle whose edge slopes are all below `slope` can
 /// still have |grad tau| above it (tests show it).
-double edge_slope_time_limit(const std::array<mesh::Point, 3>& x, const std::array<double, 3>& t,
-                             int i, double slope);
+double edge_slope_time_limit(const std::array<mesh::Point, 3>& x, const std::array<double, 3>& t, int i, double slope);
 
 class Front {
  public:
@@ -68,9 +66,7 @@ class Front {
   std::array<double, 3> triangle_times(int triangle) const;
 
   /// Cached barycentric gradients of triangle k (mesh vertex order).
-  const std::array<Eigen::Vector2d, 3>& barycentric_gradients(int triangle) const {
-    return grad_lambda_[triangle];
-  }
+  const std::array<Eigen::Vector2d, 3>& barycentric_gradients(int triangle) const { return grad_lambda_[triangle]; }
 
   /// grad tau on triangle k (constant: tau is linear on each triangle).
   Eigen::Vector2d gradient(int triangle) const;

@@ -27,7 +27,9 @@ class FrontSolution {
 
   /// Coefficients of triangle t: face_size() blocks of 5 (sxx, syy, sxy, vx, vy).
   double* coefficients(int t) { return coefficients_.data() + static_cast<std::size_t>(t) * 5 * face_size_; }
-  const double* coefficients(int t) const { return coefficients_.data() + static_cast<std::size_t>(t) * 5 * face_size_; }
+  const double* coefficients(int t) const {
+    return coefficients_.data() + static_cast<std::size_t>(t) * 5 * face_size_;
+  }
 
   /// The state on triangle t at barycentric point (l0, l1, l2) over (v0, v1, v2).
   State evaluate(int t, const Eigen::Vector3d& lambda) const;

@@ -9,9 +9,9 @@
 //   sigma_rt = -Q (1 + 2 a^2/r^2 - 3 a^4/r^4) sin 2 theta
 // Plus the static Lame field of a pressure p in the hole (infinite medium):
 //   sigma_rr = -p a^2/r^2, sigma_tt = +p a^2/r^2.
-#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/elastic_state.hpp"
+#include "sdgfrac/sdg/material.hpp"
 
 namespace sdgfrac::sdg {
 

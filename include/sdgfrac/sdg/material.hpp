@@ -23,15 +23,15 @@ struct Material {
 /// Far-field in-situ stress, compressive magnitudes: sigma_H along x,
 /// sigma_h along y, anisotropy r_s = sigma_H / sigma_h.
 struct InSituStress {
-  double sigma_h = 2.425e6;   ///< minimum horizontal stress magnitude [Pa]
-  double anisotropy = 1.0;    ///< r_s
+  double sigma_h = 2.425e6;  ///< minimum horizontal stress magnitude [Pa]
+  double anisotropy = 1.0;   ///< r_s
   double sigma_H() const { return anisotropy * sigma_h; }
 };
 
 /// Wellbore pressure p(t) = p_max min(t / t_r, 1) on the wall and perforation faces.
 struct Loading {
-  double peak_pressure = 80e6;   ///< p_max [Pa] (not given by the paper; docs/fracture.md, "Defaults")
-  double ramp_time = 100e-6;     ///< t_r [s]
+  double peak_pressure = 80e6;          ///< p_max [Pa] (not given by the paper; docs/fracture.md, "Defaults")
+  double ramp_time = 100e-6;            ///< t_r [s]
   bool pressure_in_new_cracks = false;  ///< pressure also in new cracks connected to the wellbore
   double pressure(double t) const { return peak_pressure * std::min(t / ramp_time, 1.0); }
 };

@@ -17,7 +17,7 @@ enum class WaveType { pressure, shear };
 struct PlaneWave {
   ElasticMedium medium;
   WaveType type = WaveType::pressure;
-  double angle = 0;   ///< propagation direction d = (cos, sin)
+  double angle = 0;                       ///< propagation direction d = (cos, sin)
   std::function<double(double)> profile;  ///< w(xi), dimensionless strain
 
   double speed() const { return type == WaveType::pressure ? medium.dilatational_speed() : medium.shear_speed(); }

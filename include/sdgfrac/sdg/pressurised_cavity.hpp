@@ -24,10 +24,10 @@ enum class WallLoad { step, ramp };
 
 struct PressurisedCavity {
   ElasticMedium medium;
-  double radius = 0.1;         ///< a [m]
-  double pressure = 1.0;       ///< p [Pa], compressive on the wall
+  double radius = 0.1;    ///< a [m]
+  double pressure = 1.0;  ///< p [Pa], compressive on the wall
   WallLoad load = WallLoad::step;
-  double ramp_time = 0.0;      ///< t_r [s] (ramp only)
+  double ramp_time = 0.0;  ///< t_r [s] (ramp only)
 };
 
 /// Radial and hoop stress, radial displacement and velocity at (r, t).

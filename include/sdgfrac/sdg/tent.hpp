@@ -14,10 +14,10 @@
 namespace sdgfrac::sdg {
 
 struct Tent {
-  std::int64_t id = 0;          ///< position in the deterministic pitch order
-  int vertex = -1;              ///< the pitched vertex V
-  double t_bottom = 0.0;        ///< tau_old(V)
-  double t_top = 0.0;           ///< tau_new(V)
+  std::int64_t id = 0;                  ///< position in the deterministic pitch order
+  int vertex = -1;                      ///< the pitched vertex V
+  double t_bottom = 0.0;                ///< tau_old(V)
+  double t_top = 0.0;                   ///< tau_new(V)
   std::vector<int> neighbours;          ///< vertices adjacent to V (counter-clockwise, see below)
   std::vector<double> neighbour_times;  ///< tau(neighbours[k]) while this tent stands
   std::vector<int> triangles;           ///< the star of V: one tetrahedron per triangle

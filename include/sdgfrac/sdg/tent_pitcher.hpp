@@ -47,8 +47,7 @@ inline constexpr double default_progress_factor = 0.75;
 
 /// The height bound of vertex v (before caps): min over its star of the
 /// causal limit (C) and the progress limit (P) above, for slope s.
-double pitch_limit(const Front& front, const VertexStar& star, int v, double slope,
-                   double progress_factor);
+double pitch_limit(const Front& front, const VertexStar& star, int v, double slope, double progress_factor);
 
 /// Checks PitchOptions; throws InputError (source "pitch options").
 void validate(const PitchOptions& options);
@@ -58,8 +57,7 @@ class TentPitcher {
   enum class Step { tent, flat_front, finished };
 
   /// A flat front at t = options.start_time over `mesh` (kept by reference). Validates `options`.
-  TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options,
-              double progress_factor = default_progress_factor);
+  TentPitcher(const mesh::Mesh& mesh, const PitchOptions& options, double progress_factor = default_progress_factor);
 
   /// Step::tent: pitched the next tent into `tent` (reusing its storage) and
   /// raised its vertex on the front. Step::flat_front: the whole front stands

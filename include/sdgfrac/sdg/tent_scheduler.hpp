@@ -68,7 +68,6 @@ struct PitchStatistics {
 /// calling `callback` on every tent. Throws sdgfrac::InputError for invalid
 /// options (source "pitch options"); rethrows the first exception a callback
 /// throws, after the other threads have stopped.
-PitchStatistics advance_front(const mesh::Mesh& mesh, const PitchOptions& options,
-                              TentSolveCallback& callback);
+PitchStatistics advance_front(const mesh::Mesh& mesh, const PitchOptions& options, TentSolveCallback& callback);
 
 }  // namespace sdgfrac::sdg

@@ -22,7 +22,7 @@ struct TentSolverSetup {
   const mesh::Mesh* mesh = nullptr;
   ElasticMedium medium;
   const BoundaryConditions* boundary = nullptr;
-  EdgeTargetModel* edge_model = nullptr;  ///< optional: overrides targets of some interior edges
+  EdgeTargetModel* edge_model = nullptr;           ///< optional: overrides targets of some interior edges
   DamageView damage_view = DamageView::committed;  ///< the state edge_model's targets read
   SweepReport report = SweepReport::advance;       ///< what edge_model is told after each solve
   bool dense_reference = false;  ///< solve the assembled tent matrix densely (slow; to test the fast solve)

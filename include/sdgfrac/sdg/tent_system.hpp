@@ -40,14 +40,14 @@ class TentSystem {
   using Block = Eigen::Matrix<double, ND, ND, Eigen::RowMajor>;  ///< row-major, as SmallLU factors it
   using Vector = Eigen::Matrix<double, ND, 1>;
   using Factor = Eigen::Matrix<double, ND, Eigen::Dynamic, 0, ND, 4 * NF>;  ///< U: ND x r nf
-  using Characteristic = Eigen::Matrix<double, 4, 5>;                      ///< F^T, r rows used
+  using Characteristic = Eigen::Matrix<double, 4, 5>;                       ///< F^T, r rows used
 
   struct Coupling {
-    int other = -1;                    ///< o(k, j), -1 = none
-    int rank = 0;                      ///< r
-    Characteristic ft;                 ///< F^T
-    std::array<int, NF> functions{};   ///< the neighbour's face functions on the facet
-    Factor u;                          ///< columns (m, c): face function m, characteristic c
+    int other = -1;                   ///< o(k, j), -1 = none
+    int rank = 0;                     ///< r
+    Characteristic ft;                ///< F^T
+    std::array<int, NF> functions{};  ///< the neighbour's face functions on the facet
+    Factor u;                         ///< columns (m, c): face function m, characteristic c
   };
 
   void reset(int n);
@@ -71,21 +71,24 @@ class TentSystem {
   std::vector<Block> diag_;
   std::vector<Vector> rhs_, x_;
   std::vector<Coupling> coupling_;
-  std::vector<int> across_;                       ///< 2 per tetrahedron
+  std::vector<int> across_;  ///< 2 per tetrahedron
   // Capacitance system, one block per coupling in ring order.
-  std::vector<int> ring_;                         ///< couplings s in elimination order
-  std::vector<int> position_;                     ///< s -> index in ring_, -1 = none
-  std::vector<int> columns_;                      ///< per k: columns of [r_k, U_k0, U_k1]
-  std::vector<int> first_column_;                 ///< per s: its first column in that block
-  std::vector<double> solved_;                    ///< per k: D_k^-1 [r_k, U_k0, U_k1], ND x columns, row-major
-  std::vector<std::size_t> solved_at_;            ///< per k: offset in solved_
-  std::vector<int> offset_;                       ///< per s: row of y_s in y_
+  std::vector<int> ring_;               ///< couplings s in elimination order
+  std::vector<int> position_;           ///< s -> index in ring_, -1 = none
+  std::vector<int> columns_;            ///< per k: columns of [r_k, U_k0, U_k1]
+  std::vector<int> first_column_;       ///< per s: its first column in that block
+  std::vector<double> solved_;          ///< per k: D_k^-1 [r_k, U_k0, U_k1], ND x columns, row-major
+  std::vector<std::size_t> solved_at_;  ///< per k: offset in solved_
+  std::vector<int> offset_;             ///< per s: row of y_s in y_
   std::vector<double> y_;
   SmallLU<ND> lu_;
   void order_ring();
-  template <int C> void solve_block(int k);
-  template <int C> void finish_block(int k);
-  template <class Mat> void solve_capacitance();
+  template <int C>
+  void solve_block(int k);
+  template <int C>
+  void finish_block(int k);
+  template <class Mat>
+  void solve_capacitance();
 };
 
 }  // namespace sdgfrac::sdg

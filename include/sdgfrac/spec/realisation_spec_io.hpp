@@ -13,13 +13,12 @@
 #include "sdgfrac/common/units.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 
-
 namespace sdgfrac::spec {
 
 enum class ValueKind { number, integer, boolean, choice, number_list };
 
 struct KeyInfo {
-  std::string key;                   ///< dotted path, "table.name"
+  std::string key;  ///< dotted path, "table.name"
   ValueKind kind;
   Dimension dimension;               ///< for numbers and number lists
   std::vector<std::string> choices;  ///< for choices
@@ -50,13 +49,12 @@ void apply_toml(RealisationSpec& spec, const toml::table& document, const std::s
 void apply_override(RealisationSpec& spec, const std::string& assignment);
 
 /// Defaults, then the file (if not empty), then the overrides; validated.
-RealisationSpec load_realisation_spec(const std::filesystem::path& file,
-                                      const std::vector<std::string>& overrides);
+RealisationSpec load_realisation_spec(const std::filesystem::path& file, const std::vector<std::string>& overrides);
 
 /// Bounds on derived sizes, checked by validate() before anything is allocated.
-inline constexpr std::size_t max_snapshots = 1000;       ///< output.snapshot_times entries
-inline constexpr double max_flat_fronts = 1e6;            ///< end_time / energy_interval
-inline constexpr double max_tent_layers = 1e7;            ///< end_time c_d / h_min
+inline constexpr std::size_t max_snapshots = 1000;  ///< output.snapshot_times entries
+inline constexpr double max_flat_fronts = 1e6;      ///< end_time / energy_interval
+inline constexpr double max_tent_layers = 1e7;      ///< end_time c_d / h_min
 
 /// Physical and numerical consistency (nu < 0.5, positive times, mesh
 /// geometry ...). Throws InputError naming `source` and the key.

@@ -9,7 +9,7 @@
 namespace sdgfrac::statics {
 
 struct MeshLocation {
-  int triangle = -1;          ///< -1: outside the mesh
+  int triangle = -1;  ///< -1: outside the mesh
   Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();
 };
 

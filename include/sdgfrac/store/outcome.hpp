@@ -46,8 +46,8 @@ struct Outcome {
   std::string failure_reason;  ///< empty when ok
   std::string host;
   int rank = 0;
-  std::string started_at, finished_at;  ///< ISO 8601 UTC
-  double wall_time = 0;                 ///< [s], measured by the driver around run_realisation
+  std::string started_at, finished_at;                  ///< ISO 8601 UTC
+  double wall_time = 0;                                 ///< [s], measured by the driver around run_realisation
   std::vector<std::pair<std::string, double>> metrics;  ///< named_metrics order; empty when failed
   std::vector<PerforationRow> perforations;
   std::optional<BulkData> bulk;

@@ -15,34 +15,35 @@ root="${1:-$(dirname "$0")/..}"
 cd "$root"
 layers=(common io mesh sdg fracture statics engine)
 
-rank_of() {  # rank of a layer name, or 99 for anything above the engine
-  local i
-  for i in "${!layers[@]}"; do
-    [ "${layers[$i]}" = "$1" ] && { echo "$i"; return; }
-  done
-  echo 99
-}
 
-status=0
-checked=0
+files=()
 for layer in "${layers[@]}"; do
-  own=$(rank_of "$layer")
-  src_dir="engine/$layer"
-  for dir in "$src_dir" "include/sdgfrac/$layer"; do
+  for dir in "engine/$layer" "include/sdgfrac/$layer"; do
     [ -d "$dir" ] || continue
-    while IFS= read -r file; do
-      checked=$((checked + 1))
-      while IFS= read -r line; do
-        target=$(sed -E 's|^[0-9]+:#include [<"]sdgfrac/([^"/>]+)/?.*|\1|' <<<"$line")
-        case "$target" in *.hpp) target=version ;; esac  # sdgfrac/version.hpp (generated)
-        if [ "$(rank_of "$target")" -gt "$own" ]; then
-          echo "layering: $file:${line%%:*} ($layer) includes a header of '$target', a layer above it" >&2
-          status=1
-        fi
-      done < <(grep -nE '^#include [<"]sdgfrac/' "$file" || true)
-    done < <(find "$dir" -type f \( -name '*.hpp' -o -name '*.cpp' \) | sort)
+    while IFS= read -r file; do files+=("$file"); done < <(find "$dir" -type f \( -name '*.hpp' -o -name '*.cpp' \) | sort)
   done
 done
-[ "$checked" -gt 0 ] || { echo "layering: no engine files found under $PWD" >&2; exit 1; }
-[ "$status" -eq 0 ] && echo "layering: $checked files of ${layers[*]} include only their layer and those below"
+[ "${#files[@]}" -gt 0 ] || { echo "layering: no engine files found under $PWD" >&2; exit 1; }
+# One pass over every file (a subprocess per include line took minutes on a
+# loaded machine): the file's layer is its folder under engine/ or
+# include/sdgfrac/; sdgfrac/version.hpp (generated) and the driver's folders
+# rank above the engine.
+status=0
+awk -v order="${layers[*]}" '
+  BEGIN { n = split(order, names, " "); for (i = 1; i <= n; ++i) rank[names[i]] = i - 1 }
+  function rank_of(name) { return (name in rank) ? rank[name] : 99 }
+  FNR == 1 { split(FILENAME, part, "/"); layer = (part[1] == "include") ? part[3] : part[2] }
+  /^#include [<"]sdgfrac\// {
+    target = $0
+    sub(/^#include [<"]sdgfrac\//, "", target)
+    if (target ~ /^[^\/">]+\.hpp/) target = "version"
+    else sub(/\/.*/, "", target)
+    if (rank_of(target) > rank_of(layer)) {
+      printf "layering: %s:%d (%s) includes a header of \x27%s\x27, a layer above it\n", FILENAME, FNR, layer, target > "/dev/stderr"
+      bad = 1
+    }
+  }
+  END { exit bad }
+' "${files[@]}" || status=1
+[ "$status" -eq 0 ] && echo "layering: ${#files[@]} files of ${layers[*]} include only their layer and those below"
 exit "$status"

@@ -42,7 +42,7 @@ Metrics written_out(const RealisationSpec& spec) {
   // Crack interfaces: the perforations are cracks with D = 1 whose faces carry p(t);
   // the model gives the kernel their Riemann targets (5) and advances their points.
   fracture::CrackInterface cracks(mesh, spec.damage, spec.loading, s_bar);
-  fracture::CrackEdgeModel targets(cracks);
+  fracture::CrackEdgeModel targets(cracks.state());
 
   // Nucleation and propagation at every pitched vertex (Fig. 2): a crack takes the
   // mesh edge within 30 deg of the requested line; tips advance at most at c_R.
@@ -102,10 +102,10 @@ Metrics written_out(const RealisationSpec& spec) {
   fracture::activation_from_damage_times(
       mesh, cracks_at_end, network, [&spec](double t) { return spec.loading.pressure(t); }, m);
   m.tents = stats.tents;
-  m.input_work = run.boundary_work() + cracks.fluid_work();
+  m.input_work = run.boundary_work() + cracks.state().fluid_work();
   m.kinetic_energy = run.energy().kinetic;
   m.strain_energy = run.energy().strain - initial.strain;
-  m.dissipated_energy = cracks.dissipated_energy();
+  m.dissipated_energy = cracks.state().dissipated_energy();
   // [page end]
   return m;
 }

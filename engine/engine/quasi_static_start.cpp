@@ -258,7 +258,7 @@ QuasiStaticRecord plan_quasi_static_start(const RealisationSpec& spec, const Qua
 }
 
 void apply_quasi_static_start(const QuasiStaticRecord& plan, const QuasiStaticField& field, const RealisationSpec& spec,
-                              sdg::RunSetup& setup, fracture::CrackInterface& cracks) {
+                              sdg::RunSetup& setup, fracture::InterfaceState& cracks) {
   if (!plan.used) return;
   const double p0 = plan.start_pressure, dpdt = spec.loading.peak_pressure / spec.loading.ramp_time;
   const PerforationBranch branch = plan.branch;

@@ -33,7 +33,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 /// Energy history on every flat front (strain energy relative to the
 /// initial Kirsch state); a non-finite energy fails the run.
 struct EnergyWatch : sdg::FlatFrontObserver {
-  const fracture::CrackInterface* cracks = nullptr;
+  const fracture::InterfaceState* cracks = nullptr;
   double initial_strain = 0;
   std::vector<EnergySample> history;
   sdg::FlatFrontObserver* next = nullptr;  ///< also told of every flat front (field snapshots)
@@ -79,7 +79,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   result.metrics.triangles = static_cast<std::int64_t>(mesh.triangle_count());
 
   fracture::CrackInterface cracks(mesh, spec.damage, spec.loading, result.vertex_strength);
-  fracture::CrackEdgeModel crack_model(cracks);
+  fracture::CrackEdgeModel crack_model(cracks.state());
 
   sdg::RunSetup setup = wellbore_run_setup(spec, mesh);  // perforation faces: overridden by the crack model
   // Nucleation and propagation at every pitched vertex (Fig. 2), except on
@@ -106,7 +106,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     quasi_static = std::make_unique<QuasiStaticField>(spec, mesh);
     const QuasiStaticRecord plan = plan_quasi_static_start(
         spec, *quasi_static, predict_first_nucleation(*quasi_static, result.vertex_strength, spec));
-    apply_quasi_static_start(plan, *quasi_static, spec, setup, cracks);
+    apply_quasi_static_start(plan, *quasi_static, spec, setup, cracks.state());
     Metrics& m = result.metrics;
     m.quasi_static_start = plan.used ? 1 : 0;
     m.start_time = plan.start_time;
@@ -123,7 +123,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   sdg::ElastodynamicsRun run(setup);
   const sdg::FrontEnergy initial = run.energy();
   EnergyWatch watch;
-  watch.cracks = &cracks;
+  watch.cracks = &cracks.state();
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
   const fracture::NetworkOptions network = network_options(spec);  // docs/design.md, "Metrics"
@@ -161,8 +161,8 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const sdg::FrontEnergy final_energy = run.energy();
   m.kinetic_energy = final_energy.kinetic;
   m.strain_energy = final_energy.strain - initial.strain;
-  m.input_work = run.boundary_work() + cracks.fluid_work();
-  m.dissipated_energy = cracks.dissipated_energy();
+  m.input_work = run.boundary_work() + cracks.state().fluid_work();
+  m.dissipated_energy = cracks.state().dissipated_energy();
   const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy);
   m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
   if (spec.numerics.energy_audit) {
@@ -171,11 +171,11 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     a.numerical_dissipation = run.numerical_dissipation();
     a.interface_work = run.interface_work();
     for (double d : run.ledger().inflow_dissipation) a.inflow_dissipation += d;
-    for (int e : cracks.crack_edges()) a.crack_facet_dissipation += run.ledger().facet_dissipation[e];
+    for (int e : cracks.crack_set().crack_edges()) a.crack_facet_dissipation += run.ledger().facet_dissipation[e];
     // Wall work = Delta(K + U) + numerical dissipation + interface work (the interface's s*.w holds the fluid work).
     a.closure =
         run.boundary_work() - (final_energy.total() - initial.total()) - a.numerical_dissipation - a.interface_work;
-    a.interface_bookkeeping = (m.dissipated_energy - cracks.fluid_work()) - a.interface_work;
+    a.interface_bookkeeping = (m.dissipated_energy - cracks.state().fluid_work()) - a.interface_work;
   }
 
   result.energy_history = std::move(watch.history);

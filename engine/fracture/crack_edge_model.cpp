@@ -5,11 +5,11 @@ namespace sdgfrac::fracture {
 
 namespace {
 
-CrackInterface::IntervalFunction interval_of(const sdg::EdgeSweep& sweep) {
+InterfaceState::IntervalFunction interval_of(const sdg::EdgeSweep& sweep) {
   return [&sweep](double xi) { return SweptInterval{sweep.t_old(xi), sweep.t_new(xi)}; };
 }
 
-CrackInterface::TraceFunction traces_of(const sdg::EdgeSweep& sweep) {
+InterfaceState::TraceFunction traces_of(const sdg::EdgeSweep& sweep) {
   return [&sweep](double xi, double t) {
     std::pair<RiemannSide, RiemannSide> sides;
     sweep.traces(xi, t, sides.first, sides.second);
@@ -23,24 +23,24 @@ sdg::RiemannTarget CrackEdgeModel::target(const sdg::EdgePoint& at, const sdg::R
                                           const sdg::RiemannSide& minus, sdg::DamageView view) const {
   // Both layers use the same frame: n from triangles[0] to triangles[1],
   // tangent = n rotated by +90 deg = vertices[0] -> vertices[1], s = xi.
-  return cracks_->targets(at.edge, at.s, at.t, plus, minus, view).macroscopic;
+  return state_->targets(at.edge, at.s, at.t, plus, minus, view).macroscopic;
 }
 
 sdg::AffineTarget CrackEdgeModel::affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance,
                                                 sdg::DamageView view) const {
-  return cracks_->affine_targets(at.edge, at.s, at.t, impedance, view);
+  return state_->affine_targets(at.edge, at.s, at.t, impedance, view);
 }
 
 void CrackEdgeModel::advance(const sdg::EdgeSweep& sweep) {
-  cracks_->advance(sweep.edge, interval_of(sweep), traces_of(sweep));
+  state_->advance(sweep.edge, interval_of(sweep), traces_of(sweep));
 }
 
 void CrackEdgeModel::predict(const sdg::EdgeSweep& sweep) {
-  cracks_->predict(sweep.edge, interval_of(sweep), traces_of(sweep));
+  state_->predict(sweep.edge, interval_of(sweep), traces_of(sweep));
 }
 
 void CrackEdgeModel::correct(const sdg::EdgeSweep& sweep) {
-  cracks_->correct(sweep.edge, interval_of(sweep), traces_of(sweep));
+  state_->correct(sweep.edge, interval_of(sweep), traces_of(sweep));
 }
 
 }  // namespace sdgfrac::fracture

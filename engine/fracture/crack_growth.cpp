@@ -7,7 +7,7 @@
 
 namespace sdgfrac::fracture {
 
-std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, int vertex) {
+std::optional<Eigen::Vector2d> growth_direction(const CrackSet& cracks, int vertex) {
   const mesh::Mesh& m = cracks.mesh();
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int count = 0;
@@ -32,14 +32,14 @@ CrackGrowth::CrackGrowth(CrackInterface& cracks, GrowthOptions options)
       arrival_(cracks.mesh().vertex_count()) {
   if (!(options_.max_tip_speed > 0))
     throw std::invalid_argument("CrackGrowth: max_tip_speed must be positive (infinity: no limit)");
-  for (int e : cracks.crack_edges()) made_at_[static_cast<std::size_t>(e)] = cracks.crack(e).created;
+  for (int e : cracks.crack_set().crack_edges()) made_at_[static_cast<std::size_t>(e)] = cracks.crack_set().created(e);
   // Perforations (and any crack present at the start) reached their vertices at their creation.
   for (std::size_t v = 0; v < arrival_.size(); ++v) arrival_[v] = arrival_from_edges(static_cast<int>(v));
 }
 
 double CrackGrowth::made_time(int edge) const {
   const double t = made_at_[static_cast<std::size_t>(edge)];
-  return std::isfinite(t) ? t : cracks_->crack(edge).created;  // a crack added by someone else
+  return std::isfinite(t) ? t : set().created(edge);  // a crack added by someone else
 }
 
 CrackArrival CrackGrowth::arrival_from_edges(int vertex) const {
@@ -47,7 +47,7 @@ CrackArrival CrackGrowth::arrival_from_edges(int vertex) const {
   CrackArrival a;
   for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
     const int e = m.vertex_edges[k];
-    if (cracks_->is_crack(e)) a.time = std::min(a.time, made_time(e));
+    if (set().is_crack(e)) a.time = std::min(a.time, made_time(e));
   }
   if (!std::isfinite(a.time)) return a;
   // Forward: the way the crack came, from the far ends of the edges that
@@ -56,7 +56,7 @@ CrackArrival CrackGrowth::arrival_from_edges(int vertex) const {
   int count = 0;
   for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
     const int e = m.vertex_edges[k];
-    if (!cracks_->is_crack(e) || made_time(e) != a.time) continue;
+    if (!set().is_crack(e) || made_time(e) != a.time) continue;
     const auto& v = m.edges[e].vertices;
     sum += (m.vertices[vertex] - m.vertices[v[0] == vertex ? v[1] : v[0]]).normalized();
     ++count;
@@ -81,7 +81,7 @@ double CrackGrowth::arrival_seen_from(int vertex, int w) const {
     for (int j = m.vertex_edge_offset[w]; j < m.vertex_edge_offset[w + 1]; ++j) {
       const int e = m.vertex_edges[j];
       const auto& ev = m.edges[e].vertices;
-      if ((ev[0] == x || ev[1] == x) && cracks_->is_crack(e)) t = std::min(t, made_time(e));
+      if ((ev[0] == x || ev[1] == x) && set().is_crack(e)) t = std::min(t, made_time(e));
     }
   }
   return t;
@@ -96,8 +96,8 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   if (!options_.requests_on_outer_boundary &&
       (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
     return made;
-  const double strength = cracks_->vertex_strength()[vertex];
-  const auto requests = crack_requests(stress, shear_criterion(cracks_->model()), strength, options_.samples);
+  const double strength = cracks_->state().vertex_strength()[vertex];
+  const auto requests = crack_requests(stress, shear_criterion(cracks_->state().model()), strength, options_.samples);
   if (requests.empty()) return made;
   const CrackArrival here = arrival_[static_cast<std::size_t>(vertex)];
   const bool on_crack = std::isfinite(here.time);
@@ -107,7 +107,7 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
     bool served = false;
     for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1] && !served; ++k) {
       const int e = m.vertex_edges[k];
-      if (!cracks_->is_crack(e)) continue;
+      if (!set().is_crack(e)) continue;
       const auto& v = m.edges[e].vertices;
       const Eigen::Vector2d d = m.vertices[v[0] == vertex ? v[1] : v[0]] - m.vertices[vertex];
       if (away && d.dot(*away) <= 0) continue;  // the crack V came along does not serve a forward request
@@ -116,7 +116,7 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
     if (served) continue;
     std::vector<bool> excluded(m.edge_count(), false);
     for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k)
-      excluded[m.vertex_edges[k]] = cracks_->is_crack(m.vertex_edges[k]);
+      excluded[m.vertex_edges[k]] = set().is_crack(m.vertex_edges[k]);
     const auto choice = best_aligned_edge(m, vertex, r.crack_angle, excluded, away);
     if (!choice || choice->misalignment > options_.max_misalignment) continue;
     const int far = choice->far_vertex;

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/fracture/crack_interface.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/plane_wave.hpp"
 #include "tensile_pulse.hpp"
@@ -43,7 +44,7 @@ TEST(CrackEdgeModelInKernel, UndamagedCrackLineIsInvisibleToAPlaneWave) {
     CrackInterface cracks(s.mesh, DamageModel{}, loading,
                           std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
     for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
-    CrackEdgeModel model(cracks);
+    CrackEdgeModel model(cracks.state());
     sdg::RunSetup setup;
     setup.mesh = &s.mesh;
     setup.material = s.material;
@@ -52,7 +53,7 @@ TEST(CrackEdgeModelInKernel, UndamagedCrackLineIsInvisibleToAPlaneWave) {
     if (with_cracks) setup.edge_model = &model;
     sdg::ElastodynamicsRun run(setup);
     run.run(s.end_time());
-    for (int e : s.line) EXPECT_EQ(cracks.damage_at(e, 0.5), 0.0);  // strength infinite strength: never damaged
+    for (int e : s.line) EXPECT_EQ(cracks.state().damage_at(e, 0.5), 0.0);  // strength infinite strength: never damaged
     return run.energy_norm_error(s.incident, s.end_time()) / run.energy_norm(s.incident, s.end_time());
   };
   const double bonded = run_with(false), cracked = run_with(true);
@@ -66,7 +67,7 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
   loading.peak_pressure = 0.0;  // dry faces: S = 0
   CrackInterface cracks(s.mesh, DamageModel{}, loading,
                         std::vector<double>(s.mesh.vertex_count(), std::numeric_limits<double>::infinity()));
-  CrackEdgeModel model(cracks);
+  CrackEdgeModel model(cracks.state());
   auto exact = [&](const mesh::Point& x, double t) -> State {
     if (x.x() > x_crack) return State::Zero();
     return s.incident(x, t) + s.reflected(x, t);
@@ -82,17 +83,17 @@ TEST(CrackEdgeModelInKernel, DebondedFreeCrackReflectsLikeAFreeSurfaceAndOpensBy
   const double rel = run.energy_norm_error(exact, s.end_time()) / run.energy_norm(exact, s.end_time());
   // Opening: delta^1 = int 2 c_d w dt at the face = 2 int w dxi = amplitude * width.
   double opening = 0;
-  for (int e : s.line) opening += cracks.crack(e).points[1].jump[0] / s.line.size();
+  for (int e : s.line) opening += cracks.state().points(e)[1].jump[0] / s.line.size();
   const double expected = amplitude * width;
   std::printf("free crack: relative energy-norm error %.4e; mean opening %.4e m (exact %.4e); dissipated %.3e J/m\n",
-              rel, opening, expected, cracks.dissipated_energy());
+              rel, opening, expected, cracks.state().dissipated_energy());
   EXPECT_LT(rel, 0.15);  // the bonded plane-wave run on this mesh errs by 0.145
   EXPECT_NEAR(opening, expected, 0.03 * expected);
   // Pulse energy (lambda + 2 mu) A^2 (3/8) width per unit height.
   const double pulse_energy = (s.medium.lambda + 2 * s.medium.mu) * amplitude * amplitude * 0.375 * width;
   // s* = S = 0 on open free faces: no dissipation, up to the lag of the contact mode
   // (one tent) in the noise ahead of the pulse.
-  EXPECT_LT(std::abs(cracks.dissipated_energy()), 1e-6 * pulse_energy);
+  EXPECT_LT(std::abs(cracks.state().dissipated_energy()), 1e-6 * pulse_energy);
   // Nothing crosses the open crack: the right half stays at rest.
   const auto averages = run.cell_averages();
   double right = 0, left = 0;
@@ -114,7 +115,7 @@ TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
     Loading loading;
     CrackInterface cracks(s.mesh, DamageModel{}, loading, std::vector<double>(s.mesh.vertex_count(), 0.1e6));
     for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
-    CrackEdgeModel model(cracks);
+    CrackEdgeModel model(cracks.state());
     sdg::RunSetup setup;
     setup.mesh = &s.mesh;
     setup.material = s.material;
@@ -126,9 +127,9 @@ TEST(CrackEdgeModelInKernel, CrackStateIsBitIdenticalOnOneAndTwoThreads) {
     run.run(s.end_time());
     std::vector<double> state;
     for (int e : s.line)
-      for (const auto& p : cracks.crack(e).points)
+      for (const auto& p : cracks.state().points(e))
         state.insert(state.end(), {p.damage, p.jump[0], p.jump[1], p.time, p.dissipated, p.fluid_work});
-    state.push_back(cracks.dissipated_energy());
+    state.push_back(cracks.state().dissipated_energy());
     return state;
   };
   const auto one = run_on(1), two = run_on(2);

@@ -39,13 +39,13 @@ TEST(CrackGrowth, TensionNucleatesOneEdgeAcrossTheLoadAndOnlyOnce) {
   EXPECT_NEAR(made[0].misalignment, 0.0, 1e-12);
   EXPECT_NEAR(made[0].effective_stress, 4e6, 1e-3);
   EXPECT_FALSE(made[0].at_tip);
-  EXPECT_TRUE(cracks.is_crack(made[0].edge));
+  EXPECT_TRUE(cracks.crack_set().is_crack(made[0].edge));
   // Its points start on the front: t_top at V, 2 us at the far vertex.
   const auto& ev = g.mesh.edges[made[0].edge].vertices;
   const double t0 = ev[0] == V ? 5e-6 : 2e-6, t1 = ev[1] == V ? 5e-6 : 2e-6;
-  const auto& pts = cracks.crack(made[0].edge).points;
+  const auto& pts = cracks.state().points(made[0].edge);
   for (std::size_t q = 0; q < pts.size(); ++q) {
-    const double xi = cracks.quadrature().points[q];
+    const double xi = cracks.state().quadrature().points[q];
     EXPECT_NEAR(pts[q].time, (1 - xi) * t0 + xi * t1, 1e-18);
     EXPECT_EQ(pts[q].damage, 0.0);
   }
@@ -68,7 +68,7 @@ TEST(CrackGrowth, PerforationTipPropagatesForwardAlongItsLine) {
   CrackGrowth growth(cracks);
   const int tip = g.mesh.perforation_tips[0];
   ASSERT_EQ(tip, g.id(8, 6));
-  const auto away = growth_direction(cracks, tip);
+  const auto away = growth_direction(cracks.crack_set(), tip);
   ASSERT_TRUE(away.has_value());
   EXPECT_NEAR(away->x(), 1.0, 1e-12);
   // Opening stress across the perforation's line: the crack runs along x, forward.
@@ -151,8 +151,8 @@ TEST(CrackGrowth, VertexStressIsTheFrontStressAndCheckTentUsesNeighbourTimes) {
   double far_time = -1;
   for (std::size_t k = 0; k < tent.neighbours.size(); ++k)
     if (tent.neighbours[k] == far) far_time = tent.neighbour_times[k];
-  const auto& pts = cracks.crack(made[0].edge).points;
-  const double xi = cracks.quadrature().points[0];
+  const auto& pts = cracks.state().points(made[0].edge);
+  const double xi = cracks.state().quadrature().points[0];
   const double t_v0 = ev[0] == V ? 5e-6 : far_time, t_v1 = ev[1] == V ? 5e-6 : far_time;
   EXPECT_NEAR(pts[0].time, (1 - xi) * t_v0 + xi * t_v1, 1e-18);
 }
@@ -233,7 +233,7 @@ TEST(CrackGrowth, NucleusJoiningACrackIsThatCrackAdvancing) {
   auto front = [](int) { return 0.0; };
   const Eigen::Matrix2d opening = stress(0, 5e6, 0);  // crack line along x
   // Set-up: of V's two edges on the line, the tie-break takes the one to the tip.
-  const auto choice = best_aligned_edge(g.mesh, V, 0.0, cracks.cracked_edges());
+  const auto choice = best_aligned_edge(g.mesh, V, 0.0, cracks.crack_set().cracked_edges());
   ASSERT_TRUE(choice.has_value());
   ASSERT_EQ(choice->far_vertex, tip);
   EXPECT_TRUE(growth.check_vertex(V, 0.5 * step, opening, front).empty());
@@ -258,7 +258,7 @@ TEST(CrackGrowth, NucleusDoesNotJoinATipFromBehind) {
   CrackGrowth growth(cracks);
   const int tip = g.mesh.perforation_tips[0], V = g.id(7, 7);  // above and behind the tip; (7,7)-(8,6) is a diagonal
   const double line = 3 * pi / 4;                              // the crack line through (7,7) and (8,6)
-  const auto choice = best_aligned_edge(g.mesh, V, line, cracks.cracked_edges());
+  const auto choice = best_aligned_edge(g.mesh, V, line, cracks.crack_set().cracked_edges());
   ASSERT_TRUE(choice.has_value());
   ASSERT_EQ(choice->far_vertex, tip) << "set-up: the tie-break must take the diagonal to the tip";
   // Tension along (1,1)/sqrt2: the crack line at 135 deg.

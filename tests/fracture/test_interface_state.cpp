@@ -139,16 +139,16 @@ TEST(CrackInterfaceState, FacetsFromBothEndsCoverTheEdgeHistoryExactly) {
   for (int k = 0; k < 6; ++k) {
     if (k % 2 == 0) {
       const double top = t1 + steps[k];
-      cracks.advance_facet(e, v0, t0, top, t1, traces);
+      cracks.state().advance_facet(e, v0, t0, top, t1, traces);
       t0 = top;
     } else {
       const double top = t0 + steps[k];
-      cracks.advance_facet(e, v1, t1, top, t0, traces);
+      cracks.state().advance_facet(e, v1, t1, top, t0, traces);
       t1 = top;
     }
   }
-  const auto& pts = cracks.crack(e).points;
-  const EdgeQuadrature& r = cracks.quadrature();
+  const auto& pts = cracks.state().points(e);
+  const EdgeQuadrature& r = cracks.state().quadrature();
   for (std::size_t q = 0; q < pts.size(); ++q) {
     const double T = (1 - r.points[q]) * t0 + r.points[q] * t1;  // the front above the point
     EXPECT_NEAR(pts[q].time, T, 1e-18);
@@ -156,7 +156,7 @@ TEST(CrackInterfaceState, FacetsFromBothEndsCoverTheEdgeHistoryExactly) {
     EXPECT_EQ(pts[q].jump.norm(), 0.0);
   }
   // A facet that does not start where the points are is a causality error.
-  EXPECT_THROW(cracks.advance_facet(e, v0, t0 + 1e-6, t0 + 2e-6, t1, traces), std::logic_error);
+  EXPECT_THROW(cracks.state().advance_facet(e, v0, t0 + 1e-6, t0 + 2e-6, t1, traces), std::logic_error);
 }
 
 TEST(Perforations, AreFullyDebondedAndCarryTheWellborePressure) {
@@ -164,39 +164,39 @@ TEST(Perforations, AreFullyDebondedAndCarryTheWellborePressure) {
   Loading loading;
   loading.peak_pressure = 40e6;  // 40 MPa over 100 us
   CrackInterface cracks(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
-  ASSERT_EQ(cracks.crack_count(), 8u);
+  ASSERT_EQ(cracks.crack_set().crack_count(), 8u);
   const int e = g.edge(4, 4, 5, 4);
-  EXPECT_TRUE(cracks.pressurised(e));
-  EXPECT_DOUBLE_EQ(cracks.damage_at(e, 0.3), 1.0);
-  const Vector2d S = cracks.open_traction(e, 50e-6);
+  EXPECT_TRUE(cracks.crack_set().pressurised(e));
+  EXPECT_DOUBLE_EQ(cracks.state().damage_at(e, 0.3), 1.0);
+  const Vector2d S = cracks.state().open_traction(e, 50e-6);
   EXPECT_DOUBLE_EQ(S[0], -20e6);  // S^1 = -p(t)
   EXPECT_DOUBLE_EQ(S[1], 0.0);
   // Initially closed (stick contact, the in-situ state): the contact traction is the rock's.
   const auto rock = side({-2.425e6, 0}, {0, 0});
-  EXPECT_EQ(cracks.mode_at(e, 0.5).mode, ContactMode::contact_stick);
-  EXPECT_NEAR(cracks.targets(e, 0.5, 1e-6, rock, rock).macroscopic.traction[0], -2.425e6, 1e-6);
+  EXPECT_EQ(cracks.state().mode_at(e, 0.5).mode, ContactMode::contact_stick);
+  EXPECT_NEAR(cracks.state().targets(e, 0.5, 1e-6, rock, rock).macroscopic.traction[0], -2.425e6, 1e-6);
   // Rock under 2.4 MPa compression, p = 20 MPa: the traces select separation ...
   EXPECT_EQ(select_debonded_mode(rock, rock, S, 0.6).mode, ContactMode::separation);
   // ... and once a tent has advanced the points there, the (lagged) targets carry exactly S.
   const int v = g.mesh.edges[e].vertices[0];
   auto traces = [&](double, double) { return std::pair{rock, rock}; };
-  cracks.advance_facet(e, v, 0.0, 50e-6, 0.0, traces);
-  EXPECT_EQ(cracks.mode_at(e, 0.0).mode, ContactMode::separation);
-  const InterfaceTargets open = cracks.targets(e, 0.0, 50e-6, rock, rock);
+  cracks.state().advance_facet(e, v, 0.0, 50e-6, 0.0, traces);
+  EXPECT_EQ(cracks.state().mode_at(e, 0.0).mode, ContactMode::separation);
+  const InterfaceTargets open = cracks.state().targets(e, 0.0, 50e-6, rock, rock);
   EXPECT_EQ(open.macroscopic.traction, S);
   EXPECT_GT(open.jump_rate()[0], 0.0);  // the faces open
-  EXPECT_DOUBLE_EQ(cracks.crack(e).points[1].damage, 1.0);
+  EXPECT_DOUBLE_EQ(cracks.state().points(e)[1].damage, 1.0);
   // Fluid work over a facet of an opening perforation: the pressure working on the opening.
   loading.ramp_time = 1e-12;  // p = 40 MPa at once
   CrackInterface flat(g.mesh, DamageModel{}, loading, std::vector<double>(g.mesh.vertex_count(), 3e6));
-  flat.advance_facet(e, v, 0.0, 1e-6, 0.0, traces);  // closed -> selects separation
-  flat.advance_facet(e, v, 1e-6, 2e-6, 0.0, [&](double xi, double t) { return std::pair{rock, rock}; });
+  flat.state().advance_facet(e, v, 0.0, 1e-6, 0.0, traces);  // closed -> selects separation
+  flat.state().advance_facet(e, v, 1e-6, 2e-6, 0.0, [&](double xi, double t) { return std::pair{rock, rock}; });
   // Second facet: points at xi swept [(1-s) 1us, (1-s) 2us] in separation, p = 40 MPa:
   // fluid work p w^1 (1-s) 1us per length, mean (1-s) over the Gauss points = 1/2.
   const double w = 2 * (40e6 - 2.425e6) / Z[0];  // opening rate of the separation solution
   const double first = 0.0;                      // first facet: stick contact, no opening
-  EXPECT_NEAR(flat.fluid_work(), first + 40e6 * w * 0.5e-6 * edge_frame(g.mesh, e).length, 1e-9);
-  EXPECT_NEAR(flat.dissipated_energy(), 0.0, 1e-12);  // s* = S: no dissipation
+  EXPECT_NEAR(flat.state().fluid_work(), first + 40e6 * w * 0.5e-6 * edge_frame(g.mesh, e).length, 1e-9);
+  EXPECT_NEAR(flat.state().dissipated_energy(), 0.0, 1e-12);  // s* = S: no dissipation
 }
 
 TEST(Perforations, PressureEntersNewCracksOnlyWhenConnectedAndEnabled) {
@@ -209,16 +209,16 @@ TEST(Perforations, PressureEntersNewCracksOnlyWhenConnectedAndEnabled) {
   CrackInterface off(g.mesh, DamageModel{}, loading, strength);
   off.add_crack(grown, 0, 0);
   off.add_crack(isolated, 0, 0);
-  EXPECT_FALSE(off.pressurised(grown));
-  EXPECT_EQ(off.open_traction(grown, 1e-3), Vector2d::Zero());
+  EXPECT_FALSE(off.crack_set().pressurised(grown));
+  EXPECT_EQ(off.state().open_traction(grown, 1e-3), Vector2d::Zero());
   loading.pressure_in_new_cracks = true;
   CrackInterface on(g.mesh, DamageModel{}, loading, strength);
   on.add_crack(isolated, 0, 0);
   on.add_crack(grown, 0, 0);
-  EXPECT_TRUE(on.pressurised(grown));
-  EXPECT_FALSE(on.pressurised(isolated));
-  EXPECT_DOUBLE_EQ(on.open_traction(grown, 1e-3)[0], -40e6);
-  EXPECT_DOUBLE_EQ(on.damage_at(grown, 0.5), 0.0);  // new cracks start bonded
+  EXPECT_TRUE(on.crack_set().pressurised(grown));
+  EXPECT_FALSE(on.crack_set().pressurised(isolated));
+  EXPECT_DOUBLE_EQ(on.state().open_traction(grown, 1e-3)[0], -40e6);
+  EXPECT_DOUBLE_EQ(on.state().damage_at(grown, 0.5), 0.0);  // new cracks start bonded
   EXPECT_THROW(on.add_crack(grown, 0, 0), std::invalid_argument);
   EXPECT_THROW(on.add_crack(g.edge(0, 0, 1, 0), 0, 0), std::invalid_argument);  // outer boundary
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/fracture/crack_interface.hpp"
 #include "sdgfrac/fracture/damage.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/plane_wave.hpp"
@@ -78,7 +79,7 @@ LineRun run_line(const LineOptions& o) {
   CrackInterface cracks(s.mesh, damage, loading, std::vector<double>(s.mesh.vertex_count(), o.strength));
   if (o.add_cracks && !o.tag_as_perforation)
     for (int e : s.line) cracks.add_crack(e, 0.0, 0.0);
-  CrackEdgeModel model(cracks);
+  CrackEdgeModel model(cracks.state());
   sdg::RunSetup setup;
   setup.mesh = &s.mesh;
   setup.material = s.material;
@@ -96,20 +97,21 @@ LineRun run_line(const LineOptions& o) {
   r.tents_per_vertex = static_cast<double>(stats.tents) / static_cast<double>(s.mesh.vertex_count());
   r.front = run.front().data();
   for (int e : s.line) {
-    if (!cracks.is_crack(e)) continue;
-    for (const auto& p : cracks.crack(e).points) {
+    if (!cracks.crack_set().is_crack(e)) continue;
+    for (const auto& p : cracks.state().points(e)) {
       EXPECT_NEAR(p.time, s.end_time(), 1e-12 * s.end_time());
       r.damage.push_back(p.damage);
       r.opening.push_back(p.jump[0]);
       r.max_damage = std::max(r.max_damage, p.damage);
       r.state.insert(r.state.end(), {p.damage, p.jump[0], p.jump[1], p.time, p.dissipated, p.fluid_work});
     }
-    EXPECT_FALSE(cracks.has_prediction(e));  // every prediction was used and dropped
+    EXPECT_FALSE(cracks.state().has_prediction(e));  // every prediction was used and dropped
   }
-  r.state.push_back(cracks.dissipated_energy());
+  r.state.push_back(cracks.state().dissipated_energy());
   r.state.push_back(run.boundary_work());
   const sdg::FrontEnergy e = run.energy();
-  r.balance = (e0 + run.boundary_work() + cracks.fluid_work() - e.total() - cracks.dissipated_energy()) / e0;
+  r.balance =
+      (e0 + run.boundary_work() + cracks.state().fluid_work() - e.total() - cracks.state().dissipated_energy()) / e0;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -156,27 +158,27 @@ TEST(PredictorCorrectorInterface, PredictionChangesNothingCommittedAndCorrectorU
   auto traces = [&](double, double) { return std::make_pair(side, side); };
   const double dt = 10e-6;
   auto interval = [&](double) { return SweptInterval{0.0, dt}; };
-  const auto before = cracks.crack(e).points;
-  cracks.predict(e, interval, traces);
-  ASSERT_TRUE(cracks.has_prediction(e));
-  const auto& predicted = cracks.predicted_damage(e);
+  const auto before = cracks.state().points(e);
+  cracks.state().predict(e, interval, traces);
+  ASSERT_TRUE(cracks.state().has_prediction(e));
+  const auto& predicted = cracks.state().predicted_damage(e);
   for (std::size_t q = 0; q < before.size(); ++q) {
-    EXPECT_EQ(cracks.crack(e).points[q].damage, before[q].damage);  // nothing committed
-    EXPECT_EQ(cracks.crack(e).points[q].time, before[q].time);
+    EXPECT_EQ(cracks.state().points(e)[q].damage, before[q].damage);  // nothing committed
+    EXPECT_EQ(cracks.state().points(e)[q].time, before[q].time);
     // D_t = 1 over the interval: the closed form of (6) from D = 0.
     EXPECT_DOUBLE_EQ(predicted[q], advance_damage(0.0, 1.0, dt, damage.relaxation_time, damage.h_decay));
   }
   EXPECT_GT(predicted[0], 0.1);
-  EXPECT_DOUBLE_EQ(cracks.damage_at(e, 0.3, sdg::DamageView::predicted),
-                   0.5 * predicted[0]);      // (D_old + D_pred)/2, D_old = 0
-  EXPECT_EQ(cracks.damage_at(e, 0.3), 0.0);  // the lagged damage is untouched
-  cracks.correct(e, interval, traces);
-  EXPECT_FALSE(cracks.has_prediction(e));
-  for (const auto& p : cracks.crack(e).points) {
+  EXPECT_DOUBLE_EQ(cracks.state().damage_at(e, 0.3, sdg::DamageView::predicted),
+                   0.5 * predicted[0]);              // (D_old + D_pred)/2, D_old = 0
+  EXPECT_EQ(cracks.state().damage_at(e, 0.3), 0.0);  // the lagged damage is untouched
+  cracks.state().correct(e, interval, traces);
+  EXPECT_FALSE(cracks.state().has_prediction(e));
+  for (const auto& p : cracks.state().points(e)) {
     EXPECT_DOUBLE_EQ(p.damage, predicted[0]);  // same traces: the corrector's D_t is the predictor's
     EXPECT_EQ(p.time, dt);
   }
-  EXPECT_THROW(cracks.correct(e, interval, traces), std::logic_error);  // no prediction left
+  EXPECT_THROW(cracks.state().correct(e, interval, traces), std::logic_error);  // no prediction left
 }
 
 TEST(PredictorCorrectorSolve, WithoutCrackEdgesItIsThePlainSolveBitForBit) {
@@ -339,7 +341,7 @@ TEST(PredictorCorrectorSolve, RunRefusesAnEdgeModelThatCannotPredict) {
   EXPECT_THROW(sdg::ElastodynamicsRun run(setup), std::invalid_argument);
   // The crack model can: accepted.
   CrackInterface cracks(s.mesh, DamageModel{}, Loading{}, std::vector<double>(s.mesh.vertex_count(), 1e6));
-  CrackEdgeModel model(cracks);
+  CrackEdgeModel model(cracks.state());
   setup.edge_model = &model;
   EXPECT_NO_THROW(sdg::ElastodynamicsRun run(setup));
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "sdgfrac/fracture/crack_edge_model.hpp"
+#include "sdgfrac/fracture/crack_interface.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 
 using namespace sdgfrac;
@@ -47,7 +48,7 @@ struct CrackRun {
 CrackRun run_crack(const CrackedSquare& geo, const Loading& loading, double end_time) {
   Material material;
   CrackInterface cracks(geo.mesh, DamageModel{}, loading, std::vector<double>(geo.mesh.vertex_count(), 3e6));
-  CrackEdgeModel model(cracks);
+  CrackEdgeModel model(cracks.state());
   sdg::RunSetup setup;
   setup.mesh = &geo.mesh;
   setup.material = material;
@@ -56,9 +57,10 @@ CrackRun run_crack(const CrackedSquare& geo, const Loading& loading, double end_
   sdg::ElastodynamicsRun run(setup);
   run.run(end_time);
   const auto e = run.energy();
-  CrackRun r{cracks.fluid_work(), cracks.dissipated_energy(), e.kinetic, e.strain, run.boundary_work(), 0.0};
+  CrackRun r{
+      cracks.state().fluid_work(), cracks.state().dissipated_energy(), e.kinetic, e.strain, run.boundary_work(), 0.0};
   for (int edge : geo.crack)
-    for (const auto& p : cracks.crack(edge).points) r.max_opening = std::max(r.max_opening, p.jump[0]);
+    for (const auto& p : cracks.state().points(edge)) r.max_opening = std::max(r.max_opening, p.jump[0]);
   return r;
 }
 
@@ -104,7 +106,7 @@ TEST(PressurisedCrack, SlowRampOpensToSneddonsStaticProfile) {
   const auto t0 = std::chrono::steady_clock::now();
   Material material;
   CrackInterface cracks(geo.mesh, DamageModel{}, loading, std::vector<double>(geo.mesh.vertex_count(), 3e6));
-  CrackEdgeModel model(cracks);
+  CrackEdgeModel model(cracks.state());
   sdg::RunSetup setup;
   setup.mesh = &geo.mesh;
   setup.material = material;
@@ -117,9 +119,9 @@ TEST(PressurisedCrack, SlowRampOpensToSneddonsStaticProfile) {
   double worst = 0;
   for (int edge : geo.crack) {
     const EdgeFrame f = edge_frame(geo.mesh, edge);
-    const auto& pts = cracks.crack(edge).points;
+    const auto& pts = cracks.state().points(edge);
     for (std::size_t q = 0; q < pts.size(); ++q) {
-      const double x = (f.origin + cracks.quadrature().points[q] * f.length * f.tangent).x();
+      const double x = (f.origin + cracks.state().quadrature().points[q] * f.length * f.tangent).x();
       const double sneddon = w_max * std::sqrt(std::max(0.0, 1 - x * x / (a * a)));
       const double opening = pts[q].jump[0];  // delta^1 = (u- - u+) . n > 0: open, either orientation
       if (std::abs(x) < 0.75 * a) worst = std::max(worst, std::abs(opening - sneddon) / w_max);

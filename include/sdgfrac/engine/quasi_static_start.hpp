@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "sdgfrac/engine/realisation_spec.hpp"
-#include "sdgfrac/fracture/crack_interface.hpp"
+#include "sdgfrac/fracture/crack_interface_state.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/elastic_state.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
@@ -118,6 +118,6 @@ QuasiStaticRecord plan_quasi_static_start(const RealisationSpec& spec, const Qua
 /// field.state_at(x, p_0, dp/dt, branch) (projected onto the front), and the
 /// perforation points from the static jump at t_0. `field` must outlive the run.
 void apply_quasi_static_start(const QuasiStaticRecord& plan, const QuasiStaticField& field, const RealisationSpec& spec,
-                              sdg::RunSetup& setup, fracture::CrackInterface& cracks);
+                              sdg::RunSetup& setup, fracture::InterfaceState& cracks);
 
 }  // namespace sdgfrac

@@ -1,12 +1,12 @@
 #pragma once
 // The fracture layer's implementation of the tent kernel's edge-target hook
-// (sdg::EdgeTargetModel): crack edges of a CrackInterface get the interface
-// targets (5) with lagged damage and lagged debonded mode (affine in the
+// (sdg::EdgeTargetModel): crack edges of a CrackSet get the interface
+// targets (5) of their InterfaceState with lagged damage and lagged debonded mode (affine in the
 // traces, as the kernel requires), and after each tent their points are
 // advanced over exactly the swept intervals (docs/design.md, "Formulation").
 //
 //   CrackInterface cracks(mesh, spec.damage, spec.loading, strength);
-//   CrackEdgeModel model(cracks);
+//   CrackEdgeModel model(cracks.state());
 //   setup.edge_model = &model;
 //   setup.predictor_corrector = spec.damage.predictor_corrector;  // optional re-solve
 //
@@ -18,31 +18,31 @@
 // Without it (a tent solved once, advance), DamageModel::predictor_corrector
 // only switches the target damage over an interval to the mean of its start
 // and end values (DamageTargetRule::trapezoidal).
-#include "sdgfrac/fracture/crack_interface.hpp"
+#include "sdgfrac/fracture/crack_interface_state.hpp"
 #include "sdgfrac/sdg/edge_target_model.hpp"
 
 namespace sdgfrac::fracture {
 
 class CrackEdgeModel : public sdg::EdgeTargetModel {
  public:
-  explicit CrackEdgeModel(CrackInterface& cracks) : cracks_(&cracks) {}
+  explicit CrackEdgeModel(InterfaceState& state) : state_(&state) {}
 
-  bool overrides(int edge) const override { return cracks_->is_crack(edge); }
+  bool overrides(int edge) const override { return state_->crack_set().is_crack(edge); }
   sdg::RiemannTarget target(const sdg::EdgePoint& at, const sdg::RiemannSide& plus, const sdg::RiemannSide& minus,
                             sdg::DamageView view) const override;
   sdg::AffineTarget affine_target(const sdg::EdgePoint& at, const Eigen::Vector2d& impedance,
                                   sdg::DamageView view) const override;
-  bool uniform_jacobian(int edge, sdg::DamageView view) const override { return cracks_->uniform_state(edge, view); }
+  bool uniform_jacobian(int edge, sdg::DamageView view) const override { return state_->uniform_state(edge, view); }
   void advance(const sdg::EdgeSweep& sweep) override;
 
   bool can_predict() const override { return true; }
   void predict(const sdg::EdgeSweep& sweep) override;
   void correct(const sdg::EdgeSweep& sweep) override;
 
-  const CrackInterface& cracks() const { return *cracks_; }
+  const InterfaceState& state() const { return *state_; }
 
  private:
-  CrackInterface* cracks_;
+  InterfaceState* state_;
 };
 
 }  // namespace sdgfrac::fracture

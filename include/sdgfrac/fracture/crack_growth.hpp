@@ -106,6 +106,7 @@ class CrackGrowth {
   const CrackArrival& arrival(int vertex) const { return arrival_.at(static_cast<std::size_t>(vertex)); }
 
  private:
+  const CrackSet& set() const { return cracks_->crack_set(); }
   double made_time(int edge) const;  // of a crack edge
   CrackArrival arrival_from_edges(int vertex) const;
   /// When the crack reached W, as a tent at neighbour V may know it: W's
@@ -128,7 +129,7 @@ Eigen::Matrix2d vertex_stress(const mesh::Mesh& mesh, const sdg::FrontSolution& 
 /// when V is on no crack edge or the directions cancel. (CrackGrowth uses
 /// the arrival direction instead, CrackArrival::forward: on a kinked path
 /// this mean points sideways.)
-std::optional<Eigen::Vector2d> growth_direction(const CrackInterface& cracks, int vertex);
+std::optional<Eigen::Vector2d> growth_direction(const CrackSet& cracks, int vertex);
 
 /// Rayleigh wave speed over shear wave speed, c_R / c_s, for Poisson ratio
 /// nu in (-1, 0.5): the root in (0, 1) of the Rayleigh equation

@@ -3,18 +3,18 @@
 // and the debonded mode it implies.
 #include <stdexcept>
 
-#include "sdgfrac/fracture/crack_interface.hpp"
+#include "sdgfrac/fracture/crack_interface_state.hpp"
 #include "sdgfrac/fracture/perforation.hpp"
 
 namespace sdgfrac::fracture {
 
-void CrackInterface::start_perforations(double time, const std::function<Eigen::Vector2d(int, double)>& jump) {
-  for (int e : perforation_edges(*mesh_)) {
-    CrackEdge& c = slots_[static_cast<std::size_t>(e)];
+void InterfaceState::start_perforations(double time, const std::function<Eigen::Vector2d(int, double)>& jump) {
+  for (int e : perforation_edges(cracks_->mesh())) {
+    Slot& c = slots_[static_cast<std::size_t>(e)];
     for (std::size_t q = 0; q < c.points.size(); ++q) {
       InterfacePoint& p = c.points[q];
       if (p.time != 0.0 || p.dissipated != 0.0 || p.fluid_work != 0.0)
-        throw std::logic_error("CrackInterface::start_perforations: the perforation has already been advanced");
+        throw std::logic_error("InterfaceState::start_perforations: the perforation has already been advanced");
       p.jump = jump(e, rule_.points[q]);
       p.time = time;
       p.mode =

@@ -118,7 +118,7 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         s0 += 0.5 * closed_.in_situ.stress(t, L);
         s1 += 0.5 * closed_.unit.stress(t, L);
       }
-      const double sn0 = normal_stress(s0, frame.normal), sn1 = normal_stress(s1, frame.normal);
+      const double sn0 = normal_stress(s0, frame.n), sn1 = normal_stress(s1, frame.n);
       if (sn0 >= 0)
         closing_pressure_ = 0;
       else if (1 + sn1 > 0)

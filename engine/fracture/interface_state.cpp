@@ -35,17 +35,6 @@ EdgeQuadrature gauss_legendre(int n) {
   return rule;
 }
 
-EdgeFrame edge_frame(const mesh::Mesh& mesh, int edge) {
-  const auto& e = mesh.edges.at(static_cast<std::size_t>(edge));
-  EdgeFrame f;
-  f.origin = mesh.vertices[e.vertices[0]];
-  const Eigen::Vector2d d = mesh.vertices[e.vertices[1]] - f.origin;
-  f.length = d.norm();
-  f.tangent = d / f.length;
-  f.normal = Eigen::Vector2d(f.tangent.y(), -f.tangent.x());  // right of v0 -> v1: from triangles[0] to triangles[1]
-  return f;
-}
-
 InterfacePoint advance_point(const InterfacePoint& p, const InterfaceTargets& start, const InterfaceTargets& end,
                              double t_end, const DamageModel& model, double strength, DamageTargetRule rule) {
   const double dt = t_end - p.time;

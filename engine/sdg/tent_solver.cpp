@@ -11,6 +11,7 @@
 
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/sdg/affine_target.hpp"
+#include "sdgfrac/sdg/edge_frame.hpp"
 #include "sdgfrac/sdg/reference_tetrahedron.hpp"
 #include "sdgfrac/sdg/tent_system.hpp"
 
@@ -70,21 +71,14 @@ using Affine = Eigen::Matrix<double, 6, 8>;  ///< (s*, v*+, v*-) against (s+, v+
 
 enum class FacetKind { bonded, pressurised, boundary_traction, boundary_absorbing, model };
 
-/// Spatial frame of an edge: n from side + (triangles[0]) to side -, tangent n rotated +90 degrees.
-struct EdgeFrame {
-  Eigen::Vector2d n, tangent;
-  Eigen::Matrix2d R;   ///< columns n, tangent: global = R local
-  Eigen::Matrix2d zg;  ///< R diag(Z) R^T: the impedance in global components
+/// The frame of an edge (edge_frame.hpp) with the impedance in global components.
+struct FacetFrame : EdgeFrame {
+  Eigen::Matrix2d zg;  ///< R diag(Z) R^T
 };
 
-EdgeFrame edge_frame(const mesh::Mesh& mesh, int e, const Eigen::Vector2d& z) {
-  const auto& ed = mesh.edges[e];
-  const Eigen::Vector2d d = mesh.vertices[ed.vertices[1]] - mesh.vertices[ed.vertices[0]];
-  EdgeFrame f;
-  f.n = Eigen::Vector2d(d.y(), -d.x()).normalized();  // points to the right of v0 -> v1: away from triangles[0]
-  f.tangent = Eigen::Vector2d(-f.n.y(), f.n.x());
-  f.R.col(0) = f.n;
-  f.R.col(1) = f.tangent;
+FacetFrame edge_frame(const mesh::Mesh& mesh, int e, const Eigen::Vector2d& z) {
+  FacetFrame f;  // assigned, not brace-initialised: that form changed the contractions of zg
+  static_cast<EdgeFrame&>(f) = sdg::edge_frame(mesh, e);
   f.zg = f.R * z.asDiagonal() * f.R.transpose();
   return f;
 }
@@ -162,7 +156,7 @@ class TentKernel final : public TentSolver {
     bool plus = true;    ///< this tetrahedron is the edge's side +
     int neighbour = -1;  ///< local index of the tetrahedron across, -1 on the boundary
     FacetKind kind = FacetKind::bonded;
-    EdgeFrame frame;
+    FacetFrame frame;
     double area = 0;  ///< |f| = |edge| (t_top - t_bottom) / 2
   };
   /// Facet operators of an overridden edge at one quadrature point (facet_operators()).
@@ -467,7 +461,7 @@ class TentKernel final : public TentSolver {
   bool dense_;
   FluxMatrix a_;  ///< A, the time matrix
   Eigen::Vector2d z_;
-  std::vector<EdgeFrame> frames_;
+  std::vector<FacetFrame> frames_;
   std::vector<Affine> default_jacobian_;
 };
 
@@ -852,7 +846,7 @@ EdgeSweep TentKernel<P>::edge_sweep(const Tent& tent, const Geometry& g, const F
     cp.template segment<5>(5 * l) = plus_side.template segment<5>(5 * ref_.face_functions[f.face][l]);
     cm.template segment<5>(5 * l) = minus_side.template segment<5>(5 * ref_.face_functions[nface][l]);
   }
-  const EdgeFrame frame = f.frame;
+  const FacetFrame frame = f.frame;
   const Eigen::Vector2d z = z_;
   const double tb = tent.t_bottom, tt = tent.t_top;
   sweep.traces = [cp, cm, frame, z, v_first, tb, tt, t_far](double s, double t, RiemannSide& plus, RiemannSide& minus) {

@@ -44,8 +44,8 @@ TEST(EdgeFrameConvention, NormalPointsFromPlusTriangleToMinusTriangle) {
       for (int v : m.triangles[t]) c += m.vertices[v] / 3.0;
       return c;
     };
-    EXPECT_LT(f.normal.dot(centroid(m.edges[e].triangles[0]) - f.origin), 0.0);
-    EXPECT_GT(f.normal.dot(centroid(m.edges[e].triangles[1]) - f.origin), 0.0);
+    EXPECT_LT(f.n.dot(centroid(m.edges[e].triangles[0]) - f.origin), 0.0);
+    EXPECT_GT(f.n.dot(centroid(m.edges[e].triangles[1]) - f.origin), 0.0);
     EXPECT_NEAR(f.to_global(f.to_local(Vector2d(0.3, -0.7))).x(), 0.3, 1e-15);
     ++checked;
   }

@@ -4,11 +4,9 @@
 // points along it; each point holds the damage D, the displacement jump
 // delta = u- - u+ (local frame), the time up to which it has been advanced and
 // the energies of energy.hpp.
-//
-// Edge frame: the edge runs from vertices[0] to vertices[1] (unit tangent t,
-// local component 1); side + is triangles[0] (on the left), side - is
-// triangles[1]; the normal n = (t_y, -t_x) points from + to - (component 0).
-// The edge parameter xi runs from 0 at vertices[0] to 1 at vertices[1].
+// Vectors of an edge are in its local frame (sdg/edge_frame.hpp): component
+// 0 along the normal n from side + to side -, component 1 along the tangent
+// vertices[0] -> vertices[1]; xi runs from 0 at vertices[0] to 1 at vertices[1].
 #include <Eigen/Core>
 #include <vector>
 
@@ -16,6 +14,7 @@
 #include "sdgfrac/fracture/energy.hpp"
 #include "sdgfrac/fracture/fracture_model.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/edge_frame.hpp"
 #include "sdgfrac/sdg/material.hpp"
 
 namespace sdgfrac::fracture {
@@ -29,17 +28,9 @@ struct EdgeQuadrature {
 /// n-point Gauss-Legendre rule on [0, 1], n = 1..5 (exact for degree 2n - 1).
 EdgeQuadrature gauss_legendre(int n);
 
-/// Local frame of a mesh edge (see the file comment).
-struct EdgeFrame {
-  Eigen::Vector2d origin;   ///< position of vertices[0]
-  Eigen::Vector2d tangent;  ///< unit, vertices[0] -> vertices[1]
-  Eigen::Vector2d normal;   ///< unit, from side + (triangles[0]) to side - (triangles[1])
-  double length = 0;
-  Eigen::Vector2d to_local(const Eigen::Vector2d& global) const { return {normal.dot(global), tangent.dot(global)}; }
-  Eigen::Vector2d to_global(const Eigen::Vector2d& local) const { return local[0] * normal + local[1] * tangent; }
-};
-
-EdgeFrame edge_frame(const mesh::Mesh& mesh, int edge);
+/// Local frame of a mesh edge (the sdg layer's, shared with the tent kernel).
+using sdg::edge_frame;
+using sdg::EdgeFrame;
 
 /// State at one quadrature point of a crack edge.
 /// Mean D from which a crack edge counts as fully damaged (crack graph,

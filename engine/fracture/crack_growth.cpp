@@ -11,9 +11,7 @@ std::optional<Eigen::Vector2d> growth_direction(const CrackSet& cracks, int vert
   const mesh::Mesh& m = cracks.mesh();
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int count = 0;
-  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
-    const int e = m.vertex_edges[k];
-    if (!cracks.is_crack(e)) continue;
+  for (int e : cracks.crack_edges_at(vertex)) {
     const auto& v = m.edges[e].vertices;
     const int far = v[0] == vertex ? v[1] : v[0];
     sum += (m.vertices[vertex] - m.vertices[far]).normalized();
@@ -44,19 +42,16 @@ double CrackGrowth::made_time(int edge) const {
 
 CrackArrival CrackGrowth::arrival_from_edges(int vertex) const {
   const mesh::Mesh& m = cracks_->mesh();
+  const std::vector<int> edges = set().crack_edges_at(vertex);
   CrackArrival a;
-  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
-    const int e = m.vertex_edges[k];
-    if (set().is_crack(e)) a.time = std::min(a.time, made_time(e));
-  }
+  for (int e : edges) a.time = std::min(a.time, made_time(e));
   if (!std::isfinite(a.time)) return a;
   // Forward: the way the crack came, from the far ends of the edges that
   // brought it (made first) to V. Later edges out of V do not change it.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int count = 0;
-  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k) {
-    const int e = m.vertex_edges[k];
-    if (!set().is_crack(e) || made_time(e) != a.time) continue;
+  for (int e : edges) {
+    if (made_time(e) != a.time) continue;
     const auto& v = m.edges[e].vertices;
     sum += (m.vertices[vertex] - m.vertices[v[0] == vertex ? v[1] : v[0]]).normalized();
     ++count;
@@ -105,13 +100,12 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   for (const auto& r : requests) {
     // Already served by a crack edge of V running this way?
     bool served = false;
-    for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1] && !served; ++k) {
-      const int e = m.vertex_edges[k];
-      if (!set().is_crack(e)) continue;
+    for (int e : set().crack_edges_at(vertex)) {  // with the edges made for the requests before
       const auto& v = m.edges[e].vertices;
       const Eigen::Vector2d d = m.vertices[v[0] == vertex ? v[1] : v[0]] - m.vertices[vertex];
       if (away && d.dot(*away) <= 0) continue;  // the crack V came along does not serve a forward request
       served = line_misalignment(std::atan2(d.y(), d.x()), r.crack_angle) <= options_.satisfied_angle;
+      if (served) break;
     }
     if (served) continue;
     std::vector<bool> excluded(m.edge_count(), false);

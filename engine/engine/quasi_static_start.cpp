@@ -118,7 +118,7 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         s0 += 0.5 * closed_.in_situ.stress(t, L);
         s1 += 0.5 * closed_.unit.stress(t, L);
       }
-      const double sn0 = normal_stress(s0, frame.normal), sn1 = normal_stress(s1, frame.normal);
+      const double sn0 = normal_stress(s0, frame.n), sn1 = normal_stress(s1, frame.n);
       if (sn0 >= 0)
         closing_pressure_ = 0;
       else if (1 + sn1 > 0)
@@ -258,7 +258,7 @@ QuasiStaticRecord plan_quasi_static_start(const RealisationSpec& spec, const Qua
 }
 
 void apply_quasi_static_start(const QuasiStaticRecord& plan, const QuasiStaticField& field, const RealisationSpec& spec,
-                              sdg::RunSetup& setup, fracture::CrackInterface& cracks) {
+                              sdg::RunSetup& setup, fracture::InterfaceState& cracks) {
   if (!plan.used) return;
   const double p0 = plan.start_pressure, dpdt = spec.loading.peak_pressure / spec.loading.ramp_time;
   const PerforationBranch branch = plan.branch;

@@ -111,6 +111,7 @@ class TentKernel final : public TentSolver {
     // Edge frames and the (constant) affine maps of the default targets.
     frames_.resize(mesh_.edge_count());
     default_jacobian_.resize(mesh_.edge_count());
+    default_facets_.resize(mesh_.edge_count());
     for (std::size_t e = 0; e < mesh_.edge_count(); ++e) {
       frames_[e] = edge_frame(mesh_, static_cast<int>(e), z_);
       Facet f;
@@ -122,6 +123,12 @@ class TentKernel final : public TentSolver {
       at.x = 0.5 * (mesh_.vertices[mesh_.edges[e].vertices[0]] + mesh_.vertices[mesh_.edges[e].vertices[1]]);
       Vector6 offset;
       global_affine(f, at, default_jacobian_[e], offset);
+      for (int side = 0; side < 2; ++side) {
+        f.plus = side == 0;
+        const FluxMatrix phin =
+            flux({f.plus ? f.frame.n.x() : -f.frame.n.x(), f.plus ? f.frame.n.y() : -f.frame.n.y(), 0.0});
+        default_facets_[e][side] = constant_facet(f, default_jacobian_[e], phin);
+      }
     }
   }
 
@@ -165,6 +172,28 @@ class TentKernel final : public TentSolver {
     EdgeFrame frame;
     double area = 0;  ///< |f| = |edge| (t_top - t_bottom) / 2
   };
+  /// The parts of assemble_constant_facet() that depend on the edge and the
+  /// side only, per unit facet area: own - Phi(n_out), and the across
+  /// operator factored as E F^T (factor_across()). Constant for the default
+  /// targets, so computed once per edge and side (the same functions, so the
+  /// same numbers as when they were evaluated in every tent).
+  struct ConstantFacet {
+    FluxMatrix jump;  ///< own - Phi(n_out)
+    Eigen::Matrix<double, 5, 4> e;
+    Characteristic ft;
+    int rank = 0;
+  };
+  ConstantFacet constant_facet(const Facet& f, const Affine& jac, const FluxMatrix& phin) const {
+    ConstantFacet c;
+    Vector6 offset = Vector6::Zero();
+    FluxMatrix own;
+    Eigen::Matrix<double, 5, 4> nbr;
+    State data;
+    facet_operators(f, jac, offset, own, nbr, data);
+    c.jump = own - phin;
+    c.rank = factor_across(f, nbr, c.e, c.ft);
+    return c;
+  }
   /// Facet operators of an overridden edge at one quadrature point (facet_operators()).
   struct ModelPoint {
     FluxMatrix own;
@@ -469,6 +498,7 @@ class TentKernel final : public TentSolver {
   Eigen::Vector2d z_;
   std::vector<EdgeFrame> frames_;
   std::vector<Affine> default_jacobian_;
+  std::vector<std::array<ConstantFacet, 2>> default_facets_;  ///< per edge: side +, side -
 };
 
 template <int P>
@@ -699,24 +729,22 @@ void TentKernel<P>::assemble_constant_facet(const Geometry& g, const Facet& f, i
   const int nq = static_cast<int>(rule.points.size());
   auto& diag = system.diagonal(k);
   auto& rhs = system.rhs(k);
-  Vector6 offset;
-  FluxMatrix own;
-  Eigen::Matrix<double, 5, 4> nbr, e;
-  Characteristic ft;
-  State data;
-  Affine model_jac;
-  if (f.kind == FacetKind::model) global_affine(f, point_on(g, f, rule.points[0]), model_jac, offset);
-  const Affine& djac = f.kind == FacetKind::model ? model_jac : default_jacobian_[f.edge];
-  offset.setZero();
-  facet_operators(f, djac, offset, own, nbr, data);
-  const FluxMatrix jump = f.area * (own - phin);
+  ConstantFacet model_facet;
+  if (f.kind == FacetKind::model) {
+    Vector6 offset;
+    Affine model_jac;
+    global_affine(f, point_on(g, f, rule.points[0]), model_jac, offset);
+    model_facet = constant_facet(f, model_jac, phin);
+  }
+  const ConstantFacet& cf = f.kind == FacetKind::model ? model_facet : default_facets_[f.edge][f.plus ? 0 : 1];
+  const FluxMatrix jump = f.area * cf.jump;
   for (int l = 0; l < nf; ++l)
     for (int m = 0; m < nf; ++m) diag.template block<5, 5>(5 * ffk[l], 5 * ffk[m]) += ref_.face_mass(l, m) * jump;
   if (f.neighbour >= 0) {
-    const int rank = factor_across(f, nbr, e, ft);
+    const int rank = cf.rank;
     if (rank > 0) {
-      auto& c = system.begin_coupling(k, j, f.neighbour, rank, ft, ffn);
-      const Eigen::Matrix<double, 5, 4> ea = f.area * e;
+      auto& c = system.begin_coupling(k, j, f.neighbour, rank, cf.ft, ffn);
+      const Eigen::Matrix<double, 5, 4> ea = f.area * cf.e;
       for (int l = 0; l < nf; ++l)
         for (int m = 0; m < nf; ++m) {
           const double w = ref_.face_mass(l, m);
@@ -727,6 +755,7 @@ void TentKernel<P>::assemble_constant_facet(const Geometry& g, const Facet& f, i
         }
     }
   }
+  State data;
   if (has_data(f.kind))
     for (int q = 0; q < nq; ++q) {
       data = facet_data(f, global_offset(f, point_on(g, f, rule.points[q])));

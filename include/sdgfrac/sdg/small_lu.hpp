@@ -28,31 +28,40 @@ class SmallLU {
   void compute(const Matrix& a) {
     lu_ = a;
     double* m = lu_.data();
+    int p = 0;  // the pivot of step k: the first i >= k with the largest |a_ik|
+    double big = 0;
+    search_pivot(m, 0, p, big);
     for (int k = 0; k < N; ++k) {
-      int p = k;
-      double big = std::abs(m[N * k + k]);
-      for (int i = k + 1; i < N; ++i) {
-        const double v = std::abs(m[N * i + k]);
-        if (v > big) big = v, p = i;
-      }
       pivot_[k] = p;
       if (p != k) swap_rows<N>(m + N * k, m + N * p);
       const double d = m[N * k + k];
       inverse_diagonal_[k] = 1.0 / d;
-      if (d == 0) continue;
+      if (d == 0) {
+        if (k + 1 < N) search_pivot(m, k + 1, p, big);
+        continue;
+      }
       // For N <= 32: row k of U with zeros at columns <= k, so that the
       // update of a row runs over the whole row (compile-time length, no
       // remainder code) and leaves columns <= k unchanged (a - l 0 = a).
-      // Above, the shorter loop over the columns > k wins.
+      // Above, the shorter loop over the columns > k wins. The pivot search
+      // of step k + 1 runs along with the update, row by row as each is
+      // done (the same comparisons in the same order as a search after
+      // it, so the same pivots), instead of a dependent chain between steps.
       const double* mk = m + N * k;
       if constexpr (N <= 32) {
         alignas(64) double u[N];
         for (int j = 0; j < N; ++j) u[j] = j > k ? mk[j] : 0.0;
-        for (int i = k + 1; i < N; ++i) {
-          double* mi = m + N * i;
-          const double l = mi[k] / d;
-          for (int j = 0; j < N; ++j) mi[j] -= l * u[j];
-          mi[k] = l;  // after the row update: a scalar store just before it would stall its vector loads
+        // The update starts at the first group of 4 columns that holds a
+        // column > k (the columns before are all zero in u).
+        switch ((k + 1) / 4) {
+          case 0: update_rows<0>(m, k, d, u, p, big); break;
+          case 1: update_rows<1>(m, k, d, u, p, big); break;
+          case 2: update_rows<2>(m, k, d, u, p, big); break;
+          case 3: update_rows<3>(m, k, d, u, p, big); break;
+          case 4: update_rows<4>(m, k, d, u, p, big); break;
+          case 5: update_rows<5>(m, k, d, u, p, big); break;
+          case 6: update_rows<6>(m, k, d, u, p, big); break;
+          default: update_rows<7>(m, k, d, u, p, big); break;
         }
       } else {
         for (int i = k + 1; i < N; ++i) {
@@ -60,6 +69,7 @@ class SmallLU {
           const double l = mi[k] / d;
           mi[k] = l;
           for (int j = k + 1; j < N; ++j) mi[j] -= l * mk[j];
+          consider_pivot(mi, k + 1, i, p, big);
         }
       }
     }
@@ -105,6 +115,36 @@ class SmallLU {
   const Matrix& factors() const { return lu_; }
 
  private:
+  /// Rows i > k of step k (N <= 32): a_i -= l_ik u_k over the columns from
+  /// 4 G on (u_k is zero before them, so they would be unchanged), then l_ik
+  /// stored, and row i considered as the pivot of step k + 1.
+  template <int G>
+  static void update_rows(double* m, int k, double d, const double* u, int& p, double& big) {
+    constexpr int first = 4 * G < N ? 4 * G : 0;
+    for (int i = k + 1; i < N; ++i) {
+      double* mi = m + N * i;
+      const double l = mi[k] / d;
+      for (int j = first; j < N; ++j) mi[j] -= l * u[j];
+      mi[k] = l;  // after the row update: a scalar store just before it would stall its vector loads
+      consider_pivot(mi, k + 1, i, p, big);
+    }
+  }
+
+  /// Pivot search of step k over the rows i >= k, in order.
+  static void search_pivot(const double* m, int k, int& p, double& big) {
+    for (int i = k; i < N; ++i) consider_pivot(m + N * i, k, i, p, big);
+  }
+  /// Row i (its entry mi[k]) as the pivot candidate of step k: the first row
+  /// (i = k) starts the search, a later one replaces it only if strictly larger.
+  static void consider_pivot(const double* mi, int k, int i, int& p, double& big) {
+    const double v = std::abs(mi[k]);
+    if (i == k) {
+      big = v, p = i;
+    } else if (v > big) {
+      big = v, p = i;
+    }
+  }
+
   template <int C>
   static void swap_rows(double* x, double* y) {
     for (int c = 0; c < C; ++c) std::swap(x[c], y[c]);

@@ -118,12 +118,18 @@ class SmallLU {
   /// Rows i > k of step k (N <= 32): a_i -= l_ik u_k over the columns from
   /// 4 G on (u_k is zero before them, so they would be unchanged), then l_ik
   /// stored, and row i considered as the pivot of step k + 1.
+  /// The multipliers l_ik = a_ik / d of all rows first, by vector divisions
+  /// (IEEE division is exact whether scalar or vector: the same l_ik): the
+  /// divider then takes one instruction per 4 rows instead of one per row.
   template <int G>
   static void update_rows(double* m, int k, double d, const double* u, int& p, double& big) {
     constexpr int first = 4 * G < N ? 4 * G : 0;
+    alignas(64) double ls[N];
+    for (int i = first; i < N; ++i) ls[i] = m[N * i + k];  // rows first..k: computed, not used
+    for (int i = first; i < N; ++i) ls[i] /= d;
     for (int i = k + 1; i < N; ++i) {
       double* mi = m + N * i;
-      const double l = mi[k] / d;
+      const double l = ls[i];
       for (int j = first; j < N; ++j) mi[j] -= l * u[j];
       mi[k] = l;  // after the row update: a scalar store just before it would stall its vector loads
       consider_pivot(mi, k + 1, i, p, big);

@@ -5,12 +5,14 @@
 // wall time of whole runs with 1 and 2 threads.
 #include <benchmark/benchmark.h>
 
+#include <random>
 #include <vector>
 
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
+#include "sdgfrac/sdg/small_lu.hpp"
 #include "sdgfrac/sdg/tent_scheduler.hpp"
 #include "sdgfrac/sdg/tent_solver.hpp"
 
@@ -92,6 +94,40 @@ void BM_TentSolve(benchmark::State& state) {
   state.counters["triangles"] = static_cast<double>(p.mesh.triangle_count());
 }
 BENCHMARK(BM_TentSolve)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// The dense kernel of a p = 1 tetrahedron alone: SmallLU<20> of D_k
+/// (range 0 = 0: factor only) and the solve of its 13 right-hand sides
+/// [r_k, U_k0, U_k1] (range 0 = 1: factor and solve), on random matrices
+/// made diagonally heavy as D_k is (its time-matrix part), 64 of them in turn.
+void BM_SmallLU20(benchmark::State& state) {
+  constexpr int n = 20, columns = 13, count = 64;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<sdg::SmallLU<n>::Matrix> matrices(count);
+  for (auto& a : matrices) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) a(i, j) = uniform(rng) + (i == j ? 4.0 : 0.0);
+  }
+  std::vector<double> rhs(n * columns), x(n * columns);
+  for (double& v : rhs) v = uniform(rng);
+  const bool solve = state.range(0) == 1;
+  sdg::SmallLU<n> lu;
+  std::int64_t done = 0;
+  for (auto _ : state) {
+    for (const auto& a : matrices) {
+      lu.compute(a);
+      if (solve) {
+        x = rhs;
+        lu.solve_in_place<columns>(x.data());
+        benchmark::DoNotOptimize(x.data());
+      }
+      benchmark::DoNotOptimize(lu.factors().data());
+    }
+    done += count;
+  }
+  state.counters["per_s"] = benchmark::Counter(static_cast<double>(done), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SmallLU20)->Arg(0)->Arg(1);
 
 /// A whole run of the default problem (no fracture) for state.range(1) us of
 /// simulated time with state.range(0) threads.

@@ -85,8 +85,10 @@ if [ -x /usr/bin/chromium ]; then
         --disable-background-networking --disable-component-update --disable-sync --user-data-dir="$profile" \
         --virtual-time-budget=10000 --dump-dom "file://$store/report/index.html" 2>/dev/null)
   images=$(grep -o '<img ' "$store/report/index.html" | wc -l)
-  echo "$dom" | grep -q "<title>figures-ok $images/$images</title>" || {
-    echo "not every figure loaded in Chromium: $(echo "$dom" | grep -o '<title>[^<]*</title>')" >&2; exit 1; }
+  # A here-string, not `echo | grep -q`: under pipefail grep -q's early exit
+  # can kill echo with SIGPIPE on a large DOM and fail a passing check.
+  grep -q "<title>figures-ok $images/$images</title>" <<< "$dom" || {
+    echo "not every figure loaded in Chromium: $(grep -o '<title>[^<]*</title>' <<< "$dom")" >&2; exit 1; }
 else
   echo "skipping the browser check: /usr/bin/chromium is absent" >&2
 fi

@@ -6,6 +6,7 @@
 //     h_min=0.025 h_max=0.2 order=1 ramp=5e-3 pressure=10e6 end=20e-3
 //     every=1e-3 safety=0.9 in_situ=0 ratio=1 threads=1
 //     initial=kirsch|lame wall=curved|chord|... profile=0 vertices=0 on_circle=1
+//     project=0 (the compatibility projection's interval [s]; 0: none)
 //
 // Prints one line per flat front: time, max and RMS wall-vertex hoop error
 // relative to p, mean wall hoop stress / p, RMS error of the first ring of
@@ -110,8 +111,8 @@ struct Drift : FlatFrontObserver {
       for (int b = 0; b < 6; ++b) std::printf(" %.2e", std::sqrt(bins[b] / std::max(counts[b], 1.0)));
       std::printf("\n");
     }
-    std::printf("%10.4e  max %8.4f  rms %8.4f  hoop/p %8.4f  ring_rms %8.4f  vmax %9.3e\n", t, emax,
-                std::sqrt(esq / nw), hoop / nw, std::sqrt(ring / std::max(nr, 1)), vmax);
+    std::printf("%10.4e  max %8.4f  rms %8.4f  hoop/p %8.4f  ring_rms %8.4f  vmax %9.3e  projected %9.3e J/m\n", t,
+                emax, std::sqrt(esq / nw), hoop / nw, std::sqrt(ring / std::max(nr, 1)), vmax, run.projected_energy());
     std::fflush(stdout);
   }
 };
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
   setup.order = static_cast<int>(number(kv, "order", 1));
   setup.safety = number(kv, "safety", 0.9);
   setup.threads = static_cast<int>(number(kv, "threads", 1));
+  setup.compatibility_interval = number(kv, "project", 0.0);
   const double a = g.wellbore_radius;
   // initial=kirsch (default): the in-situ state, wall unloaded; initial=lame:
   // Kirsch + the static Lame field of p_max (to start from the held state).

@@ -1,6 +1,7 @@
 // The simulation front object (see elastodynamics_run.hpp).
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -98,11 +99,21 @@ PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double
     const FrontEnergy e0 = energy();
     history_.push_back({setup_.start_time, e0.kinetic, e0.strain, 0.0});
   }
+  // Compatibility projections at the multiples of the interval (flat fronts of their own).
+  std::vector<double> projection_times;
+  if (setup_.compatibility_interval > 0)
+    for (long k = static_cast<long>(std::floor(setup_.start_time / setup_.compatibility_interval)) + 1;
+         k * setup_.compatibility_interval < end_time * (1 - 1e-12); ++k)
+      projection_times.push_back(static_cast<double>(k) * setup_.compatibility_interval);
+  std::vector<double> flats = flat_times;
+  flats.insert(flats.end(), projection_times.begin(), projection_times.end());
+  std::sort(flats.begin(), flats.end());
+  flats.erase(std::unique(flats.begin(), flats.end()), flats.end());
   PitchOptions options;
   options.wave_speed = medium_.dilatational_speed();
   options.safety = setup_.safety;
   options.end_time = end_time;
-  options.flat_times = flat_times;
+  options.flat_times = flats;
   options.threads = setup_.threads;
   options.start_time = setup_.start_time;
   double last_flat = setup_.start_time;
@@ -110,8 +121,9 @@ PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double
       *solver_, front_, ledger_,
       [&](double t) {
         last_flat = t;
+        if (std::binary_search(projection_times.begin(), projection_times.end(), t)) project_compatible();
         const FrontEnergy e = energy();
-        history_.push_back({t, e.kinetic, e.strain, boundary_work()});
+        history_.push_back({t, e.kinetic, e.strain, boundary_work(), projected_energy_});
         if (observer) observer->flat_front(*this, t);
       },
       setup_, end_time);
@@ -121,6 +133,20 @@ PitchStatistics ElastodynamicsRun::run(double end_time, const std::vector<double
   stopped_ = last_flat < end_time && !ended_by_rule_;
   final_time_ = last_flat;
   return stats;
+}
+
+void ElastodynamicsRun::project_compatible() {
+  const EdgeTargetModel* model = setup_.edge_model;
+  std::vector<char> free = free_face_flags(
+      mesh_, setup_.boundary,
+      model ? std::function<bool(int)>([model](int e) { return model->overrides(e); }) : std::function<bool(int)>());
+  if (!projection_ || projection_->free_faces() != free) {  // a new crack set: factorise anew
+    projection_ =
+        std::make_unique<CompatibilityProjection>(mesh_, medium_, setup_.order, setup_.boundary, std::move(free));
+    ++projection_factorisations_;
+  }
+  projected_energy_ += projection_->apply(front_);
+  ++projection_count_;
 }
 
 std::vector<State> ElastodynamicsRun::cell_averages() const {

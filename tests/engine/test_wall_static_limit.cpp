@@ -22,6 +22,7 @@
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
+#include "sdgfrac/sdg/compatibility_projection.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
 #include "sdgfrac/sdg/kirsch.hpp"
 #include "sdgfrac/sdg/simplex_quadrature.hpp"
@@ -68,8 +69,8 @@ Eigen::Vector2d static_polar(const RealisationSpec& spec, const mesh::Point& x, 
 }
 
 /// Polar (sigma_rr, sigma_tt) of the vertex stress nucleation uses (fracture::vertex_stress).
-Eigen::Vector2d vertex_polar(const sdg::ElastodynamicsRun& run, int v, const mesh::Point& x) {
-  const Eigen::Matrix2d s = fracture::vertex_stress(run.mesh(), run.front(), v);
+Eigen::Vector2d vertex_polar(const mesh::Mesh& m, const sdg::FrontSolution& front, int v, const mesh::Point& x) {
+  const Eigen::Matrix2d s = fracture::vertex_stress(m, front, v);
   sdg::State q = sdg::State::Zero();
   q.head<3>() << s(0, 0), s(1, 1), s(0, 1);
   return sdg::polar_stress(q, x).head<2>();
@@ -79,37 +80,47 @@ struct Errors {
   double wall_hoop = 0, wall_radial = 0, annulus = 0;  ///< largest |error| / p
 };
 
+/// Largest errors of a stress field on the front against the static state.
+Errors static_errors(const RealisationSpec& spec, const mesh::Mesh& m, const sdg::FrontSolution& front) {
+  const double a = spec.geometry.wellbore_radius;
+  Errors e;
+  for (std::size_t v = 0; v < m.vertex_count(); ++v) {
+    if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
+    // The point of the circle the vertex stands for (Steiner points of the
+    // mesher sit on the chords, inside the circle).
+    const mesh::Point x = m.vertices[v].normalized() * a * (1 + 1e-9);
+    const Eigen::Vector2d h = vertex_polar(m, front, static_cast<int>(v), x);
+    const Eigen::Vector2d s = static_polar(spec, x);
+    if (std::getenv("WALL_STATIC_VERBOSE"))
+      std::printf("    vertex %zu at %.1f deg: hoop %.4f p (static %.4f p), radial %.4f p (static %.4f p)\n", v,
+                  std::atan2(x.y(), x.x()) * 180 / M_PI, h[1] / pressure, s[1] / pressure, h[0] / pressure,
+                  s[0] / pressure);
+    e.wall_radial = std::max(e.wall_radial, std::abs(h[0] - s[0]) / pressure);
+    e.wall_hoop = std::max(e.wall_hoop, std::abs(h[1] - s[1]) / pressure);
+  }
+  for (std::size_t k = 0; k < m.triangle_count(); ++k) {
+    const auto& tri = m.triangles[k];
+    const mesh::Point c = (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]) / 3.0;
+    const double r = c.norm() / a;
+    if (std::abs(r - 2) > 0.1 && std::abs(r - 3) > 0.1) continue;
+    const Eigen::Vector2d h =
+        sdg::polar_stress(front.evaluate(static_cast<int>(k), Eigen::Vector3d::Constant(1.0 / 3)), c).head<2>();
+    e.annulus = std::max(e.annulus, (h - static_polar(spec, c)).cwiseAbs().maxCoeff() / pressure);
+  }
+  return e;
+}
+
 struct StaticLimit : sdg::FlatFrontObserver {
   RealisationSpec spec;
   std::vector<double> times;
   std::vector<Errors> errors;
+  /// The errors at the end once the incompatible self-stress is removed
+  /// (sdg::CompatibilityProjection applied to the final front), the strain
+  /// energy that removed and the final front's strain energy [J/m].
+  Errors compatible;
+  double incompatible_energy = 0, strain_energy = 0;
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
-    const mesh::Mesh& m = run.mesh();
-    const double a = spec.geometry.wellbore_radius;
-    Errors e;
-    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
-      if (!(m.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;
-      // The point of the circle the vertex stands for (Steiner points of the
-      // mesher sit on the chords, inside the circle).
-      const mesh::Point x = m.vertices[v].normalized() * a * (1 + 1e-9);
-      const Eigen::Vector2d h = vertex_polar(run, static_cast<int>(v), x);
-      const Eigen::Vector2d s = static_polar(spec, x);
-      if (std::getenv("WALL_STATIC_VERBOSE"))
-        std::printf("    vertex %zu at %.1f deg: hoop %.4f p (static %.4f p), radial %.4f p (static %.4f p)\n", v,
-                    std::atan2(x.y(), x.x()) * 180 / M_PI, h[1] / pressure, s[1] / pressure, h[0] / pressure,
-                    s[0] / pressure);
-      e.wall_radial = std::max(e.wall_radial, std::abs(h[0] - s[0]) / pressure);
-      e.wall_hoop = std::max(e.wall_hoop, std::abs(h[1] - s[1]) / pressure);
-    }
-    for (std::size_t k = 0; k < m.triangle_count(); ++k) {
-      const auto& tri = m.triangles[k];
-      const mesh::Point c = (m.vertices[tri[0]] + m.vertices[tri[1]] + m.vertices[tri[2]]) / 3.0;
-      const double r = c.norm() / a;
-      if (std::abs(r - 2) > 0.1 && std::abs(r - 3) > 0.1) continue;
-      const Eigen::Vector2d h =
-          sdg::polar_stress(run.evaluate(static_cast<int>(k), Eigen::Vector3d::Constant(1.0 / 3)), c).head<2>();
-      e.annulus = std::max(e.annulus, (h - static_polar(spec, c)).cwiseAbs().maxCoeff() / pressure);
-    }
+    const Errors e = static_errors(spec, run.mesh(), run.front());
     times.push_back(t);
     errors.push_back(e);
     std::printf("  t = %7.1f a/c_p: wall hoop %.4f, wall radial %.4f, annuli 2a/3a %.4f (max |error| / p)\n",
@@ -122,10 +133,24 @@ StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_
   StaticLimit obs;
   obs.spec = wall_spec(h_min, h_max, order, curved_wall);
   const mesh::Mesh mesh = mesh::make_wellbore_mesh(obs.spec.geometry, obs.spec.mesh);
-  sdg::ElastodynamicsRun run(wellbore_run_setup(obs.spec, mesh));
+  const sdg::RunSetup setup = wellbore_run_setup(obs.spec, mesh);
+  sdg::ElastodynamicsRun run(setup);
   std::vector<double> flats;
   for (std::size_t i = 0; i + 1 < transits.size(); ++i) flats.push_back(transits[i] * transit_time(obs.spec));
   run.run(transits.back() * transit_time(obs.spec), flats, &obs);
+  if (curved_wall) {
+    const sdg::CompatibilityProjection projection(mesh, run.medium(), order, setup.boundary,
+                                                  sdg::free_face_flags(mesh, setup.boundary, {}));
+    sdg::FrontSolution projected = run.front();
+    obs.incompatible_energy = projection.apply(projected);
+    obs.strain_energy = run.energy().strain;
+    obs.compatible = static_errors(obs.spec, mesh, projected);
+    std::printf(
+        "  without its incompatible self-stress (%.2e of the strain energy): wall hoop %.4f, wall radial %.4f, "
+        "annuli %.4f (max |error| / p)\n",
+        obs.incompatible_energy / obs.strain_energy, obs.compatible.wall_hoop, obs.compatible.wall_radial,
+        obs.compatible.annulus);
+  }
   return obs;
 }
 
@@ -226,7 +251,12 @@ void expect_static(const StaticLimit& obs, double wall_tolerance, double annulus
 // error is the scheme's (docs/verification-sdg.md), it falls like h^2.3, and
 // the 2 % target holds from the default mesh on (p = 1) and on the coarse mesh
 // at p = 2. Here: the radial wall stress and the annuli within 2 %, and the
-// state stays put from 100 to 1000 a/c_p (3.4 ms to 33.5 ms).
+// state stays put from 100 to 1000 a/c_p (3.4 ms to 33.5 ms). And the error is
+// not an incompatible self-equilibrated stress (the stationary modes of the
+// velocity-stress form, the first suspect): removing every such field
+// from the held state (sdg::CompatibilityProjection) takes a negligible part of
+// its strain energy and leaves the wall error where it was
+// (docs/formulation.md, "Compatibility projection").
 TEST(WallStaticLimit, CoarseMeshOrder1StaysStaticTo1000Transits) {
   const StaticLimit obs = run_static_limit(0.025, 0.2, 1, true, {100, 1000});
   ASSERT_EQ(obs.errors.size(), 2u);
@@ -236,6 +266,8 @@ TEST(WallStaticLimit, CoarseMeshOrder1StaysStaticTo1000Transits) {
   }
   EXPECT_LT(obs.errors.back().wall_hoop, obs.errors.front().wall_hoop + 0.005);
   EXPECT_LT(obs.errors.back().annulus, obs.errors.front().annulus + 0.005);
+  EXPECT_LT(obs.incompatible_energy, 1e-3 * obs.strain_energy);
+  EXPECT_NEAR(obs.compatible.wall_hoop, obs.errors.back().wall_hoop, 0.005);
 }
 
 TEST(WallStaticLimit, CoarseMeshOrder2IsStaticAt100Transits) {

@@ -14,6 +14,7 @@
 
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/boundary_conditions.hpp"
+#include "sdgfrac/sdg/compatibility_projection.hpp"
 #include "sdgfrac/sdg/edge_target_model.hpp"
 #include "sdgfrac/sdg/front_solution.hpp"
 #include "sdgfrac/sdg/tent_scheduler.hpp"
@@ -50,6 +51,11 @@ struct RunSetup {
   /// tent's new top (crack nucleation at the pitched vertex). Runs on the
   /// scheduler's threads; may only touch state of the tent's star (edges of V).
   std::function<void(const Tent&, const FrontSolution&)> after_tent;
+  /// > 0: on flat fronts at every multiple of this time [s], remove the
+  /// self-equilibrated part of the stress that no compatible field has
+  /// (compatibility_projection.hpp; docs/formulation.md, "Compatibility
+  /// projection"). 0: never.
+  double compatibility_interval = 0.0;
 };
 
 struct FrontEnergy {
@@ -61,6 +67,7 @@ struct EnergyRecord {
   double time = 0;
   double kinetic = 0, strain = 0;  ///< on the flat front [J/m]
   double boundary_work = 0;        ///< input work through the boundary since t = 0 [J/m]
+  double projected = 0;            ///< strain energy the compatibility projection removed since t = 0 [J/m]
 };
 
 class ElastodynamicsRun;
@@ -106,6 +113,13 @@ class ElastodynamicsRun {
   double interface_work() const;
   /// The per-edge / per-triangle tallies (boundary work; the audit's when kept).
   const EdgeLedger& ledger() const { return ledger_; }
+  /// Strain energy removed by the compatibility projection so far [J/m] (0 without it).
+  double projected_energy() const { return projected_energy_; }
+  /// Compatibility projections applied so far, and how many of them had to refactorise.
+  int projection_count() const { return projection_count_; }
+  int projection_factorisations() const { return projection_factorisations_; }
+  /// Applies the compatibility projection to the current (flat) front now.
+  void project_compatible();
   /// Energy norm of q - exact(., t) on the current flat front:
   /// sqrt(int (e_sigma : S e_sigma + rho |e_v|^2) dx).
   double energy_norm_error(const std::function<State(const mesh::Point&, double)>& exact, double t) const;
@@ -121,6 +135,9 @@ class ElastodynamicsRun {
   EdgeLedger ledger_;
   std::unique_ptr<TentSolver> solver_;
   std::vector<EnergyRecord> history_;
+  std::unique_ptr<CompatibilityProjection> projection_;
+  double projected_energy_ = 0.0;
+  int projection_count_ = 0, projection_factorisations_ = 0;
   bool ran_ = false, stopped_ = false, ended_by_rule_ = false;
   double final_time_ = 0.0;
 };

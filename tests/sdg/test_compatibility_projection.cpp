@@ -1,0 +1,141 @@
+// The compatibility projection (compatibility_projection.hpp):
+// compatible stresses are orthogonal to the self-stress space and survive it
+// unchanged; the forces (B sigma) are kept; the energy split is Pythagoras';
+// applying it twice removes nothing more.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "sdgfrac/mesh/mesh.hpp"
+#include "sdgfrac/sdg/compatibility_projection.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+
+using namespace sdgfrac;
+using namespace sdgfrac::sdg;
+
+namespace {
+
+ElasticMedium medium() { return ElasticMedium::from(Material{}); }
+
+/// sigma = C eps(u) for a polynomial displacement u of degree p + 1 (stress of degree p).
+State compatible_stress(const mesh::Point& x, int p) {
+  const ElasticMedium m = medium();
+  // u = (x^{p+1} + x y^p, y^{p+1} - x^p y) scaled; its strain by hand.
+  const double X = x.x(), Y = x.y();
+  const double q = p + 1;
+  const double exx = q * std::pow(X, p) + std::pow(Y, p);
+  const double eyy = q * std::pow(Y, p) - std::pow(X, p);
+  const double exy = 0.5 * (p * X * std::pow(Y, p - 1) - p * std::pow(X, p - 1) * Y);
+  const double tr = exx + eyy;
+  State s = State::Zero();
+  s[0] = 1e-4 * (m.lambda * tr + 2 * m.mu * exx);
+  s[1] = 1e-4 * (m.lambda * tr + 2 * m.mu * eyy);
+  s[2] = 1e-4 * 2 * m.mu * exy;
+  return s;
+}
+
+double max_abs(const std::vector<double>& a) {
+  double r = 0;
+  for (double v : a) r = std::max(r, std::abs(v));
+  return r;
+}
+
+BoundaryConditions free_boundary() { return {}; }
+
+}  // namespace
+
+class CompatibilityProjectionOrder : public ::testing::TestWithParam<int> {};
+
+TEST_P(CompatibilityProjectionOrder, LeavesACompatibleStressUnchanged) {
+  const int p = GetParam();
+  const mesh::Mesh m = mesh::structured_rectangle(0, 0, 1, 1, 4, 3);
+  FrontSolution front(p, m.triangle_count());
+  front.project(m, [p](const mesh::Point& x) { return compatible_stress(x, p); });
+  const std::vector<double> before = front.data();
+  const CompatibilityProjection projection(m, medium(), p, free_boundary(), free_face_flags(m, free_boundary(), {}));
+  const double removed = projection.apply(front);
+  double diff = 0;
+  for (std::size_t k = 0; k < before.size(); ++k) diff = std::max(diff, std::abs(front.data()[k] - before[k]));
+  EXPECT_LT(diff, 1e-9 * max_abs(before)) << "p = " << p;
+  EXPECT_LT(removed, 1e-12);
+}
+
+TEST_P(CompatibilityProjectionOrder, KeepsTheForcesAndSplitsTheEnergy) {
+  const int p = GetParam();
+  // 8 x 8 cells: at p = 1 the self-stress space of a small mesh is empty
+  // (more constraints than stress coefficients).
+  const mesh::Mesh m = mesh::structured_rectangle(0, 0, 1, 1, 8, 8);
+  FrontSolution front(p, m.triangle_count());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1e6, 1e6);
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    for (int k = 0; k < 5 * front.face_size(); ++k) front.coefficients(static_cast<int>(t))[k] = u(rng);
+  const std::vector<double> before = front.data();
+  // Free faces on a few interior edges as well (a crack set).
+  std::vector<char> free = free_face_flags(m, free_boundary(), {});
+  for (std::size_t e = 0; e < m.edge_count(); e += 11)
+    if (m.edges[e].triangles[1] >= 0) free[e] = 1;
+  const CompatibilityProjection projection(m, medium(), p, free_boundary(), free);
+  const Eigen::VectorXd forces = projection.constraints(front);
+  const double removed = projection.apply(front);
+  // B sigma (weak divergence, traction jumps, boundary and face tractions) is kept.
+  EXPECT_LT((projection.constraints(front) - forces).norm(), 1e-9 * forces.norm());
+  // Velocities untouched.
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    for (int i = 0; i < front.face_size(); ++i)
+      for (int k = 3; k < 5; ++k)
+        EXPECT_EQ(front.coefficients(static_cast<int>(t))[5 * i + k],
+                  before[t * 5 * static_cast<std::size_t>(front.face_size()) + 5 * static_cast<std::size_t>(i) + k]);
+  // Something was removed from a random field, and applying it again removes nothing.
+  EXPECT_GT(removed, 0.0);
+  const std::vector<double> once = front.data();
+  EXPECT_LT(projection.apply(front), 1e-10 * removed);
+  double diff = 0;
+  for (std::size_t k = 0; k < once.size(); ++k) diff = std::max(diff, std::abs(front.data()[k] - once[k]));
+  EXPECT_LT(diff, 1e-8 * max_abs(once));
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, CompatibilityProjectionOrder, ::testing::Values(1, 2, 3));
+
+TEST(CompatibilityProjectionRun, LeavesEveryVelocityUnchanged) {
+  // What it removes exerts no force: with straight (absorbing) boundaries each
+  // removed field is an exact stationary solution of the discrete scheme, so
+  // a run with projections has the same velocities as one without, and its
+  // stress differs by the removed fields only. Initial state: a velocity
+  // pulse and the self-equilibrated, incompatible sigma_xx = A sin(pi y).
+  const mesh::Mesh m = mesh::structured_rectangle(0, 0, 1, 1, 6, 6);
+  auto run_with = [&m](double interval) {
+    RunSetup setup;
+    setup.mesh = &m;
+    setup.order = 1;
+    setup.boundary.outer = BoundaryCondition::absorbing({});
+    setup.initial = [](const mesh::Point& x) {
+      State q = State::Zero();
+      q[0] = 1e6 * std::sin(M_PI * x.y());
+      q[3] = std::exp(-40 * (x - mesh::Point(0.5, 0.5)).squaredNorm());
+      return q;
+    };
+    setup.compatibility_interval = interval;
+    auto run = std::make_unique<ElastodynamicsRun>(setup);
+    run->run(4e-4, {5e-5, 1e-4, 1.5e-4, 2e-4, 2.5e-4, 3e-4, 3.5e-4});  // the same flat fronts in both
+    return run;
+  };
+  const auto plain = run_with(0.0), projected = run_with(5e-5);
+  EXPECT_EQ(plain->projection_count(), 0);
+  EXPECT_EQ(projected->projection_count(), 7);  // at 50, 100, ..., 350 us
+  EXPECT_EQ(projected->projection_factorisations(), 1);
+  EXPECT_GT(projected->projected_energy(), 0.0);
+  double vmax = 0, dv = 0;
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    for (int i = 0; i < plain->front().face_size(); ++i)
+      for (int k = 3; k < 5; ++k) {
+        const double a = plain->front().coefficients(static_cast<int>(t))[5 * i + k];
+        const double b = projected->front().coefficients(static_cast<int>(t))[5 * i + k];
+        vmax = std::max(vmax, std::abs(a));
+        dv = std::max(dv, std::abs(a - b));
+      }
+  EXPECT_GT(vmax, 1e-3);
+  EXPECT_LT(dv, 1e-9 * vmax);
+}

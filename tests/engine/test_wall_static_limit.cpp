@@ -150,6 +150,28 @@ StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_
         "annuli %.4f (max |error| / p)\n",
         obs.incompatible_energy / obs.strain_energy, obs.compatible.wall_hoop, obs.compatible.wall_radial,
         obs.compatible.annulus);
+    // Diagnostic: the member of the held state's stationary family (same B
+    // sigma: the same forces) nearest, in the energy norm, to the best linear
+    // stress per triangle, sigma_best + C (sigma_held - sigma_best) with C the
+    // projection's compatible part: what the family allows at the wall.
+    const double a = obs.spec.geometry.wellbore_radius;
+    sdg::FrontSolution best(order, mesh.triangle_count());
+    best.project(mesh, [&](const mesh::Point& x) {
+      sdg::State q = sdg::State::Zero();
+      q.head<3>() = reference(0.006).stress(obs.spec.in_situ, pressure,
+                                            x.norm() < a ? mesh::Point(x.normalized() * a * (1 + 1e-9)) : x);
+      return q;
+    });
+    sdg::FrontSolution nearest(order, mesh.triangle_count());
+    for (std::size_t k = 0; k < nearest.data().size(); ++k)
+      nearest.coefficients(0)[k] = run.front().data()[k] - best.data()[k];
+    projection.apply(nearest);
+    for (std::size_t k = 0; k < nearest.data().size(); ++k) nearest.coefficients(0)[k] += best.data()[k];
+    const Errors eb = static_errors(obs.spec, mesh, best), en = static_errors(obs.spec, mesh, nearest);
+    std::printf(
+        "  best linear stress per triangle: wall hoop %.4f; the held family's member nearest to it: wall hoop "
+        "%.4f, wall radial %.4f, annuli %.4f (max |error| / p)\n",
+        eb.wall_hoop, en.wall_hoop, en.wall_radial, en.annulus);
   }
   return obs;
 }

@@ -296,6 +296,14 @@ TEST(WallStaticLimit, CoarseMeshOrder2IsStaticAt100Transits) {
   expect_static(run_static_limit(0.025, 0.2, 2, true, {100}), 0.02, 0.02);
 }
 
+// Known open defect (issue 11, docs/verification-sdg.md "Late creep at p = 2"):
+// on the coarse mesh at p = 2 the wall error holds at 0.0133 p to about 25 ms
+// and then rises linearly, to 0.0239 p at 1000 a/c_p. Fails today; about 6.5
+// core-minutes, so not in CI (run with --gtest_also_run_disabled_tests).
+TEST(WallStaticLimit, DISABLED_CoarseMeshOrder2StaysStaticTo1000Transits) {
+  expect_static(run_static_limit(0.025, 0.2, 2, true, {100, 1000}), 0.02, 0.02);
+}
+
 // The default mesh within 2 % at p = 1, and the wall error falls at least like
 // h^1.8 from the coarse mesh (a linear stress: h^2 at best).
 TEST(WallStaticLimit, DefaultMeshOrder1IsStaticAt100TransitsAndConverges) {

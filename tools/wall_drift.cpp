@@ -7,6 +7,7 @@
 //     every=1e-3 safety=0.9 in_situ=0 ratio=1 threads=1
 //     initial=kirsch|lame wall=curved|chord|... profile=0 vertices=0 on_circle=1
 //     project=0 (the compatibility projection's interval [s]; 0: none)
+//     mesh_seed=0 (mesh.perturbation_seed: random Steiner points, another mesh)
 //
 // Prints one line per flat front: time, max and RMS wall-vertex hoop error
 // relative to p, mean wall hoop stress / p, RMS error of the first ring of
@@ -127,7 +128,14 @@ int main(int argc, char** argv) {
   o.h_min = number(kv, "h_min", 0.025);
   o.h_max = number(kv, "h_max", 0.2);
   o.wall_on_circle = number(kv, "on_circle", 1) != 0;  // 0: the mesher's wall points stay on the chords
+  o.perturbation_seed = static_cast<std::uint64_t>(number(kv, "mesh_seed", 0));
   const mesh::Mesh mesh = mesh::make_wellbore_mesh(g, o);
+  int two_triangle_wall_vertices = 0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    if ((mesh.vertex_tags[v] & mesh::vertex_wellbore_wall) &&
+        mesh.vertex_triangle_offset[v + 1] - mesh.vertex_triangle_offset[v] == 2)
+      ++two_triangle_wall_vertices;
+  std::printf("# wall vertices whose star has two triangles: %d\n", two_triangle_wall_vertices);
   const double ramp = number(kv, "ramp", 5e-3), p_max = number(kv, "pressure", 10e6);
   const double end = number(kv, "end", 20e-3), every = number(kv, "every", 1e-3);
   const InSituStress in_situ{number(kv, "in_situ", 0.0), number(kv, "ratio", 1.0)};

@@ -8,6 +8,7 @@
 //     initial=kirsch|lame wall=curved|chord|... profile=0 vertices=0 on_circle=1
 //     project=0 (the compatibility projection's interval [s]; 0: none)
 //     mesh_seed=0 (mesh.perturbation_seed: random Steiner points, another mesh)
+//     split_fans=1 (mesh.split_wall_fans: no wall vertex with a two-triangle star; 0: the old mesh)
 //
 // Prints one line per flat front: time, max and RMS wall-vertex hoop error
 // relative to p, mean wall hoop stress / p, RMS error of the first ring of
@@ -129,6 +130,7 @@ int main(int argc, char** argv) {
   o.h_max = number(kv, "h_max", 0.2);
   o.wall_on_circle = number(kv, "on_circle", 1) != 0;  // 0: the mesher's wall points stay on the chords
   o.perturbation_seed = static_cast<std::uint64_t>(number(kv, "mesh_seed", 0));
+  o.split_wall_fans = number(kv, "split_fans", 1) != 0;
   const mesh::Mesh mesh = mesh::make_wellbore_mesh(g, o);
   int two_triangle_wall_vertices = 0;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)

@@ -116,6 +116,8 @@ std::vector<Entry> make_entries() {
       number("mesh.min_angle", D::dimensionless, FIELD(mesh.min_angle_deg), "smallest triangle angle [deg]"),
       boolean("mesh.wall_on_circle", FIELD(mesh.wall_on_circle),
               "put the wall points the mesher adds on the circle (false: on the chords of the input polygon)"),
+      boolean("mesh.split_wall_fans", FIELD(mesh.split_wall_fans),
+              "give every wall vertex at least three triangles (false: keep the mesher's two-triangle wall fans)"),
       number("mesh.perturbation_density", D::dimensionless, FIELD(mesh.perturbation_density),
              "random Steiner points per h^2 when the mesh is perturbed (seeds.mesh != 0)"),
       number("material.youngs_modulus", D::stress, FIELD(material.youngs_modulus), "E"),

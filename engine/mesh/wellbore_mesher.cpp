@@ -261,6 +261,7 @@ Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& opt
                                             mesh.vertices[static_cast<std::size_t>(ib->second)]);
     tagged.push_back({ia->second, ib->second, c->tag, c->perforation});
   }
+  if (options.split_wall_fans) split_two_triangle_wall_fans(mesh.vertices, mesh.triangles, tagged);
   build_topology(mesh, tagged);
   if (options.wall_on_circle) put_wall_vertices_on_circle(mesh, geometry.wellbore_radius);
 

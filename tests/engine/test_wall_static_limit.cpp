@@ -13,6 +13,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -43,6 +44,7 @@ RealisationSpec wall_spec(double h_min, double h_max, int order, bool curved_wal
   spec.numerics.order = order;
   spec.numerics.curved_wall = curved_wall;
   spec.mesh.wall_on_circle = curved_wall;  // false: the old engine, chords under -p n on the mesh of the time
+  spec.mesh.split_wall_fans = curved_wall;
   spec.loading.peak_pressure = pressure;
   const double transit = spec.geometry.wellbore_radius / sdg::ElasticMedium::from(spec.material).dilatational_speed();
   spec.loading.ramp_time = 20 * transit;  // a / c_p = 33.5 us: ramped over 0.67 ms, then held
@@ -129,9 +131,11 @@ struct StaticLimit : sdg::FlatFrontObserver {
 };
 
 /// Runs to each of `transits` (in a / c_p) and returns the errors there.
-StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_wall, std::vector<double> transits) {
+StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_wall, std::vector<double> transits,
+                             std::uint64_t mesh_seed = 0) {
   StaticLimit obs;
   obs.spec = wall_spec(h_min, h_max, order, curved_wall);
+  obs.spec.mesh.perturbation_seed = mesh_seed;
   const mesh::Mesh mesh = mesh::make_wellbore_mesh(obs.spec.geometry, obs.spec.mesh);
   const sdg::RunSetup setup = wellbore_run_setup(obs.spec, mesh);
   sdg::ElastodynamicsRun run(setup);
@@ -290,6 +294,21 @@ TEST(WallStaticLimit, CoarseMeshOrder1StaysStaticTo1000Transits) {
   EXPECT_LT(obs.errors.back().annulus, obs.errors.front().annulus + 0.005);
   EXPECT_LT(obs.incompatible_energy, 1e-3 * obs.strain_energy);
   EXPECT_NEAR(obs.compatible.wall_hoop, obs.errors.back().wall_hoop, 0.005);
+}
+
+// A perturbed coarse mesh (seed 1) has four wall vertices whose star is two
+// triangles; on it the wall error rose from 0.070 p at 3.35 ms to 0.119 p at
+// 13.4 ms and on (`tools/wall_drift mesh_seed=1 split_fans=0 ...`,
+// docs/verification-sdg.md "Late creep"). With mesh.split_wall_fans (the
+// default) it holds.
+TEST(WallStaticLimit, PerturbedCoarseMeshOrder1StaysStaticTo1000Transits) {
+  const StaticLimit obs = run_static_limit(0.025, 0.2, 1, true, {100, 1000}, 1);
+  ASSERT_EQ(obs.errors.size(), 2u);
+  for (const Errors& e : obs.errors) {
+    EXPECT_LT(e.wall_radial, 0.02);
+    EXPECT_LT(e.annulus, 0.02);
+  }
+  EXPECT_LT(obs.errors.back().wall_hoop, obs.errors.front().wall_hoop + 0.005);
 }
 
 TEST(WallStaticLimit, CoarseMeshOrder2IsStaticAt100Transits) {

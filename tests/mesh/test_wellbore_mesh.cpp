@@ -2,6 +2,8 @@
 // angles, tags, areas, determinism.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -59,12 +61,54 @@ TEST(WellboreMesh, ConformingEveryInteriorEdgeHasTwoTrianglesOfOppositeOrientati
   EXPECT_EQ(long(mesh.vertex_count()) - long(mesh.edge_count()) + long(mesh.triangle_count()), 0);
 }
 
-TEST(WellboreMesh, MinimumAngleAtLeastTwentyFiveDegrees) {
-  const Mesh& mesh = default_mesh();
+double smallest_angle_deg(const Mesh& mesh) {
   double smallest = std::numbers::pi;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
     smallest = std::min(smallest, triangle_min_angle(mesh, int(t)));
-  EXPECT_GE(smallest * 180 / std::numbers::pi, 25.0 - 1e-9);
+  return smallest * 180 / std::numbers::pi;
+}
+
+int two_triangle_wall_vertices(const Mesh& mesh) {
+  int n = 0;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+    if ((mesh.vertex_tags[v] & vertex_wellbore_wall) &&
+        mesh.vertex_triangle_offset[v + 1] - mesh.vertex_triangle_offset[v] == 2)
+      ++n;
+  return n;
+}
+
+TEST(WellboreMesh, MinimumAngleAtLeastTwentyFiveDegrees) {
+  // CGAL's refinement bound, on the mesh before the wall fans are split.
+  MeshOptions m;
+  m.split_wall_fans = false;
+  EXPECT_GE(smallest_angle_deg(make_wellbore_mesh(WellboreGeometry{}, m)), 25.0 - 1e-9);
+}
+
+TEST(WellboreMesh, NoWallVertexHasOnlyTwoTrianglesAndTheSplitKeepsTheAngles) {
+  // The mesher leaves wall vertices whose star is two triangles (16 of the
+  // default mesh's 88); the wall stress creeps there under a held load
+  // (docs/mesh.md). The split gives each a third and costs a few degrees of
+  // the 25-degree bound in the triangles it touches.
+  for (std::uint64_t seed : {0, 1, 3}) {
+    MeshOptions m;
+    m.perturbation_seed = seed;
+    m.split_wall_fans = false;
+    const Mesh before = make_wellbore_mesh(WellboreGeometry{}, m);
+    m.split_wall_fans = true;
+    const Mesh after = make_wellbore_mesh(WellboreGeometry{}, m);
+    const int fans = two_triangle_wall_vertices(before);
+    EXPECT_GT(fans, 0) << "seed " << seed;
+    EXPECT_EQ(two_triangle_wall_vertices(after), 0) << "seed " << seed;
+    EXPECT_EQ(after.vertex_count(), before.vertex_count() + static_cast<std::size_t>(fans));
+    EXPECT_EQ(after.triangle_count(), before.triangle_count() + 2 * static_cast<std::size_t>(fans));
+    EXPECT_GE(smallest_angle_deg(after), 20.0) << "seed " << seed;
+    for (std::size_t t = 0; t < after.triangle_count(); ++t) ASSERT_GT(triangle_area(after, int(t)), 0);
+    double sum = 0;
+    for (double a : after.patch_area) sum += a;
+    double sum_before = 0;
+    for (double a : before.patch_area) sum_before += a;
+    EXPECT_NEAR(sum, sum_before, 1e-10);  // the same domain
+  }
 }
 
 // Area of the hole the wall edges enclose (shoelace over the wall edges, which
@@ -211,8 +255,7 @@ TEST(WellboreMesh, PerturbationSeedChangesTheMeshAndKeepsItsQuality) {
   EXPECT_NE(plain.vertices.size() == p7.vertices.size() && plain.triangles == p7.triangles, true);
   EXPECT_NE(p7.triangles == p8.triangles && p7.vertices.size() == p8.vertices.size(), true);
   EXPECT_EQ(p7.triangles, p7again.triangles);
-  for (std::size_t t = 0; t < p7.triangle_count(); ++t)
-    ASSERT_GE(triangle_min_angle(p7, int(t)) * 180 / std::numbers::pi, 25.0 - 1e-9);
+  EXPECT_GE(smallest_angle_deg(p7), 20.0);  // 25 from CGAL, less where wall fans were split
   double sum = 0;
   for (double a : p7.patch_area) sum += a;
   EXPECT_NEAR(sum, 4.0 - wall_polygon_area(p7), 1e-10);

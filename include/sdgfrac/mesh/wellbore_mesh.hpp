@@ -27,6 +27,9 @@ struct MeshOptions {
   std::uint64_t perturbation_seed = 0;  ///< 0: no perturbation; otherwise seeds random Steiner points
   double perturbation_density = 0.3;    ///< random Steiner points per local cell h^2 when perturbed
   bool wall_on_circle = true;           ///< put every wall vertex, the mesher's Steiner points too, on the circle
+  /// Give every wall vertex at least three triangles (split_two_triangle_wall_fans):
+  /// under a held load the wall stress creeps at a wall vertex with two (docs/mesh.md).
+  bool split_wall_fans = true;
 };
 
 /// Checks the geometry and options; throws InputError naming the option
@@ -72,5 +75,14 @@ Mesh make_wellbore_mesh(const WellboreGeometry& geometry, const MeshOptions& opt
 
 /// Direction (unit vector) of perforation k.
 Point perforation_direction(const WellboreGeometry& geometry, int k);
+
+/// Wall vertices whose star has only two triangles (a single interior edge
+/// (v, w)) get a third: the far edge (w, b) of one of the two triangles (b the
+/// wall neighbour; an untagged interior edge) is split at its midpoint m, with
+/// the triangle across it, and v is joined to m. Works on the raw triangle
+/// list (counter-clockwise triangles kept so) and the tagged edges, before
+/// build_topology. Returns the number of splits.
+int split_two_triangle_wall_fans(std::vector<Point>& vertices, std::vector<std::array<int, 3>>& triangles,
+                                 const std::vector<TaggedEdge>& tagged);
 
 }  // namespace sdgfrac::mesh

@@ -18,7 +18,7 @@ bool tagged_edge(const std::vector<TaggedEdge>& tagged, int a, int b) {
 double smallest_angle(const std::vector<Point>& vertices, const std::array<int, 3>& tri) {
   double worst = 4;
   for (int i = 0; i < 3; ++i) {
-    const Point p = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>(i)])];
+    const Point& p = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>(i)])];
     const Point d1 = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>((i + 1) % 3)])] - p;
     const Point d2 = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>((i + 2) % 3)])] - p;
     worst = std::min(worst, std::atan2(std::abs(d1.x() * d2.y() - d1.y() * d2.x()), d1.dot(d2)));
@@ -57,18 +57,14 @@ bool split_edge_of(std::vector<Point>& vertices, std::vector<std::array<int, 3>>
   // Smooth m: the centroid of its four neighbours when that keeps its star
   // counter-clockwise and raises the star's smallest angle (halving the
   // triangles at the edge halves their angles at v and at the far vertex).
-  auto smallest_angle = [&] {
+  auto smallest_angle_of_star = [&] {
     double worst = 4;
     for (std::size_t t : star) {
       const auto& tri = triangles[t];
-      for (int i = 0; i < 3; ++i) {
-        const Point p = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>(i)])];
-        const Point d1 = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>((i + 1) % 3)])] - p;
-        const Point d2 = vertices[static_cast<std::size_t>(tri[static_cast<std::size_t>((i + 2) % 3)])] - p;
-        const double cross = d1.x() * d2.y() - d1.y() * d2.x();
-        if (i == 0 && cross <= 0) return -1.0;  // turned over
-        worst = std::min(worst, std::atan2(std::abs(cross), d1.dot(d2)));
-      }
+      const Point e1 = vertices[static_cast<std::size_t>(tri[1])] - vertices[static_cast<std::size_t>(tri[0])];
+      const Point e2 = vertices[static_cast<std::size_t>(tri[2])] - vertices[static_cast<std::size_t>(tri[0])];
+      if (e1.x() * e2.y() - e1.y() * e2.x() <= 0) return -1.0;  // turned over
+      worst = std::min(worst, smallest_angle(vertices, tri));
     }
     return worst;
   };
@@ -80,9 +76,9 @@ bool split_edge_of(std::vector<Point>& vertices, std::vector<std::array<int, 3>>
       if (u != m) neighbours.insert(u);
   for (int u : neighbours) centroid += vertices[static_cast<std::size_t>(u)];
   centroid /= static_cast<double>(neighbours.size());
-  const double before = smallest_angle();
+  const double before = smallest_angle_of_star();
   vertices.back() = centroid;
-  if (!(smallest_angle() > before)) vertices.back() = midpoint;
+  if (!(smallest_angle_of_star() > before)) vertices.back() = midpoint;
   return true;
 }
 

@@ -311,15 +311,11 @@ TEST(WallStaticLimit, PerturbedCoarseMeshOrder1StaysStaticTo1000Transits) {
   EXPECT_LT(obs.errors.back().wall_hoop, obs.errors.front().wall_hoop + 0.005);
 }
 
-TEST(WallStaticLimit, CoarseMeshOrder2IsStaticAt100Transits) {
-  expect_static(run_static_limit(0.025, 0.2, 2, true, {100}), 0.02, 0.02);
-}
-
-// Known open defect (issue 11, docs/verification-sdg.md "Late creep at p = 2"):
-// on the coarse mesh at p = 2 the wall error holds at 0.0133 p to about 25 ms
-// and then rises linearly, to 0.0239 p at 1000 a/c_p. Fails today; about 6.5
-// core-minutes, so not in CI (run with --gtest_also_run_disabled_tests).
-TEST(WallStaticLimit, DISABLED_CoarseMeshOrder2StaysStaticTo1000Transits) {
+// Held to 1000 a/c_p: before mesh.split_wall_fans the one two-triangle wall
+// vertex of this mesh crept after about 25 ms, to 0.0239 p at 1000 a/c_p
+// (docs/verification-sdg.md, "Late creep"); now 0.0132 / 0.0133 p. About 6
+// core-minutes.
+TEST(WallStaticLimit, CoarseMeshOrder2StaysStaticTo1000Transits) {
   expect_static(run_static_limit(0.025, 0.2, 2, true, {100, 1000}), 0.02, 0.02);
 }
 

@@ -33,6 +33,7 @@ mesh::Mesh hole_mesh(double domain, double h_min, double h_max, int perforations
   o.h_min = h_min;
   o.h_max = h_max;
   o.wall_on_circle = false;
+  o.split_wall_fans = false;  // the mesh these checks were set on (docs/statics.md)
   return mesh::make_wellbore_mesh(g, o);
 }
 

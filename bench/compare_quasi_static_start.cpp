@@ -4,9 +4,13 @@
 // the other on the same machine; prints per seed the predicted first
 // nucleation (pressure p_1, vertex) and the full run's first growth event
 // (vertex, p(t)), breakdown pressures, active perforations, fracture lengths
-// and wall times, then the means.
+// and wall times, then the means. The prediction is made twice on the full
+// run's mesh and strength field, with numerics.quasi_static_stress =
+// stationary and = fe, and each is checked against the full run's first
+// growth vertex. --full-only: the full runs and the predictions only (no
+// quasi-static runs).
 //
-//   compare_quasi_static_start [--first-seed N] SEEDS [KEY=VALUE ...]
+//   compare_quasi_static_start [--first-seed N] [--full-only] SEEDS [KEY=VALUE ...]
 // e.g.
 //   compare_quasi_static_start 10 mesh.h_min=25mm mesh.h_max=0.2m loading.ramp_time=10ms
 //       numerics.end_time=12ms numerics.stop_after_breakdown=200us   (one line)
@@ -16,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/spec/realisation_spec_io.hpp"
 
@@ -38,13 +43,30 @@ Row summarise(const RealisationSpec& spec, const RealisationResult& r) {
   return row;
 }
 
+/// The first-nucleation prediction on the full run's own mesh and strengths,
+/// with the quasi-static stress `stress`.
+NucleationPrediction predict(RealisationSpec spec, const RealisationResult& full, QuasiStaticStress stress) {
+  spec.numerics.quasi_static_stress = stress;
+  const QuasiStaticField field(spec, full.mesh);
+  return predict_first_nucleation(field, full.vertex_strength, spec);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int arg = 1, first_seed = 1;
-  if (argc > 2 && std::string(argv[1]) == "--first-seed") first_seed = std::atoi(argv[2]), arg = 3;
+  bool full_only = false;
+  for (;;) {
+    if (argc > arg + 1 && std::string(argv[arg]) == "--first-seed") {
+      first_seed = std::atoi(argv[arg + 1]), arg += 2;
+    } else if (argc > arg && std::string(argv[arg]) == "--full-only") {
+      full_only = true, ++arg;
+    } else {
+      break;
+    }
+  }
   if (argc <= arg) {
-    std::fprintf(stderr, "usage: %s [--first-seed N] SEEDS [KEY=VALUE ...]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [--first-seed N] [--full-only] SEEDS [KEY=VALUE ...]\n", argv[0]);
     return 2;
   }
   const int seeds = std::atoi(argv[arg]);
@@ -58,24 +80,37 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf(
-      "seed | p_1 [MPa] vertex | first growth full / qs: p [MPa] vertex | breakdown full / qs [MPa] | active full / qs "
+      "seed | p_1 [MPa] vertex: stationary / fe | first growth full / qs: p [MPa] vertex | breakdown full / qs [MPa] | "
+      "active full / qs "
       "| "
       "length full / qs [m] | t_0 [ms] | wall full / qs [s]\n");
   double sum_len[2] = {0, 0}, sum_len2[2] = {0, 0}, wall[2] = {0, 0};
-  int same_active = 0, within = 0, compared = 0;
+  int same_active = 0, within = 0, compared = 0, named[2] = {0, 0};
   for (int s = first_seed; s < first_seed + seeds; ++s) {
     RealisationSpec full = base, quasi = base;
     full.seeds.strength = quasi.seeds.strength = static_cast<std::uint64_t>(s);
     full.numerics.quasi_static_start = QuasiStaticStart::off;
     quasi.numerics.quasi_static_start = QuasiStaticStart::on;
-    const Row f = summarise(full, run_realisation(full));
+    const RealisationResult fr = run_realisation(full);
+    const Row f = summarise(full, fr);
+    const NucleationPrediction by[2] = {predict(full, fr, QuasiStaticStress::stationary),
+                                        predict(full, fr, QuasiStaticStress::fe)};
+    for (int k = 0; k < 2; ++k) named[k] += by[k].vertex == f.first_vertex;
+    if (full_only) {
+      std::printf("%4d | %7.3f %6d / %7.3f %6d | %7.3f %6d | %7.3f | %d | %.4f | %.1f\n", s, by[0].pressure / 1e6,
+                  by[0].vertex, by[1].pressure / 1e6, by[1].vertex, f.first_p / 1e6, f.first_vertex, f.breakdown / 1e6,
+                  f.active, f.length, f.wall);
+      std::fflush(stdout);
+      continue;
+    }
     const RealisationResult qr = run_realisation(quasi);
     const Row q = summarise(quasi, qr);
     std::printf(
-        "%4d | %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / %.1f\n", s,
-        qr.metrics.predicted_nucleation_pressure / 1e6, qr.metrics.predicted_nucleation_vertex, f.first_p / 1e6,
-        f.first_vertex, q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active,
-        f.length, q.length, q.start_time * 1e3, f.wall, q.wall);
+        "%4d | %7.3f %6d / %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / "
+        "%.1f\n",
+        s, by[0].pressure / 1e6, by[0].vertex, by[1].pressure / 1e6, by[1].vertex, f.first_p / 1e6, f.first_vertex,
+        q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active, f.length, q.length,
+        q.start_time * 1e3, f.wall, q.wall);
     std::fflush(stdout);
     const Row* rows[2] = {&f, &q};
     for (int k = 0; k < 2; ++k) {
@@ -87,6 +122,9 @@ int main(int argc, char** argv) {
       within += std::abs(q.breakdown - f.breakdown) <= 0.02 * f.breakdown;
     }
   }
+  std::printf("prediction names the full run's first growth vertex: stationary %d, fe %d of %d seeds\n", named[0],
+              named[1], seeds);
+  if (full_only) return 0;
   for (int k = 0; k < 2; ++k) {
     const double mean = sum_len[k] / seeds;
     const double sd = seeds > 1 ? std::sqrt(std::max(0.0, (sum_len2[k] - seeds * mean * mean) / (seeds - 1))) : 0.0;

@@ -179,6 +179,11 @@ std::vector<Entry> make_entries() {
           "start from the static state at p = gamma p_1 (auto: when t_r >= 10 wave transit times)"),
       number("numerics.quasi_static_gamma", D::dimensionless, FIELD(numerics.quasi_static_gamma),
              "gamma: the quasi-static start is at p = gamma p_1, p_1 the first nucleation pressure"),
+      choice<QuasiStaticStress>("numerics.quasi_static_stress",
+                                {{"stationary", QuasiStaticStress::stationary}, {"fe", QuasiStaticStress::fe}},
+                                FIELD(numerics.quasi_static_stress),
+                                "stress of the quasi-static state and of the p_1 prediction: the scheme's own "
+                                "stationary state (stationary) or the P2 static solve's (fe)"),
       number("numerics.stop_after_breakdown", D::time, FIELD(numerics.stop_after_breakdown),
              "stop this long after the first perforation activation (0 = never)"),
       number("numerics.stop_when_quiet", D::time, FIELD(numerics.stop_when_quiet),

@@ -9,6 +9,7 @@
 #include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/fracture/interface_state.hpp"
 #include "sdgfrac/fracture/nucleation.hpp"
+#include "sdgfrac/sdg/compatibility_projection.hpp"
 #include "sdgfrac/statics/triangle_locator.hpp"
 
 namespace sdgfrac {
@@ -83,7 +84,7 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         correction.wall = wall_traction(spec, minus_in_situ);
         statics::StaticLoad unit;
         unit.wall = wall_pressure(spec);
-        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge)};
+        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge), std::nullopt, std::nullopt};
       }()},
       open_{[&] {
         // Open perforations: slits whose faces carry the pressure.
@@ -99,7 +100,7 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         correction.perforation = statics::traction_of(minus_in_situ);
         statics::StaticLoad unit = statics::StaticLoad::unit_wellbore_pressure();
         unit.wall = wall_pressure(spec);
-        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge)};
+        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge), std::nullopt, std::nullopt};
       }()} {
   // p_c: the closed branch's bonded normal traction sigma_nn(p) = s0 + p s1
   // reaches the open faces' -p at a perforation point: p = -s0 / (1 + s1).
@@ -129,10 +130,69 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         opening_pressure_ = d1 > 0 ? std::max(opening_pressure_, -d0 / d1) : std::numeric_limits<double>::infinity();
     }
   }
+  if (spec.numerics.quasi_static_stress == QuasiStaticStress::stationary) {
+    locator_ = std::make_shared<statics::TriangleLocator>(mesh);
+    add_stationary_stress(closed_, false);
+    add_stationary_stress(open_, true);
+  }
+}
+
+void QuasiStaticField::add_stationary_stress(Branch& branch, bool open) {
+  // The loads of the dynamic run (wellbore_boundary) at p = 0, and those of
+  // a unit pressure alone: the stationary stress is linear in them.
+  const sdg::BoundaryConditions at_rest = [&] {
+    sdg::BoundaryConditions bc = wellbore_boundary(spec_);
+    bc.wellbore.traction = {};  // p = 0
+    bc.perforation_pressure = [](double) { return 0.0; };
+    return bc;
+  }();
+  const sdg::BoundaryConditions unit = [&] {
+    sdg::BoundaryConditions bc = wellbore_boundary(spec_);
+    const auto one = [](double) { return 1.0; };
+    const auto true_normal = bc.wellbore.true_normal;
+    bc.wellbore = sdg::BoundaryCondition::pressure(one);
+    bc.wellbore.true_normal = true_normal;
+    bc.perforation_pressure = one;
+    bc.outer.traction = {};  // the far field carries no part of the unit pressure's
+    bc.outer.exterior = {};
+    return bc;
+  }();
+  std::vector<char> free_faces(mesh_.edge_count(), 0);
+  if (open)
+    for (std::size_t e = 0; e < mesh_.edge_count(); ++e)
+      free_faces[e] = mesh_.edges[e].tag == mesh::EdgeTag::perforation && mesh_.edges[e].triangles[1] >= 0;
+  const int order = spec_.numerics.order;
+  const sdg::CompatibilityProjection projection(mesh_, sdg::ElasticMedium::from(spec_.material), order, at_rest,
+                                                std::move(free_faces));
+  // Each from the P2 stress (on the front of the run's order) to the nearest
+  // stationary state of the scheme under the same loads.
+  auto stationary = [&](const statics::StaticField& fe, bool with_kirsch, const sdg::BoundaryConditions& loads) {
+    sdg::FrontSolution front(order, mesh_.triangle_count());
+    front.project(mesh_, [&](const mesh::Point& x) {
+      sdg::State q = with_kirsch ? wellbore_initial_state(spec_, x) : sdg::State::Zero();
+      q.head<3>() += fe.stress_at(x);
+      q.tail<2>().setZero();
+      return q;
+    });
+    projection.nearest_stationary(projection.stationary_forces(loads, 0.0), front);
+    return front;
+  };
+  branch.stationary_0.emplace(stationary(branch.in_situ, true, at_rest));
+  branch.stationary_1.emplace(stationary(branch.unit, false, unit));
+}
+
+std::optional<sdg::FrontSolution> QuasiStaticField::stationary_front(double p, PerforationBranch b) const {
+  const Branch& f = branch(b);
+  if (!f.stationary_0) return std::nullopt;
+  sdg::FrontSolution front = *f.stationary_0;
+  for (std::size_t k = 0; k < front.data().size(); ++k) front.coefficients(0)[k] += p * f.stationary_1->data()[k];
+  return front;
 }
 
 Eigen::Matrix2d QuasiStaticField::vertex_stress(int v, double p, PerforationBranch b) const {
   const Branch& f = branch(b);
+  if (f.stationary_0)
+    return fracture::vertex_stress(mesh_, *f.stationary_0, v) + p * fracture::vertex_stress(mesh_, *f.stationary_1, v);
   const Eigen::Vector3d s = wellbore_initial_state(spec_, mesh_.vertices[v]).head<3>() + f.in_situ.vertex_stress(v) +
                             p * f.unit.vertex_stress(v);
   return as_matrix(s);
@@ -141,8 +201,15 @@ Eigen::Matrix2d QuasiStaticField::vertex_stress(int v, double p, PerforationBran
 sdg::State QuasiStaticField::state_at(const mesh::Point& x, double p, double dpdt, PerforationBranch b) const {
   const Branch& f = branch(b);
   sdg::State q = wellbore_initial_state(spec_, x);
-  q.head<3>() += f.in_situ.stress_at(x) + p * f.unit.stress_at(x);
   q.tail<2>() += dpdt * f.unit.displacement_at(x);
+  if (f.stationary_0) {
+    const statics::MeshLocation at = locator_->locate(x);
+    if (at.triangle < 0) throw std::invalid_argument("QuasiStaticField::state_at: point outside the mesh");
+    q.head<3>() = f.stationary_0->evaluate(at.triangle, at.barycentric).head<3>() +
+                  p * f.stationary_1->evaluate(at.triangle, at.barycentric).head<3>();
+    return q;
+  }
+  q.head<3>() += f.in_situ.stress_at(x) + p * f.unit.stress_at(x);
   return q;
 }
 

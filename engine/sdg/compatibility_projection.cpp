@@ -13,6 +13,7 @@
 #include "sdgfrac/sdg/bernstein_basis.hpp"
 #include "sdgfrac/sdg/edge_frame.hpp"
 #include "sdgfrac/sdg/front.hpp"
+#include "sdgfrac/sdg/riemann.hpp"
 #include "sdgfrac/sdg/simplex_quadrature.hpp"
 
 namespace sdgfrac::sdg {
@@ -87,40 +88,80 @@ double binomial(int n, int k) {
   return r;
 }
 
-/// Rows (phi_k, component r) of sign * int_e phi_k (tau_t c)_r ds for the
-/// Bernstein polynomials phi_k of degree p along the edge and c(x) the normal
-/// the traction is taken on.
-void traction_rows(const mesh::Mesh& mesh, int edge, int t, double sign, int p, int first_row,
-                   const std::function<Eigen::Vector2d(const mesh::Point&)>& normal_at, Triplets& out) {
+/// The Gauss points of an edge for the degree-p rows: f(s, x, w |e|) at
+/// parameter s (a -> b) and point x.
+template <class F>
+void for_edge_points(const mesh::Mesh& mesh, int edge, int p, F&& f) {
   const auto& e = mesh.edges[static_cast<std::size_t>(edge)];
   const mesh::Point xa = mesh.vertices[e.vertices[0]], xb = mesh.vertices[e.vertices[1]];
   const double length = (xb - xa).norm();
   std::vector<double> s, w;
   gauss_legendre_unit(p + 3, s, w);  // exact for the P_p x P_p products of straight edges, and more
-  const int nb = triangle_basis_size(p);
-  for (std::size_t q = 0; q < s.size(); ++q) {
-    const mesh::Point x = (1 - s[q]) * xa + s[q] * xb;
-    const Eigen::Vector2d c = normal_at(x);
-    const Eigen::VectorXd b = triangle_bernstein(p, edge_point_in(mesh, t, e.vertices[0], e.vertices[1], s[q]));
-    for (int k = 0; k <= p; ++k) {
-      const double phi = binomial(p, k) * std::pow(1 - s[q], p - k) * std::pow(s[q], k);
-      const double f = sign * w[q] * length * phi;
-      const int rx = first_row + 2 * k, ry = rx + 1;
-      for (int i = 0; i < nb; ++i) {
-        const double fb = f * b[i];
-        out.emplace_back(rx, stress_column(t, i, 0, nb), fb * c.x());  // sxx n_x + sxy n_y
-        out.emplace_back(rx, stress_column(t, i, 2, nb), fb * c.y());
-        out.emplace_back(ry, stress_column(t, i, 2, nb), fb * c.x());  // sxy n_x + syy n_y
-        out.emplace_back(ry, stress_column(t, i, 1, nb), fb * c.y());
-      }
-    }
+  for (std::size_t q = 0; q < s.size(); ++q) f(s[q], mesh::Point((1 - s[q]) * xa + s[q] * xb), w[q] * length);
+}
+
+/// Bernstein polynomial k of degree p along an edge, at parameter s.
+double edge_bernstein(int p, int k, double s) { return binomial(p, k) * std::pow(1 - s, p - k) * std::pow(s, k); }
+
+/// How a boundary row takes the traction: on the facet's own normal, or, for
+/// a facet standing in for a curved boundary, on the true normal c(x) with
+/// the weight M(n, c) of the scheme's curved-boundary target
+/// (riemann.hpp's curved_boundary_weight).
+struct RowNormal {
+  std::function<Eigen::Vector2d(const mesh::Point&)> true_normal;  ///< empty: the facet's n
+  Eigen::Vector2d n;
+  Eigen::Vector2d c(const mesh::Point& x) const { return true_normal ? true_normal(x) : n; }
+  Eigen::Matrix2d weight(const mesh::Point& x) const {
+    return true_normal ? curved_boundary_weight(n, true_normal(x)) : Eigen::Matrix2d::Identity();
   }
+};
+
+/// Rows (phi_k, component r) of sign * int_e phi_k (M tau_t c)_r ds for the
+/// Bernstein polynomials phi_k of degree p along the edge, c(x) the normal
+/// the traction is taken on and M its weight (RowNormal).
+void traction_rows(const mesh::Mesh& mesh, int edge, int t, double sign, int p, int first_row, const RowNormal& normal,
+                   Triplets& out) {
+  const auto& e = mesh.edges[static_cast<std::size_t>(edge)];
+  const int nb = triangle_basis_size(p);
+  for_edge_points(mesh, edge, p, [&](double s, const mesh::Point& x, double wl) {
+    const Eigen::Vector2d c = normal.c(x);
+    const Eigen::Matrix2d m = normal.weight(x);
+    // M (unit stress of component k) c, for sxx, syy, sxy.
+    const std::array<Eigen::Vector2d, 3> traction{m * Eigen::Vector2d(c.x(), 0), m * Eigen::Vector2d(0, c.y()),
+                                                  m * Eigen::Vector2d(c.y(), c.x())};
+    const Eigen::VectorXd b = triangle_bernstein(p, edge_point_in(mesh, t, e.vertices[0], e.vertices[1], s));
+    for (int k = 0; k <= p; ++k) {
+      const double f = sign * wl * edge_bernstein(p, k, s);
+      const int rx = first_row + 2 * k, ry = rx + 1;
+      for (int i = 0; i < nb; ++i)
+        for (int comp = 0; comp < 3; ++comp) {
+          const Eigen::Vector2d v = f * b[i] * traction[static_cast<std::size_t>(comp)];
+          if (v.x() != 0) out.emplace_back(rx, stress_column(t, i, comp, nb), v.x());
+          if (v.y() != 0) out.emplace_back(ry, stress_column(t, i, comp, nb), v.y());
+        }
+    }
+  });
+}
+
+/// The values int_e phi_k load(x)_r ds of the rows from first_row.
+void load_values(const mesh::Mesh& mesh, int edge, int p, int first_row,
+                 const std::function<Eigen::Vector2d(const mesh::Point&)>& load, Eigen::VectorXd& f) {
+  for_edge_points(mesh, edge, p, [&](double s, const mesh::Point& x, double wl) {
+    const Eigen::Vector2d l = load(x);
+    for (int k = 0; k <= p; ++k) {
+      const double phi = wl * edge_bernstein(p, k, s);
+      f[first_row + 2 * k] += phi * l.x();
+      f[first_row + 2 * k + 1] += phi * l.y();
+    }
+  });
 }
 
 }  // namespace
 
 struct CompatibilityProjection::Impl {
+  const mesh::Mesh* mesh = nullptr;
   int order = 1, nb = 3;
+  std::vector<int> edge_row;                             ///< first constraint row of each edge
   Eigen::SparseMatrix<double> B;                         ///< constraints x stress dofs
   Eigen::SparseMatrix<double> G_inv;                     ///< block-diagonal inverse compliance mass
   std::vector<Eigen::MatrixXd> G;                        ///< compliance mass of each triangle (3 nb x 3 nb)
@@ -151,6 +192,8 @@ CompatibilityProjection::CompatibilityProjection(const mesh::Mesh& mesh, const E
   if (free_faces_.size() != mesh.edge_count())
     throw std::invalid_argument("CompatibilityProjection: one free-face flag per edge");
   Impl& m = *impl_;
+  m.mesh = &mesh;
+  m.edge_row.resize(mesh.edge_count());
   m.order = order;
   m.nb = triangle_basis_size(order);
   const int nb = m.nb, nb1 = triangle_basis_size(order - 1), ne = order + 1;
@@ -162,13 +205,10 @@ CompatibilityProjection::CompatibilityProjection(const mesh::Mesh& mesh, const E
     const int edge = static_cast<int>(k);
     const auto& e = mesh.edges[k];
     const EdgeFrame frame = edge_frame(mesh, edge);
-    const auto chord = [&frame](const mesh::Point&) { return frame.n; };
-    if (e.triangles[1] < 0) {  // boundary: tau n = 0 (on the true normal of a curved boundary)
-      const BoundaryCondition& bc = boundary.on(e.tag);
-      if (bc.true_normal)
-        traction_rows(mesh, edge, e.triangles[0], 1.0, order, row, bc.true_normal, b);
-      else
-        traction_rows(mesh, edge, e.triangles[0], 1.0, order, row, chord, b);
+    const RowNormal chord{{}, frame.n};
+    m.edge_row[k] = row;
+    if (e.triangles[1] < 0) {  // boundary: tau n = 0 (M tau c = 0 on the true normal of a curved boundary)
+      traction_rows(mesh, edge, e.triangles[0], 1.0, order, row, RowNormal{boundary.on(e.tag).true_normal, frame.n}, b);
       row += 2 * ne;
     } else if (free_faces_[k]) {  // each face on its own: tau+ n = 0, tau- n = 0
       traction_rows(mesh, edge, e.triangles[0], 1.0, order, row, chord, b);
@@ -245,6 +285,59 @@ double CompatibilityProjection::apply(FrontSolution& front) const {
       for (int k = 0; k < 3; ++k) c[5 * i + k] = projected[stress_column(static_cast<int>(t), i, k, m.nb)];
   }
   return removed;
+}
+
+Eigen::VectorXd CompatibilityProjection::stationary_forces(const BoundaryConditions& boundary, double t) const {
+  const Impl& m = *impl_;
+  const mesh::Mesh& mesh = *m.mesh;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.B.rows());
+  for (std::size_t k = 0; k < mesh.edge_count(); ++k) {
+    const int edge = static_cast<int>(k), row = m.edge_row[k];
+    const auto& e = mesh.edges[k];
+    const Eigen::Vector2d n = edge_frame(mesh, edge).n;
+    if (e.triangles[1] < 0) {
+      const BoundaryCondition& bc = boundary.on(e.tag);
+      const RowNormal normal{bc.true_normal, n};
+      if (bc.kind == BoundaryKind::traction && bc.traction)
+        load_values(
+            mesh, edge, m.order, row,
+            [&](const mesh::Point& x) -> Eigen::Vector2d { return normal.weight(x) * bc.traction(x, t, normal.c(x)); },
+            f);
+      if (bc.kind == BoundaryKind::absorbing && bc.exterior)
+        load_values(
+            mesh, edge, m.order, row,
+            [&](const mesh::Point& x) -> Eigen::Vector2d {
+              const State q = bc.exterior(x, t);
+              const Eigen::Vector2d c = normal.c(x);
+              return normal.weight(x) * Eigen::Vector2d(q[0] * c.x() + q[2] * c.y(), q[2] * c.x() + q[1] * c.y());
+            },
+            f);
+    } else if (free_faces_[k] && e.tag == mesh::EdgeTag::perforation &&
+               boundary.perforation == PerforationFaces::pressurised && boundary.perforation_pressure) {
+      const double p = boundary.perforation_pressure(t);
+      const auto load = [&](const mesh::Point&) -> Eigen::Vector2d { return -p * n; };
+      load_values(mesh, edge, m.order, row, load, f);                      // face + : sigma+ n = -p n
+      load_values(mesh, edge, m.order, row + 2 * (m.order + 1), load, f);  // face - : sigma- (-n) = -p (-n)
+    }
+  }
+  return f;
+}
+
+void CompatibilityProjection::nearest_stationary(const Eigen::VectorXd& forces, FrontSolution& front) const {
+  const Impl& m = *impl_;
+  if (front.order() != m.order || static_cast<int>(front.triangle_count()) * 3 * m.nb != m.B.cols())
+    throw std::invalid_argument("CompatibilityProjection::nearest_stationary: front of another mesh or order");
+  if (forces.size() != m.B.rows())
+    throw std::invalid_argument("CompatibilityProjection::nearest_stationary: forces size");
+  const Eigen::VectorXd anchor = m.gather(front);
+  const Eigen::VectorXd sigma = anchor + m.G_inv * (m.B.transpose() * m.lagrange(forces - m.B * anchor));
+  for (std::size_t t = 0; t < front.triangle_count(); ++t) {
+    double* c = front.coefficients(static_cast<int>(t));
+    for (int i = 0; i < m.nb; ++i) {
+      for (int k = 0; k < 3; ++k) c[5 * i + k] = sigma[stress_column(static_cast<int>(t), i, k, m.nb)];
+      c[5 * i + 3] = c[5 * i + 4] = 0;
+    }
+  }
 }
 
 std::vector<char> free_face_flags(const mesh::Mesh& mesh, const BoundaryConditions& boundary,

@@ -64,6 +64,11 @@ CurvedBoundaryTraction curved_boundary_traction(const Eigen::Vector2d& n, const 
   return out;
 }
 
+Eigen::Matrix2d curved_boundary_weight(const Eigen::Vector2d& n, const Eigen::Vector2d& c) {
+  const double cn = c.dot(n);
+  return cn * Eigen::Matrix2d::Identity() + c * n.transpose() - cn * c * c.transpose();
+}
+
 RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior) {
   // Bonded contact with the exterior state (eq. (3)): the outgoing
   // characteristic s - Z v leaves without reflection, the incoming one is

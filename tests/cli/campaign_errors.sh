@@ -72,6 +72,9 @@ expect linked_length 14 linked.ramp.numerics.end_time '[1ms]'
 printf '%squasi_static_start = "sometimes"\n' "$base" >"$WORK/qs_mode.toml"
 expect qs_mode 12 numerics.quasi_static_start sometimes
 
+printf '%squasi_static_stress = "p3"\n' "$base" >"$WORK/qs_stress.toml"
+expect qs_stress 12 numerics.quasi_static_stress p3
+
 printf '%sstop_when_quiet = "-1ms"\n' "$base" >"$WORK/quiet_negative.toml"
 expect quiet_negative 12 numerics.stop_when_quiet -1ms
 

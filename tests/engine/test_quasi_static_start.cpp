@@ -207,3 +207,62 @@ TEST(QuasiStaticStart, StartAndStopRulesGiveTheSameResultOnOneAndTwoThreads) {
   EXPECT_EQ(a.metrics.strain_energy, b.metrics.strain_energy);
   EXPECT_EQ(a.cracks.edges, b.cracks.edges);
 }
+
+// The prediction of the first nucleation from the scheme's own stationary
+// stress (numerics.quasi_static_stress = stationary, the default) names the
+// vertex where the full dynamic run from t = 0 nucleates first, a little
+// before it (the dynamic state trails the static one on a 10 ms ramp). The
+// P2 static stress named a perforation tip instead in each of these seeds
+// (its tip singularity; docs/quasi-static-start.md). Mesh 25 mm / 0.2 m.
+TEST(QuasiStaticStart, PredictedFirstNucleationIsTheFullDynamicRunsFirst) {
+  for (const std::uint64_t seed : {1u, 3u, 5u}) {
+    RealisationSpec spec;
+    spec.mesh.h_min = 0.025;
+    spec.mesh.h_max = 0.2;
+    spec.seeds.strength = seed;
+    spec.loading.ramp_time = 10e-3;
+    spec.numerics.quasi_static_start = QuasiStaticStart::off;
+    spec.numerics.end_time = 1.6e-3;  // p = 12.8 MPa
+    const RealisationResult full = run_realisation(spec);
+    ASSERT_FALSE(full.growth_events.empty()) << "seed " << seed;
+    const int first_vertex = full.growth_events.front().vertex;
+    const double first_p = spec.loading.pressure(full.growth_events.front().time);
+    for (const QuasiStaticStress stress : {QuasiStaticStress::stationary, QuasiStaticStress::fe}) {
+      RealisationSpec s = spec;
+      s.numerics.quasi_static_stress = stress;
+      const QuasiStaticField field(s, full.mesh);
+      const NucleationPrediction p = predict_first_nucleation(field, full.vertex_strength, s);
+      std::printf(
+          "  seed %d, %s stress: predicted vertex %d at %.3f MPa; the full run's first: vertex %d at %.3f MPa\n",
+          static_cast<int>(seed), stress == QuasiStaticStress::stationary ? "stationary" : "fe", p.vertex,
+          p.pressure / 1e6, first_vertex, first_p / 1e6);
+      if (stress == QuasiStaticStress::fe) continue;  // printed for comparison only
+      EXPECT_EQ(p.vertex, first_vertex) << "seed " << seed;
+      EXPECT_LT(p.pressure, first_p) << "seed " << seed;
+      EXPECT_GT(p.pressure, 0.92 * first_p) << "seed " << seed;
+    }
+  }
+}
+
+// Started from the scheme's stationary state, a run with perforations
+// releases far less kinetic energy than from the P2 static state, whose tip
+// stresses the P1 front cannot hold (the start transient of
+// docs/quasi-static-start.md).
+TEST(QuasiStaticStart, StationaryStartReleasesLessKineticEnergyThanTheStaticSolves) {
+  double kinetic[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    RealisationSpec spec = coarse_spec();
+    spec.loading.ramp_time = 10e-3;
+    spec.nucleation.model = NucleationModel::deterministic;
+    spec.nucleation.deterministic_strength = 1e9;  // nothing breaks: p_1 = inf, start at gamma p_max
+    spec.numerics.quasi_static_start = QuasiStaticStart::on;
+    spec.numerics.quasi_static_stress = k == 0 ? QuasiStaticStress::stationary : QuasiStaticStress::fe;
+    spec.numerics.end_time = spec.numerics.quasi_static_gamma * spec.loading.ramp_time + 50e-6;
+    const RealisationResult r = run_realisation(spec);
+    ASSERT_EQ(r.metrics.quasi_static_start, 1);
+    kinetic[k] = r.metrics.kinetic_energy;
+    std::printf("  %s start: kinetic energy after 50 us %.3f J/m, input work %.3f J/m\n", k == 0 ? "stationary" : "fe",
+                r.metrics.kinetic_energy, r.metrics.input_work);
+  }
+  EXPECT_LT(kinetic[0], 0.5 * kinetic[1]);
+}

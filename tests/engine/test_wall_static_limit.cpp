@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 
+#include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/static_reference.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
@@ -121,6 +122,12 @@ struct StaticLimit : sdg::FlatFrontObserver {
   /// energy that removed and the final front's strain energy [J/m].
   Errors compatible;
   double incompatible_energy = 0, strain_energy = 0;
+  /// The scheme's stationary state solved directly (sdg::CompatibilityProjection::
+  /// stationary_forces + minimiser): its errors, and the largest difference
+  /// of its vertex stress (fracture::vertex_stress, any component) from the
+  /// held front's over every vertex, / p.
+  Errors stationary;
+  double held_minus_stationary = 0;
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     const Errors e = static_errors(spec, run.mesh(), run.front());
     times.push_back(t);
@@ -171,6 +178,53 @@ StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_
       nearest.coefficients(0)[k] = run.front().data()[k] - best.data()[k];
     projection.apply(nearest);
     for (std::size_t k = 0; k < nearest.data().size(); ++k) nearest.coefficients(0)[k] += best.data()[k];
+    // The quasi-static start's state (QuasiStaticField, the default
+    // quasi_static_stress = stationary): the P2 static solve on this mesh
+    // moved to the nearest stationary state of the scheme.
+    const QuasiStaticField quasi_static(obs.spec, mesh);
+    const sdg::FrontSolution stationary = *quasi_static.stationary_front(pressure, PerforationBranch::closed);
+    obs.stationary = static_errors(obs.spec, mesh, stationary);
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+      const Eigen::Matrix2d d = fracture::vertex_stress(mesh, run.front(), static_cast<int>(v)) -
+                                quasi_static.vertex_stress(static_cast<int>(v), pressure, PerforationBranch::closed);
+      if (std::getenv("WALL_STATIC_VERBOSE") && d.cwiseAbs().maxCoeff() > 0.01 * pressure)
+        std::printf("    vertex %zu at r = %.4f m, %.1f deg, tags %u: held - stationary = (%.4f, %.4f, %.4f) p\n", v,
+                    mesh.vertices[v].norm(), std::atan2(mesh.vertices[v].y(), mesh.vertices[v].x()) * 180 / M_PI,
+                    mesh.vertex_tags[v], d(0, 0) / pressure, d(1, 1) / pressure, d(0, 1) / pressure);
+      obs.held_minus_stationary = std::max(obs.held_minus_stationary, d.cwiseAbs().maxCoeff() / pressure);
+    }
+    {  // the same for the P2 stress itself (numerics.quasi_static_stress = fe), for comparison
+      RealisationSpec fe = obs.spec;
+      fe.numerics.quasi_static_stress = QuasiStaticStress::fe;
+      const QuasiStaticField p2(fe, mesh);
+      double diff = 0;
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+        const Eigen::Matrix2d d = fracture::vertex_stress(mesh, run.front(), static_cast<int>(v)) -
+                                  p2.vertex_stress(static_cast<int>(v), pressure, PerforationBranch::closed);
+        diff = std::max(diff, d.cwiseAbs().maxCoeff() / pressure);
+      }
+      std::printf("  the P2 static stress on this mesh: largest vertex-stress difference from the held front %.4f p\n",
+                  diff);
+    }
+    {  // how far the held state is from a stationary state of its own loads
+      double self_stress = 0;
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+        const int vi = static_cast<int>(v);
+        const Eigen::Matrix2d d =
+            fracture::vertex_stress(mesh, run.front(), vi) - fracture::vertex_stress(mesh, projected, vi);
+        self_stress = std::max(self_stress, d.cwiseAbs().maxCoeff());
+      }
+      const Eigen::VectorXd f = projection.stationary_forces(setup.boundary, transits.back() * transit_time(obs.spec));
+      std::printf(
+          "  held state: its self-stress (held - compatible part) up to %.4f p at a vertex; its forces - the loads': "
+          "max %.2e of max |f| %.2e\n",
+          self_stress / pressure, (projection.constraints(run.front()) - f).cwiseAbs().maxCoeff(),
+          f.cwiseAbs().maxCoeff());
+    }
+    std::printf(
+        "  the quasi-static start's stationary state: wall hoop %.4f, wall radial %.4f, annuli %.4f (max |error| "
+        "/ p); largest vertex-stress difference from the held front %.4f p\n",
+        obs.stationary.wall_hoop, obs.stationary.wall_radial, obs.stationary.annulus, obs.held_minus_stationary);
     const Errors eb = static_errors(obs.spec, mesh, best), en = static_errors(obs.spec, mesh, nearest);
     std::printf(
         "  best linear stress per triangle: wall hoop %.4f; the held family's member nearest to it: wall hoop "
@@ -294,6 +348,11 @@ TEST(WallStaticLimit, CoarseMeshOrder1StaysStaticTo1000Transits) {
   EXPECT_LT(obs.errors.back().annulus, obs.errors.front().annulus + 0.005);
   EXPECT_LT(obs.incompatible_energy, 1e-3 * obs.strain_energy);
   EXPECT_NEAR(obs.compatible.wall_hoop, obs.errors.back().wall_hoop, 0.005);
+  // The quasi-static start's state (the P2 static stress moved to the nearest
+  // stationary state of the scheme) is the held state to within 0.028 p at
+  // every vertex (the P2 stress itself: 0.059 p), and has its wall error.
+  EXPECT_LT(obs.held_minus_stationary, 0.04);
+  EXPECT_NEAR(obs.stationary.wall_hoop, obs.errors.back().wall_hoop, 0.005);
 }
 
 // A perturbed coarse mesh (seed 1) has four wall vertices whose star is two
@@ -316,7 +375,9 @@ TEST(WallStaticLimit, PerturbedCoarseMeshOrder1StaysStaticTo1000Transits) {
 // (docs/verification-sdg.md, "Late creep"); now 0.0132 / 0.0133 p. About 6
 // core-minutes.
 TEST(WallStaticLimit, CoarseMeshOrder2StaysStaticTo1000Transits) {
-  expect_static(run_static_limit(0.025, 0.2, 2, true, {100, 1000}), 0.02, 0.02);
+  const StaticLimit obs = run_static_limit(0.025, 0.2, 2, true, {100, 1000});
+  expect_static(obs, 0.02, 0.02);
+  EXPECT_LT(obs.held_minus_stationary, 0.04);  // 0.027 p (the P2 stress itself: 0.036 p)
 }
 
 // The default mesh within 2 % at p = 1, and the wall error falls at least like

@@ -97,6 +97,76 @@ TEST_P(CompatibilityProjectionOrder, KeepsTheForcesAndSplitsTheEnergy) {
   EXPECT_LT(diff, 1e-8 * max_abs(once));
 }
 
+/// An equilibrated, compatible stress of degree p from an Airy function phi with
+/// biharmonic phi = 0 (sxx = phi_yy, syy = phi_xx, sxy = -phi_xy): bending
+/// (phi = y^3) for p = 1, phi = x^2 y^2 - x^4 / 3 for p = 2, phi = Re z^5 for p = 3.
+State airy_stress(const mesh::Point& x, int p) {
+  State q = State::Zero();
+  const double X = x.x(), Y = x.y();
+  if (p == 1) q[0] = 6e6 * Y;
+  if (p == 2) q.head<3>() << 2e6 * X * X, 2e6 * (Y * Y - 2 * X * X), -4e6 * X * Y;
+  if (p == 3)
+    q.head<3>() << 1e6 * (60 * X * Y * Y - 20 * X * X * X), 1e6 * (20 * X * X * X - 60 * X * Y * Y),
+        1e6 * (60 * X * X * Y - 20 * Y * Y * Y);
+  return q;
+}
+
+// The scheme's stationary state under the traction of an exact static
+// solution of degree p is that solution: it satisfies every constraint and,
+// compatible, minimises the complementary energy among the stresses that do.
+// The same with the solution as the exterior state of an absorbing boundary,
+// and with a crack set of free faces (traction-free faces carry the
+// solution's traction only where it is zero: here none are free).
+TEST_P(CompatibilityProjectionOrder, StationaryStateOfAnExactStaticSolutionIsThatSolution) {
+  const int p = GetParam();
+  const mesh::Mesh m = mesh::structured_rectangle(-0.5, -0.3, 0.5, 0.4, 5, 4);
+  const auto exact = [p](const mesh::Point& x, double) { return airy_stress(x, p); };
+  FrontSolution expected(p, m.triangle_count());
+  expected.project(m, [&](const mesh::Point& x) { return exact(x, 0); });
+  for (const BoundaryCondition& bc : {BoundaryCondition::traction_of(exact), BoundaryCondition::absorbing(exact)}) {
+    BoundaryConditions boundary;
+    boundary.outer = bc;
+    const CompatibilityProjection projection(m, medium(), p, boundary, free_face_flags(m, boundary, {}));
+    FrontSolution front(p, m.triangle_count());
+    projection.nearest_stationary(projection.stationary_forces(boundary, 0.0), front);
+    double diff = 0;
+    for (std::size_t k = 0; k < front.data().size(); ++k)
+      diff = std::max(diff, std::abs(front.data()[k] - expected.data()[k]));
+    EXPECT_LT(diff, 1e-8 * max_abs(expected.data())) << "p = " << p;
+    // The forces of the stationary state are the loads': B sigma = f.
+    const Eigen::VectorXd f = projection.stationary_forces(boundary, 0.0);
+    EXPECT_LT((projection.constraints(front) - f).cwiseAbs().maxCoeff(), 1e-8 * f.cwiseAbs().maxCoeff());
+    // From any other stress: onto the loads' forces, and there it stays.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1e6, 1e6);
+    for (std::size_t k = 0; k < front.data().size(); ++k) front.coefficients(0)[k] = u(rng);
+    projection.nearest_stationary(f, front);
+    EXPECT_LT((projection.constraints(front) - f).cwiseAbs().maxCoeff(), 1e-8 * f.cwiseAbs().maxCoeff());
+    const std::vector<double> once = front.data();
+    projection.nearest_stationary(f, front);
+    double moved = 0;
+    for (std::size_t k = 0; k < once.size(); ++k) moved = std::max(moved, std::abs(front.data()[k] - once[k]));
+    EXPECT_LT(moved, 1e-8 * max_abs(once));
+  }
+}
+
+// It can fail: a load that is not an exact solution's (a uniform pressure on
+// one side only is not in equilibrium with the rest free) is not matched.
+TEST(CompatibilityProjection, StationaryStateOfUnbalancedLoadsMissesThem) {
+  const mesh::Mesh m = mesh::structured_rectangle(0, 0, 1, 1, 4, 4);
+  BoundaryConditions boundary;
+  boundary.outer = BoundaryCondition::traction_of([](const mesh::Point& x, double) {
+    State q = State::Zero();
+    if (x.x() < 1e-9) q[0] = -1e6;
+    return q;
+  });
+  const CompatibilityProjection projection(m, medium(), 1, boundary, free_face_flags(m, boundary, {}));
+  FrontSolution front(1, m.triangle_count());
+  const Eigen::VectorXd f = projection.stationary_forces(boundary, 0.0);
+  projection.nearest_stationary(f, front);
+  EXPECT_GT((projection.constraints(front) - f).cwiseAbs().maxCoeff(), 1e-3 * f.cwiseAbs().maxCoeff());
+}
+
 INSTANTIATE_TEST_SUITE_P(Orders, CompatibilityProjectionOrder, ::testing::Values(1, 2, 3));
 
 TEST(CompatibilityProjectionRun, LeavesEveryVelocityUnchanged) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <Eigen/LU>
+
 #include "sdgfrac/sdg/riemann.hpp"
 
 using namespace sdgfrac::sdg;
@@ -52,6 +54,19 @@ TEST(CurvedBoundaryTraction, IsTheFacetTractionOfTheStressWithItsTrueWallTractio
     EXPECT_LT((star * c - load).norm(), 1e-6);
     const Eigen::Vector2d t(-c.y(), c.x());
     EXPECT_NEAR(t.dot(star * t), t.dot(tensor(sigma) * t), 1e-6);
+  }
+}
+
+TEST(CurvedBoundaryTraction, DepartsFromTheFacetTractionByTheWeightedWallResidual) {
+  // sigma* n - sigma n = -M (sigma c - S), from the definition of sigma* by hand.
+  for (double tilt : {0.0, 0.05, -0.12, 0.2}) {
+    const Eigen::Vector2d c = unit(-0.7), n = unit(-0.7 + tilt), load(-5.0e6, 1.3e6);
+    const Eigen::Vector3d sigma(-2.2e6, 4.1e6, -0.6e6);
+    const Eigen::Matrix2d star = replaced_stress(tensor(sigma), c, load);
+    const Eigen::Vector2d expected = star * n - tensor(sigma) * n;
+    const Eigen::Vector2d weighted = -curved_boundary_weight(n, c) * (tensor(sigma) * c - load);
+    EXPECT_LT((weighted - expected).norm(), 1e-6) << "tilt " << tilt;
+    EXPECT_NEAR(curved_boundary_weight(n, c).determinant(), std::pow(c.dot(n), 2), 1e-12);
   }
 }
 

@@ -14,6 +14,14 @@
 //    p <= p_c, the first pressure at which a perforation point loses contact;
 //  - open: every perforation open, faces carrying -p n, valid for
 //    p >= p_open, from which every perforation point has opened.
+// The stress sigma_0 + p sigma_1 is, by default (numerics.quasi_static_stress
+// = stationary), not the P2 solve's but the dynamic scheme's own static limit
+// on the run's mesh and order: the stationary state of the tent solve under
+// the same loads nearest to compatibility (sdg::CompatibilityProjection::
+// stationary_forces), the state a held load settles on. The P2 stress differs
+// from it near the wall (8 % of p at single wall vertices on the coarse mesh
+// at p = 1) and most near the perforation tips, where it carries the tip
+// singularity the P1 fields do not.
 // The first nucleation pressure p_1 is the lowest p at which a vertex's
 // star-averaged stress (as the engine's crack growth evaluates it) gives a
 // crack request of (8) above its strength (fracture::crack_requests). The
@@ -21,6 +29,8 @@
 // state.
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +39,9 @@
 #include "sdgfrac/mesh/mesh.hpp"
 #include "sdgfrac/sdg/elastic_state.hpp"
 #include "sdgfrac/sdg/elastodynamics_run.hpp"
+#include "sdgfrac/sdg/front_solution.hpp"
 #include "sdgfrac/statics/static_elasticity.hpp"
+#include "sdgfrac/statics/triangle_locator.hpp"
 
 namespace sdgfrac {
 
@@ -58,6 +70,9 @@ class QuasiStaticField {
   /// sigma at vertex v at pressure p on a branch: the star average of the
   /// triangles' values at v (area-weighted, as fracture::vertex_stress).
   Eigen::Matrix2d vertex_stress(int v, double p, PerforationBranch branch) const;
+  /// With numerics.quasi_static_stress = stationary: sigma_0 + p sigma_1 on a
+  /// front of the run's order (v = 0); otherwise none.
+  std::optional<sdg::FrontSolution> stationary_front(double p, PerforationBranch branch) const;
   /// The state (sigma_0 + p sigma_1, dp/dt u_1) at a point of the mesh.
   sdg::State state_at(const mesh::Point& x, double p, double dpdt, PerforationBranch branch) const;
   /// The perforation faces' displacement jump delta = u- - u+ at parameter
@@ -67,13 +82,19 @@ class QuasiStaticField {
  private:
   struct Branch {
     statics::StaticField in_situ, unit;  ///< the static correction of sigma_0, and the unit field
+    /// numerics.quasi_static_stress = stationary: the scheme's stationary
+    /// stress sigma_0 (whole, the Kirsch part included) and sigma_1 on the front
+    /// of the run's order.
+    std::optional<sdg::FrontSolution> stationary_0, stationary_1;
   };
+  void add_stationary_stress(Branch& branch, bool open);
   const Branch& branch(PerforationBranch b) const { return b == PerforationBranch::closed ? closed_ : open_; }
   Eigen::Vector2d side_displacement(const statics::StaticField& f, int edge, int side, const mesh::Point& x) const;
 
   RealisationSpec spec_;
   const mesh::Mesh& mesh_;
   Branch closed_, open_;
+  std::shared_ptr<const statics::TriangleLocator> locator_;
   double closing_pressure_ = 0, opening_pressure_ = 0;
 };
 

@@ -29,6 +29,12 @@ enum class OuterBoundary { absorbing, traction };
 /// or automatic (on when t_r >= quasi_static_auto_ratio x the wave transit time).
 enum class QuasiStaticStart { off, on, automatic };
 
+/// The stress of the quasi-static state (docs/quasi-static-start.md):
+/// stationary, the dynamic scheme's own static limit on the run's mesh and
+/// order (sdg::CompatibilityProjection::stationary_forces); fe, the P2
+/// finite-element solve's stress (the displacement always comes from it).
+enum class QuasiStaticStress { stationary, fe };
+
 struct Numerics {
   int order = 1;                  ///< p, total degree of the spacetime basis
   double end_time = 1.7e-3;       ///< [s]
@@ -43,6 +49,7 @@ struct Numerics {
   bool curved_wall = true;
   QuasiStaticStart quasi_static_start = QuasiStaticStart::automatic;
   double quasi_static_gamma = 0.8;  ///< gamma: the dynamic run starts where p = gamma p_1 (docs/quasi-static-start.md)
+  QuasiStaticStress quasi_static_stress = QuasiStaticStress::stationary;
   double stop_after_breakdown = 0.0;  ///< [s] stop this long after the first perforation activation; 0 = never
   double stop_when_quiet = 0.0;       ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
 };

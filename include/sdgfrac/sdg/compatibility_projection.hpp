@@ -23,6 +23,14 @@
 // i.e. the stress of a hybrid displacement lambda (element and edge
 // displacements), the complementary-energy minimiser with the same forces.
 // It removes the strain energy (1/2) |Pi_T sigma|_G^2 and never adds any.
+//
+// The same minimiser with the forces of the loads instead of a front's gives
+// the scheme's own stationary states (nearest_stationary): with v = 0 the upwind
+// fluxes are the traces themselves exactly when sigma n is continuous across
+// bonded edges and equals the load on the boundary and on free faces, and the
+// volume terms vanish when div sigma = 0 in every triangle; B sigma = f is
+// that set of stationary states (docs/formulation.md, "Stationary state of
+// the scheme").
 #include <functional>
 #include <memory>
 #include <vector>
@@ -41,9 +49,11 @@ class CompatibilityProjection {
   /// `free_faces[e]` (interior edges; size edge_count()): the edge's two faces
   /// carry their own traction (pressurised perforation faces, crack edges
   /// whose targets an edge model supplies), so T asks tau n = 0 on each face
-  /// instead of continuity. Boundary edges: tau n = 0, on the true normal
-  /// where the boundary condition has one (the curved wall). Factorises
+  /// instead of continuity. Boundary edges: tau n = 0, or M tau c = 0 on the
+  /// true normal where the boundary condition has one (the curved wall), as
+  /// the scheme's target there departs from the facet's traction. Factorises
   /// B G^-1 B^T once (sparse LDL^T).
+  /// `mesh` must outlive the projection.
   CompatibilityProjection(const mesh::Mesh& mesh, const ElasticMedium& medium, int order,
                           const BoundaryConditions& boundary, std::vector<char> free_faces);
   ~CompatibilityProjection();
@@ -60,6 +70,21 @@ class CompatibilityProjection {
   /// B sigma for the stresses on `front`: the weak divergences and traction
   /// (jumps) of its constraints (tests: unchanged by apply()).
   Eigen::VectorXd constraints(const FrontSolution& front) const;
+
+  /// f: the constraint values of the stationary states under `boundary` at
+  /// time t. Divergences and bonded jumps 0; boundary edges the load (traction
+  /// condition: traction(x, t, c) on the row's normal c, the true normal where
+  /// there is one) or the exterior state's traction (absorbing condition: at
+  /// v = 0 its flux is the mean of the two tractions, stationary when they
+  /// agree); free faces -p(t) n for pressurised perforations, 0 otherwise.
+  Eigen::VectorXd stationary_forces(const BoundaryConditions& boundary, double t) const;
+
+  /// Moves the stress on `front` to the nearest (in the energy norm |.|_G)
+  /// stress with B sigma = f, sigma + G^-1 B^T (B G^-1 B^T)^-1 (f - B sigma),
+  /// and sets v = 0. With f = stationary_forces(...): the scheme's stationary
+  /// state under those loads nearest to the front's stress; from a zero front,
+  /// the complementary-energy minimiser among them.
+  void nearest_stationary(const Eigen::VectorXd& forces, FrontSolution& front) const;
 
  private:
   struct Impl;

@@ -56,6 +56,12 @@ struct CurvedBoundaryTraction {
 };
 CurvedBoundaryTraction curved_boundary_traction(const Eigen::Vector2d& n, const Eigen::Vector2d& c,
                                                 const Eigen::Vector2d& load);
+/// The weight of the curved-boundary target's departure from the facet's own
+/// traction: sigma* n - sigma n = -M (sigma c - S) with
+///     M = (c . n) I + c n^T - (c . n) c c^T   (M = I for c = n; det M = (c . n)^2),
+/// so a stress at rest is stationary at the facet exactly when
+/// int w . M (sigma c - S) = 0 for the test functions w (CompatibilityProjection).
+Eigen::Matrix2d curved_boundary_weight(const Eigen::Vector2d& n, const Eigen::Vector2d& c);
 RiemannTarget boundary_absorbing_target(const RiemannSide& interior, const RiemannSide& exterior);
 
 /// Energy dissipated per unit edge length and time by the facet terms of the

@@ -17,8 +17,9 @@
 // The stress sigma_0 + p sigma_1 is, by default (numerics.quasi_static_stress
 // = stationary), not the P2 solve's but the dynamic scheme's own static limit
 // on the run's mesh and order: the stationary state of the tent solve under
-// the same loads nearest to compatibility (sdg::CompatibilityProjection::
-// stationary_forces), the state a held load settles on. The P2 stress differs
+// the same loads nearest to the P2 stress in the energy norm
+// (sdg::CompatibilityProjection::nearest_stationary), close to the state a
+// held load settles on. The P2 stress differs
 // from it near the wall (8 % of p at single wall vertices on the coarse mesh
 // at p = 1) and most near the perforation tips, where it carries the tip
 // singularity the P1 fields do not.

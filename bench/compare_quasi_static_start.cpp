@@ -4,10 +4,11 @@
 // the other on the same machine; prints per seed the predicted first
 // nucleation (pressure p_1, vertex) and the full run's first growth event
 // (vertex, p(t)), breakdown pressures, active perforations, fracture lengths
-// and wall times, then the means. The prediction is made twice on the full
-// run's mesh and strength field, with numerics.quasi_static_stress =
-// stationary and = fe, and each is checked against the full run's first
-// growth vertex. --full-only: the full runs and the predictions only (no
+// and wall times, then the means. The prediction is made three times on the
+// full run's mesh and strength field: numerics.quasi_static_stress =
+// stationary with numerics.quasi_static_lag = steady_ramp (the defaults) and
+// = none, and stress = fe without the lag; each is checked against the full
+// run's first growth vertex. --full-only: the full runs and the predictions only (no
 // quasi-static runs).
 //
 //   compare_quasi_static_start [--first-seed N] [--full-only] SEEDS [KEY=VALUE ...]
@@ -45,8 +46,10 @@ Row summarise(const RealisationSpec& spec, const RealisationResult& r) {
 
 /// The first-nucleation prediction on the full run's own mesh and strengths,
 /// with the quasi-static stress `stress`.
-NucleationPrediction predict(RealisationSpec spec, const RealisationResult& full, QuasiStaticStress stress) {
+NucleationPrediction predict(RealisationSpec spec, const RealisationResult& full, QuasiStaticStress stress,
+                             QuasiStaticLag lag) {
   spec.numerics.quasi_static_stress = stress;
+  spec.numerics.quasi_static_lag = lag;
   const QuasiStaticField field(spec, full.mesh);
   return predict_first_nucleation(field, full.vertex_strength, spec);
 }
@@ -80,12 +83,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf(
-      "seed | p_1 [MPa] vertex: stationary / fe | first growth full / qs: p [MPa] vertex | breakdown full / qs [MPa] | "
+      "seed | p_1 [MPa] vertex: stationary steady ramp / stationary no lag / fe | first growth full / qs: p [MPa] "
+      "vertex | breakdown full / qs [MPa] | "
       "active full / qs "
       "| "
       "length full / qs [m] | t_0 [ms] | wall full / qs [s]\n");
   double sum_len[2] = {0, 0}, sum_len2[2] = {0, 0}, wall[2] = {0, 0};
-  int same_active = 0, within = 0, compared = 0, named[2] = {0, 0};
+  int same_active = 0, within = 0, compared = 0, named[3] = {0, 0, 0};
   for (int s = first_seed; s < first_seed + seeds; ++s) {
     RealisationSpec full = base, quasi = base;
     full.seeds.strength = quasi.seeds.strength = static_cast<std::uint64_t>(s);
@@ -93,24 +97,25 @@ int main(int argc, char** argv) {
     quasi.numerics.quasi_static_start = QuasiStaticStart::on;
     const RealisationResult fr = run_realisation(full);
     const Row f = summarise(full, fr);
-    const NucleationPrediction by[2] = {predict(full, fr, QuasiStaticStress::stationary),
-                                        predict(full, fr, QuasiStaticStress::fe)};
-    for (int k = 0; k < 2; ++k) named[k] += by[k].vertex == f.first_vertex;
+    const NucleationPrediction by[3] = {predict(full, fr, QuasiStaticStress::stationary, QuasiStaticLag::steady_ramp),
+                                        predict(full, fr, QuasiStaticStress::stationary, QuasiStaticLag::none),
+                                        predict(full, fr, QuasiStaticStress::fe, QuasiStaticLag::none)};
+    for (int k = 0; k < 3; ++k) named[k] += by[k].vertex == f.first_vertex;
     if (full_only) {
-      std::printf("%4d | %7.3f %6d / %7.3f %6d | %7.3f %6d | %7.3f | %d | %.4f | %.1f\n", s, by[0].pressure / 1e6,
-                  by[0].vertex, by[1].pressure / 1e6, by[1].vertex, f.first_p / 1e6, f.first_vertex, f.breakdown / 1e6,
-                  f.active, f.length, f.wall);
+      std::printf("%4d | %7.3f %6d / %7.3f %6d / %7.3f %6d | %7.3f %6d | %7.3f | %d | %.4f | %.1f\n", s,
+                  by[0].pressure / 1e6, by[0].vertex, by[1].pressure / 1e6, by[1].vertex, by[2].pressure / 1e6,
+                  by[2].vertex, f.first_p / 1e6, f.first_vertex, f.breakdown / 1e6, f.active, f.length, f.wall);
       std::fflush(stdout);
       continue;
     }
     const RealisationResult qr = run_realisation(quasi);
     const Row q = summarise(quasi, qr);
     std::printf(
-        "%4d | %7.3f %6d / %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | %.3f | %.1f / "
-        "%.1f\n",
-        s, by[0].pressure / 1e6, by[0].vertex, by[1].pressure / 1e6, by[1].vertex, f.first_p / 1e6, f.first_vertex,
-        q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6, f.active, q.active, f.length, q.length,
-        q.start_time * 1e3, f.wall, q.wall);
+        "%4d | %7.3f %6d / %7.3f %6d / %7.3f %6d | %7.3f %6d / %7.3f %6d | %7.3f / %7.3f | %d / %d | %.4f / %.4f | "
+        "%.3f | %.1f / %.1f\n",
+        s, by[0].pressure / 1e6, by[0].vertex, by[1].pressure / 1e6, by[1].vertex, by[2].pressure / 1e6, by[2].vertex,
+        f.first_p / 1e6, f.first_vertex, q.first_p / 1e6, q.first_vertex, f.breakdown / 1e6, q.breakdown / 1e6,
+        f.active, q.active, f.length, q.length, q.start_time * 1e3, f.wall, q.wall);
     std::fflush(stdout);
     const Row* rows[2] = {&f, &q};
     for (int k = 0; k < 2; ++k) {
@@ -122,8 +127,10 @@ int main(int argc, char** argv) {
       within += std::abs(q.breakdown - f.breakdown) <= 0.02 * f.breakdown;
     }
   }
-  std::printf("prediction names the full run's first growth vertex: stationary %d, fe %d of %d seeds\n", named[0],
-              named[1], seeds);
+  std::printf(
+      "prediction names the full run's first growth vertex: stationary steady ramp %d, stationary no lag %d, fe %d of "
+      "%d seeds\n",
+      named[0], named[1], named[2], seeds);
   if (full_only) return 0;
   for (int k = 0; k < 2; ++k) {
     const double mean = sum_len[k] / seeds;

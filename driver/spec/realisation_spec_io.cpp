@@ -184,6 +184,11 @@ std::vector<Entry> make_entries() {
                                 FIELD(numerics.quasi_static_stress),
                                 "stress of the quasi-static state and of the p_1 prediction: the scheme's own "
                                 "stationary state (stationary) or the P2 static solve's (fe)"),
+      choice<QuasiStaticLag>("numerics.quasi_static_lag",
+                             {{"steady_ramp", QuasiStaticLag::steady_ramp}, {"none", QuasiStaticLag::none}},
+                             FIELD(numerics.quasi_static_lag),
+                             "the ramp's lag in the quasi-static state: the outer dashpots' force of the ramp "
+                             "velocity included (steady_ramp) or not (none)"),
       number("numerics.stop_after_breakdown", D::time, FIELD(numerics.stop_after_breakdown),
              "stop this long after the first perforation activation (0 = never)"),
       number("numerics.stop_when_quiet", D::time, FIELD(numerics.stop_when_quiet),

@@ -51,7 +51,30 @@ statics::TractionField wall_pressure(const RealisationSpec& spec) {  // unit pre
       [&spec](const mesh::Point& x, const Eigen::Vector2d& n) -> Eigen::Vector2d { return -wall_normal(spec, x, n); };
 }
 
+/// Whether the state carries the ramp's lag: the steady ramp against an
+/// absorbing outer boundary (a traction boundary has no dashpots).
+bool with_ramp_lag(const RealisationSpec& spec) {
+  return spec.numerics.quasi_static_lag == QuasiStaticLag::steady_ramp &&
+         spec.numerics.outer_boundary == OuterBoundary::absorbing;
+}
+
+/// The steady ramp's load on the absorbing outer boundary (docs/quasi-static-start.md,
+/// "The steady ramp"): the dashpot traction -W v of the ramp velocity v = (dp/dt) u_1,
+/// u_1 the unit field's displacement.
+statics::TractionField ramp_dashpot_load(const RealisationSpec& spec, const statics::StaticField& unit) {
+  const double dpdt = spec.loading.peak_pressure / spec.loading.ramp_time;
+  return [&spec, &unit, dpdt](const mesh::Point& x, const Eigen::Vector2d& n) -> Eigen::Vector2d {
+    return dashpot_traction(spec.material, n, dpdt * unit.displacement_at(x));
+  };
+}
+
 }  // namespace
+
+Eigen::Vector2d dashpot_traction(const sdg::Material& material, const Eigen::Vector2d& n, const Eigen::Vector2d& v) {
+  const double zd = material.density * material.dilatational_speed(), zs = material.density * material.shear_speed();
+  const Eigen::Vector2d t(-n.y(), n.x());
+  return -(zd * n.dot(v) * n + zs * t.dot(v) * t);  // -W v, W = Z_d n n^T + Z_s t t^T (eq. (2))
+}
 
 double wave_transit_time(const RealisationSpec& spec) {
   const double reach = spec.geometry.domain_size / std::numbers::sqrt2 - spec.geometry.wellbore_radius;
@@ -80,11 +103,14 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
           return -wellbore_initial_state(spec, x).head<3>();
         };
-        statics::StaticLoad correction;  // the wall made traction-free
-        correction.wall = wall_traction(spec, minus_in_situ);
         statics::StaticLoad unit;
         unit.wall = wall_pressure(spec);
-        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge), std::nullopt, std::nullopt};
+        statics::StaticField unit_field = problem.solve(unit, gauge);
+        statics::StaticLoad correction;  // the wall made traction-free, the ramp's dashpot force
+        correction.wall = wall_traction(spec, minus_in_situ);
+        if (with_ramp_lag(spec)) correction.outer = ramp_dashpot_load(spec, unit_field);
+        statics::StaticField in_situ = problem.solve(correction, gauge);
+        return Branch{std::move(in_situ), std::move(unit_field), std::nullopt, std::nullopt};
       }()},
       open_{[&] {
         // Open perforations: slits whose faces carry the pressure.
@@ -95,12 +121,15 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
           return -wellbore_initial_state(spec, x).head<3>();
         };
-        statics::StaticLoad correction;  // wall and faces traction-free at p = 0
-        correction.wall = wall_traction(spec, minus_in_situ);
-        correction.perforation = statics::traction_of(minus_in_situ);
         statics::StaticLoad unit = statics::StaticLoad::unit_wellbore_pressure();
         unit.wall = wall_pressure(spec);
-        return Branch{problem.solve(correction, gauge), problem.solve(unit, gauge), std::nullopt, std::nullopt};
+        statics::StaticField unit_field = problem.solve(unit, gauge);
+        statics::StaticLoad correction;  // wall and faces traction-free at p = 0, the ramp's dashpot force
+        correction.wall = wall_traction(spec, minus_in_situ);
+        correction.perforation = statics::traction_of(minus_in_situ);
+        if (with_ramp_lag(spec)) correction.outer = ramp_dashpot_load(spec, unit_field);
+        statics::StaticField in_situ = problem.solve(correction, gauge);
+        return Branch{std::move(in_situ), std::move(unit_field), std::nullopt, std::nullopt};
       }()} {
   // p_c: the closed branch's bonded normal traction sigma_nn(p) = s0 + p s1
   // reaches the open faces' -p at a perforation point: p = -s0 / (1 + s1).
@@ -166,7 +195,7 @@ void QuasiStaticField::add_stationary_stress(Branch& branch, bool open) {
                                                 std::move(free_faces));
   // Each from the P2 stress (on the front of the run's order) to the nearest
   // stationary state of the scheme under the same loads.
-  auto stationary = [&](const statics::StaticField& fe, bool with_kirsch, const sdg::BoundaryConditions& loads) {
+  auto stationary = [&](const statics::StaticField& fe, bool with_kirsch, const Eigen::VectorXd& forces) {
     sdg::FrontSolution front(order, mesh_.triangle_count());
     front.project(mesh_, [&](const mesh::Point& x) {
       sdg::State q = with_kirsch ? wellbore_initial_state(spec_, x) : sdg::State::Zero();
@@ -174,11 +203,18 @@ void QuasiStaticField::add_stationary_stress(Branch& branch, bool open) {
       q.tail<2>().setZero();
       return q;
     });
-    projection.nearest_stationary(projection.stationary_forces(loads, 0.0), front);
+    projection.nearest_stationary(forces, front);
     return front;
   };
-  branch.stationary_0.emplace(stationary(branch.in_situ, true, at_rest));
-  branch.stationary_1.emplace(stationary(branch.unit, false, unit));
+  Eigen::VectorXd forces_0 = projection.stationary_forces(at_rest, 0.0);
+  if (with_ramp_lag(spec_)) {  // sigma_0 carries the steady ramp's dashpot force on the outer boundary
+    sdg::BoundaryConditions dashpots;
+    const statics::TractionField load = ramp_dashpot_load(spec_, branch.unit);
+    dashpots.outer.traction = [&load](const mesh::Point& x, double, const Eigen::Vector2d& n) { return load(x, n); };
+    forces_0 += projection.stationary_forces(dashpots, 0.0);
+  }
+  branch.stationary_0.emplace(stationary(branch.in_situ, true, forces_0));
+  branch.stationary_1.emplace(stationary(branch.unit, false, projection.stationary_forces(unit, 0.0)));
 }
 
 std::optional<sdg::FrontSolution> QuasiStaticField::stationary_front(double p, PerforationBranch b) const {

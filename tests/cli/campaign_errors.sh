@@ -75,6 +75,9 @@ expect qs_mode 12 numerics.quasi_static_start sometimes
 printf '%squasi_static_stress = "p3"\n' "$base" >"$WORK/qs_stress.toml"
 expect qs_stress 12 numerics.quasi_static_stress p3
 
+printf '%squasi_static_lag = "half"\n' "$base" >"$WORK/qs_lag.toml"
+expect qs_lag 12 numerics.quasi_static_lag half
+
 printf '%sstop_when_quiet = "-1ms"\n' "$base" >"$WORK/quiet_negative.toml"
 expect quiet_negative 12 numerics.stop_when_quiet -1ms
 

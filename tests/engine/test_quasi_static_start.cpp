@@ -6,11 +6,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
+
+#include <Eigen/QR>
 
 #include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
+#include "sdgfrac/engine/wellbore_boundary.hpp"
+#include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/fracture/strength.hpp"
+#include "sdgfrac/sdg/elastodynamics_run.hpp"
+#include "sdgfrac/sdg/kirsch.hpp"
 
 using namespace sdgfrac;
 
@@ -50,6 +58,7 @@ TEST(QuasiStaticStart, PerforationsUnderIsotropicInSituStressCloseAndOpenAtPEqua
   RealisationSpec spec = coarse_spec();
   spec.mesh.h_min = 0.025;
   spec.mesh.h_max = 0.2;
+  spec.numerics.quasi_static_lag = QuasiStaticLag::none;  // the static fields alone (no ramp)
   const mesh::Mesh mesh = mesh_of(spec);
   const QuasiStaticField field(spec, mesh);
   EXPECT_NEAR(field.closing_pressure(), spec.in_situ.sigma_h, 0.02 * spec.in_situ.sigma_h);
@@ -114,8 +123,76 @@ TEST(QuasiStaticStart, StartStateOfAnUnperforatedHoleIsAnEquilibriumOfTheDynamic
   EXPECT_LT(r.metrics.kinetic_energy, 0.1 * r.metrics.input_work);
 }
 
+// The steady ramp (numerics.quasi_static_lag = steady_ramp): on a ramp the
+// absorbing outer boundary's dashpots push back on the moving rock, and a run
+// from rest settles, once its start-up waves have left, on sigma_0 + p(t)
+// sigma_1 + (dp/dt) sigma_2 rather than on the static state at p(t). The
+// full dynamic run of an unperforated hole (10 ms ramp to 80 MPa, coarse
+// mesh, no fracture) is the independent value: its mean wall hoop stress
+// trails the static state's, and the lag is the steady ramp's
+// (docs/quasi-static-start.md, "The steady ramp").
+TEST(QuasiStaticStart, RampedRunFromRestSettlesOnTheSteadyRampState) {
+  RealisationSpec spec;
+  spec.geometry.perforation_count = 0;
+  spec.mesh.h_min = 0.025;
+  spec.mesh.h_max = 0.2;
+  spec.loading.ramp_time = 10e-3;
+  const mesh::Mesh mesh = mesh_of(spec);
+  RealisationSpec no_lag = spec;
+  no_lag.numerics.quasi_static_lag = QuasiStaticLag::none;
+  const QuasiStaticField steady(spec, mesh), without(no_lag, mesh);
+  const double a = spec.geometry.wellbore_radius;
+  auto hoop = [&](const Eigen::Matrix2d& s, int v) {
+    const mesh::Point x = mesh.vertices[v].normalized() * a;
+    sdg::State q = sdg::State::Zero();
+    q.head<3>() << s(0, 0), s(1, 1), s(0, 1);
+    return sdg::polar_stress(q, x)[1];
+  };
+  struct Lag : sdg::FlatFrontObserver {
+    std::function<void(const sdg::ElastodynamicsRun&, double)> f;
+    void flat_front(const sdg::ElastodynamicsRun& run, double t) override { f(run, t); }
+  } observer;
+  std::vector<double> measured, predicted;
+  observer.f = [&](const sdg::ElastodynamicsRun& run, double t) {
+    const double p = spec.loading.pressure(t);
+    double lag = 0, steady_lag = 0;  // mean over the wall of static - dynamic, static - steady ramp [Pa]
+    int n = 0;
+    for (std::size_t k = 0; k < mesh.vertex_count(); ++k) {
+      if (!(mesh.vertex_tags[k] & mesh::vertex_wellbore_wall)) continue;
+      const int v = static_cast<int>(k);
+      const double s = hoop(without.vertex_stress(v, p, PerforationBranch::closed), v);
+      lag += s - hoop(fracture::vertex_stress(mesh, run.front(), v), v);
+      steady_lag += s - hoop(steady.vertex_stress(v, p, PerforationBranch::closed), v);
+      ++n;
+    }
+    measured.push_back(lag / n), predicted.push_back(steady_lag / n);
+    std::printf(
+        "  t = %.1f ms, p = %.1f MPa: mean wall hoop lag of the run %.4f MPa (%.3f %% of p), steady ramp %.4f MPa\n",
+        t * 1e3, p / 1e6, lag / n / 1e6, 100 * lag / n / p, steady_lag / n / 1e6);
+  };
+  sdg::ElastodynamicsRun run(wellbore_run_setup(spec, mesh));
+  run.run(6e-3, {1e-3, 2e-3, 3e-3, 4e-3, 5e-3}, &observer);
+  ASSERT_EQ(measured.size(), 6u);
+  // The run's lag, static - dynamic, is alpha p + beta from 1 ms on: alpha p
+  // the scheme's held state against the stationary one at the wall (a mesh
+  // effect, docs/formulation.md), beta constant in time, the ramp's. Least
+  // squares over t = 1 .. 6 ms.
+  Eigen::Matrix<double, 6, 2> A;
+  Eigen::Matrix<double, 6, 1> b;
+  for (int k = 0; k < 6; ++k) A(k, 0) = spec.loading.pressure((k + 1) * 1e-3), A(k, 1) = 1.0, b[k] = measured[k];
+  const Eigen::Vector2d fit = A.colPivHouseholderQr().solve(b);
+  const double residual = (A * fit - b).cwiseAbs().maxCoeff();
+  std::printf("  run's lag = %.5f p + %.4f MPa (largest residual %.4f MPa); the steady ramp's lag %.4f MPa\n", fit[0],
+              fit[1] / 1e6, residual / 1e6, predicted[0] / 1e6);
+  EXPECT_NEAR(predicted[5], predicted[0], 1e-6 * predicted[0]);  // (dp/dt) sigma_2: constant
+  EXPECT_GT(predicted[0], 0.0);                                  // the rock trails the static state
+  EXPECT_LT(residual, 0.1 * predicted[0]);                       // the run's lag is linear in p: transients gone
+  EXPECT_NEAR(fit[1], predicted[0], 0.3 * predicted[0]);         // and its constant part the steady ramp's
+}
+
 TEST(QuasiStaticStart, OpenPerforationFacesStartApartAndClosedOnesTouching) {
   RealisationSpec spec = coarse_spec();
+  spec.numerics.quasi_static_lag = QuasiStaticLag::none;  // the static fields alone (no ramp)
   const mesh::Mesh mesh = mesh_of(spec);
   const QuasiStaticField field(spec, mesh);
   const double p = 4 * spec.in_situ.sigma_h;  // well above p_open ~ sigma_h
@@ -210,10 +287,14 @@ TEST(QuasiStaticStart, StartAndStopRulesGiveTheSameResultOnOneAndTwoThreads) {
 
 // The prediction of the first nucleation from the scheme's own stationary
 // stress (numerics.quasi_static_stress = stationary, the default) names the
-// vertex where the full dynamic run from t = 0 nucleates first, a little
-// before it (the dynamic state trails the static one on a 10 ms ramp). The
-// P2 static stress named a perforation tip instead in each of these seeds
-// (its tip singularity; docs/quasi-static-start.md). Mesh 25 mm / 0.2 m.
+// vertex where the full dynamic run from t = 0 nucleates first. With the
+// steady ramp's lag (numerics.quasi_static_lag = steady_ramp, the default)
+// it is within 3 % of the run's pressure (0.7-2.1 % below: on this mesh the
+// dynamic scheme's wall stress runs about 1 % of p above its stationary
+// state, the alpha of RampedRunFromRestSettlesOnTheSteadyRampState), and
+// closer than without it, which is 3-5 % early. The P2 static
+// stress named a perforation tip instead in each of these seeds (its tip
+// singularity; docs/quasi-static-start.md). Mesh 25 mm / 0.2 m.
 TEST(QuasiStaticStart, PredictedFirstNucleationIsTheFullDynamicRunsFirst) {
   for (const std::uint64_t seed : {1u, 3u, 5u}) {
     RealisationSpec spec;
@@ -227,20 +308,34 @@ TEST(QuasiStaticStart, PredictedFirstNucleationIsTheFullDynamicRunsFirst) {
     ASSERT_FALSE(full.growth_events.empty()) << "seed " << seed;
     const int first_vertex = full.growth_events.front().vertex;
     const double first_p = spec.loading.pressure(full.growth_events.front().time);
-    for (const QuasiStaticStress stress : {QuasiStaticStress::stationary, QuasiStaticStress::fe}) {
+    struct Variant {
+      const char* name;
+      QuasiStaticStress stress;
+      QuasiStaticLag lag;
+    };
+    double error[2] = {0, 0};  // |p_1 - first_p| with and without the lag
+    int k = 0;
+    for (const Variant& variant :
+         {Variant{"stationary, steady ramp", QuasiStaticStress::stationary, QuasiStaticLag::steady_ramp},
+          Variant{"stationary, no lag", QuasiStaticStress::stationary, QuasiStaticLag::none},
+          Variant{"fe, no lag", QuasiStaticStress::fe, QuasiStaticLag::none}}) {
       RealisationSpec s = spec;
-      s.numerics.quasi_static_stress = stress;
+      s.numerics.quasi_static_stress = variant.stress;
+      s.numerics.quasi_static_lag = variant.lag;
       const QuasiStaticField field(s, full.mesh);
       const NucleationPrediction p = predict_first_nucleation(field, full.vertex_strength, s);
-      std::printf(
-          "  seed %d, %s stress: predicted vertex %d at %.3f MPa; the full run's first: vertex %d at %.3f MPa\n",
-          static_cast<int>(seed), stress == QuasiStaticStress::stationary ? "stationary" : "fe", p.vertex,
-          p.pressure / 1e6, first_vertex, first_p / 1e6);
-      if (stress == QuasiStaticStress::fe) continue;  // printed for comparison only
-      EXPECT_EQ(p.vertex, first_vertex) << "seed " << seed;
-      EXPECT_LT(p.pressure, first_p) << "seed " << seed;
-      EXPECT_GT(p.pressure, 0.92 * first_p) << "seed " << seed;
+      std::printf("  seed %d, %s: predicted vertex %d at %.3f MPa; the full run's first: vertex %d at %.3f MPa\n",
+                  static_cast<int>(seed), variant.name, p.vertex, p.pressure / 1e6, first_vertex, first_p / 1e6);
+      if (variant.stress == QuasiStaticStress::fe) continue;  // printed for comparison only
+      EXPECT_EQ(p.vertex, first_vertex) << "seed " << seed << ", " << variant.name;
+      error[k++] = std::abs(p.pressure - first_p);
+      if (variant.lag == QuasiStaticLag::none) {
+        EXPECT_LT(p.pressure, first_p) << "seed " << seed;
+        EXPECT_GT(p.pressure, 0.92 * first_p) << "seed " << seed;
+      }
     }
+    EXPECT_LT(error[0], 0.03 * first_p) << "seed " << seed;
+    EXPECT_LT(error[0], error[1]) << "seed " << seed;
   }
 }
 

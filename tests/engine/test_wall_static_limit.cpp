@@ -181,7 +181,9 @@ StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_
     // The quasi-static start's state (QuasiStaticField, the default
     // quasi_static_stress = stationary): the P2 static solve on this mesh
     // moved to the nearest stationary state of the scheme.
-    const QuasiStaticField quasi_static(obs.spec, mesh);
+    RealisationSpec held = obs.spec;  // a held load: no ramp velocity, no dashpot force on the outer boundary
+    held.numerics.quasi_static_lag = QuasiStaticLag::none;
+    const QuasiStaticField quasi_static(held, mesh);
     const sdg::FrontSolution stationary = *quasi_static.stationary_front(pressure, PerforationBranch::closed);
     obs.stationary = static_errors(obs.spec, mesh, stationary);
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
@@ -194,7 +196,7 @@ StaticLimit run_static_limit(double h_min, double h_max, int order, bool curved_
       obs.held_minus_stationary = std::max(obs.held_minus_stationary, d.cwiseAbs().maxCoeff() / pressure);
     }
     {  // the same for the P2 stress itself (numerics.quasi_static_stress = fe), for comparison
-      RealisationSpec fe = obs.spec;
+      RealisationSpec fe = held;
       fe.numerics.quasi_static_stress = QuasiStaticStress::fe;
       const QuasiStaticField p2(fe, mesh);
       double diff = 0;

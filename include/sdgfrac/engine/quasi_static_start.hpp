@@ -23,6 +23,14 @@
 // from it near the wall (8 % of p at single wall vertices on the coarse mesh
 // at p = 1) and most near the perforation tips, where it carries the tip
 // singularity the P1 fields do not.
+// The steady ramp (numerics.quasi_static_lag = steady_ramp, the default): on
+// a ramp the state moves at v = (dp/dt) u_1, and the absorbing outer
+// boundary's dashpots push back on it with -W v; sigma_0 then also carries
+// (dp/dt) sigma_2, the static response to that traction, which makes
+//     sigma_0 + p(t) sigma_1,  v = (dp/dt) u_1
+// an exact solution of the ramp at every t (inertia-free: dv/dt = 0). A run
+// from rest tends to it after a few transits; its wall stress lags the static
+// one by (dp/dt) sigma_2, ~ rho c_d a^2 / (mu R t) of p.
 // The first nucleation pressure p_1 is the lowest p at which a vertex's
 // star-averaged stress (as the engine's crack growth evaluates it) gives a
 // crack request of (8) above its strength (fracture::crack_requests). The
@@ -48,6 +56,10 @@ namespace sdgfrac {
 
 /// auto: on when t_r >= this many wave transit times.
 inline constexpr double quasi_static_auto_ratio = 10.0;
+
+/// The traction -W v on the body of the absorbing outer boundary's dashpots
+/// moving at v, W = Z_d n n^T + Z_s t t^T (eq. (2)), n the outward normal.
+Eigen::Vector2d dashpot_traction(const sdg::Material& material, const Eigen::Vector2d& n, const Eigen::Vector2d& v);
 
 /// The slowest wave's transit from the wall to the farthest point of the
 /// domain: (domain_size / sqrt 2 - a) / c_s [s].

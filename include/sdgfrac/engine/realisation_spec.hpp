@@ -35,6 +35,13 @@ enum class QuasiStaticStart { off, on, automatic };
 /// finite-element solve's stress (the displacement always comes from it).
 enum class QuasiStaticStress { stationary, fe };
 
+/// The ramp's lag in the quasi-static state (docs/quasi-static-start.md,
+/// "The steady ramp"): steady_ramp adds the static response to the absorbing
+/// outer boundary's dashpot force -W (dp/dt) u_1, which makes the state the
+/// exact steady solution of the ramp; none leaves it out (the state before
+/// 2026-12-23).
+enum class QuasiStaticLag { steady_ramp, none };
+
 struct Numerics {
   int order = 1;                  ///< p, total degree of the spacetime basis
   double end_time = 1.7e-3;       ///< [s]
@@ -50,6 +57,7 @@ struct Numerics {
   QuasiStaticStart quasi_static_start = QuasiStaticStart::automatic;
   double quasi_static_gamma = 0.8;  ///< gamma: the dynamic run starts where p = gamma p_1 (docs/quasi-static-start.md)
   QuasiStaticStress quasi_static_stress = QuasiStaticStress::stationary;
+  QuasiStaticLag quasi_static_lag = QuasiStaticLag::steady_ramp;
   double stop_after_breakdown = 0.0;  ///< [s] stop this long after the first perforation activation; 0 = never
   double stop_when_quiet = 0.0;       ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
 };

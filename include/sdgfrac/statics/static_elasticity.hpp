@@ -20,7 +20,9 @@
 //    rigid motions r_i, W = Z_d n n^T + Z_s t t^T (eq. (2)). This is the slow
 //    loading limit of the absorbing boundary: its traction on the response is
 //    -W v, and with self-equilibrated loads and no inertia it must have no
-//    resultant, so v = dp/dt u is free of rigid motion in this sense.
+//    resultant, so v = dp/dt u is free of rigid motion in this sense (and
+//    the traction -W v itself, a load of the quasi-static start's steady
+//    ramp, is then self-equilibrated; docs/quasi-static-start.md).
 //  - zero_momentum: int rho r_i . u dA = 0 (a free body loaded from rest keeps
 //    zero linear and angular momentum: the traction outer boundary).
 #include <Eigen/Core>

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
@@ -68,6 +69,20 @@ statics::TractionField ramp_dashpot_load(const RealisationSpec& spec, const stat
   };
 }
 
+/// One branch's two static fields: the unit field, then the in-situ
+/// correction, which with the steady ramp also carries the outer dashpots'
+/// force of the unit field's velocity (so it is solved second). Returns
+/// (correction, unit).
+std::pair<statics::StaticField, statics::StaticField> solve_branch(const RealisationSpec& spec,
+                                                                   const statics::StaticProblem& problem,
+                                                                   statics::RigidBodyGauge gauge,
+                                                                   const statics::StaticLoad& unit,
+                                                                   statics::StaticLoad correction) {
+  statics::StaticField unit_field = problem.solve(unit, gauge);
+  if (with_ramp_lag(spec)) correction.outer = ramp_dashpot_load(spec, unit_field);
+  statics::StaticField in_situ = problem.solve(correction, gauge);
+  return {std::move(in_situ), std::move(unit_field)};
+}
 }  // namespace
 
 Eigen::Vector2d dashpot_traction(const sdg::Material& material, const Eigen::Vector2d& n, const Eigen::Vector2d& v) {
@@ -105,11 +120,9 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         };
         statics::StaticLoad unit;
         unit.wall = wall_pressure(spec);
-        statics::StaticField unit_field = problem.solve(unit, gauge);
-        statics::StaticLoad correction;  // the wall made traction-free, the ramp's dashpot force
+        statics::StaticLoad correction;  // the wall made traction-free
         correction.wall = wall_traction(spec, minus_in_situ);
-        if (with_ramp_lag(spec)) correction.outer = ramp_dashpot_load(spec, unit_field);
-        statics::StaticField in_situ = problem.solve(correction, gauge);
+        auto [in_situ, unit_field] = solve_branch(spec, problem, gauge, unit, std::move(correction));
         return Branch{std::move(in_situ), std::move(unit_field), std::nullopt, std::nullopt};
       }()},
       open_{[&] {
@@ -123,12 +136,10 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
         };
         statics::StaticLoad unit = statics::StaticLoad::unit_wellbore_pressure();
         unit.wall = wall_pressure(spec);
-        statics::StaticField unit_field = problem.solve(unit, gauge);
-        statics::StaticLoad correction;  // wall and faces traction-free at p = 0, the ramp's dashpot force
+        statics::StaticLoad correction;  // wall and faces traction-free at p = 0
         correction.wall = wall_traction(spec, minus_in_situ);
         correction.perforation = statics::traction_of(minus_in_situ);
-        if (with_ramp_lag(spec)) correction.outer = ramp_dashpot_load(spec, unit_field);
-        statics::StaticField in_situ = problem.solve(correction, gauge);
+        auto [in_situ, unit_field] = solve_branch(spec, problem, gauge, unit, std::move(correction));
         return Branch{std::move(in_situ), std::move(unit_field), std::nullopt, std::nullopt};
       }()} {
   // p_c: the closed branch's bonded normal traction sigma_nn(p) = s0 + p s1

@@ -65,7 +65,7 @@ bool with_ramp_lag(const RealisationSpec& spec) {
 statics::TractionField ramp_dashpot_load(const RealisationSpec& spec, const statics::StaticField& unit) {
   const double dpdt = spec.loading.peak_pressure / spec.loading.ramp_time;
   return [&spec, &unit, dpdt](const mesh::Point& x, const Eigen::Vector2d& n) -> Eigen::Vector2d {
-    return dashpot_traction(spec.material, n, dpdt * unit.displacement_at(x));
+    return sdg::dashpot_traction(spec.material, n, dpdt * unit.displacement_at(x));
   };
 }
 
@@ -84,12 +84,6 @@ std::pair<statics::StaticField, statics::StaticField> solve_branch(const Realisa
   return {std::move(in_situ), std::move(unit_field)};
 }
 }  // namespace
-
-Eigen::Vector2d dashpot_traction(const sdg::Material& material, const Eigen::Vector2d& n, const Eigen::Vector2d& v) {
-  const double zd = material.density * material.dilatational_speed(), zs = material.density * material.shear_speed();
-  const Eigen::Vector2d t(-n.y(), n.x());
-  return -(zd * n.dot(v) * n + zs * t.dot(v) * t);  // -W v, W = Z_d n n^T + Z_s t t^T (eq. (2))
-}
 
 double wave_transit_time(const RealisationSpec& spec) {
   const double reach = spec.geometry.domain_size / std::numbers::sqrt2 - spec.geometry.wellbore_radius;

@@ -213,14 +213,12 @@ StaticField StaticProblem::solve(const StaticLoad& load, RigidBodyGauge gauge) c
   Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   if (gauge == RigidBodyGauge::outer_impedance) {
-    const double rho = material_.density, zd = rho * material_.dilatational_speed(), zs = rho * material_.shear_speed();
     for (int e = 0; e < static_cast<int>(m.edge_count()); ++e) {
       const mesh::Edge& edge = m.edges[e];
       if (edge.tag != mesh::EdgeTag::outer_boundary || edge.triangles[1] >= 0) continue;
       const int t = edge.triangles[0];
       const Face face = face_of(space, t, side_index(m, t, e));
-      const Eigen::Vector2d tangent(-face.normal.y(), face.normal.x());
-      const Eigen::Matrix2d W = zd * face.normal * face.normal.transpose() + zs * tangent * tangent.transpose();
+      const Eigen::Matrix2d W = sdg::dashpot_matrix(material_, face.normal);
       const double length = (face.b - face.a).norm();
       for (int g = 0; g < 3; ++g) {
         const mesh::Point x = face.a + gauss_s[g] * (face.b - face.a);

@@ -1,8 +1,10 @@
 // Riemann solutions of paper §2.1.1 / docs/design.md, "Formulation" against their defining properties.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
+#include "sdgfrac/sdg/material.hpp"
 #include "sdgfrac/sdg/riemann.hpp"
 
 using sdgfrac::sdg::RiemannSide;
@@ -136,4 +138,32 @@ TEST(Riemann, AbsorbingTargetPassesOutgoingWaveWithoutReflection) {
   EXPECT_NEAR(t.traction[1], interior.traction[1], 1e-6);
   EXPECT_NEAR(t.velocity_plus[0], 0.3, 1e-12);
   EXPECT_NEAR(t.velocity_plus[1], -0.1, 1e-12);
+}
+
+TEST(Riemann, DashpotTractionIsTheAbsorbingTargetOfABoundaryMovingAtV) {
+  // A boundary moving at v with nothing coming in from outside (the steady
+  // ramp's outer boundary): the absorbing target's traction is -Z v in the
+  // edge frame, which sdg::dashpot_traction gives in global components, and
+  // -dashpot_matrix v with it.
+  const sdgfrac::sdg::Material material;
+  const Eigen::Vector2d z(material.density * material.dilatational_speed(), material.density * material.shear_speed());
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159), speed(-1e-3, 1e-3);
+  for (int k = 0; k < 20; ++k) {
+    const double a = angle(rng);
+    const Eigen::Vector2d n(std::cos(a), std::sin(a)), t(-n.y(), n.x());
+    const Eigen::Vector2d v(speed(rng), speed(rng));
+    RiemannSide interior, exterior;
+    interior.impedance = exterior.impedance = z;
+    interior.velocity = {n.dot(v), t.dot(v)};
+    interior.traction = -z.cwiseProduct(interior.velocity);
+    exterior.traction.setZero();
+    exterior.velocity.setZero();
+    const RiemannTarget target = sdgfrac::sdg::boundary_absorbing_target(interior, exterior);
+    const Eigen::Vector2d g = sdgfrac::sdg::dashpot_traction(material, n, v);
+    EXPECT_NEAR(g.dot(n), target.traction[0], 1e-9 * z[0] * 1e-3);
+    EXPECT_NEAR(g.dot(t), target.traction[1], 1e-9 * z[0] * 1e-3);
+    EXPECT_NEAR((target.velocity_plus - interior.velocity).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((sdgfrac::sdg::dashpot_matrix(material, n) * v + g).norm(), 0.0, 1e-9 * z[0] * 1e-3);
+  }
 }

@@ -57,10 +57,6 @@ namespace sdgfrac {
 /// auto: on when t_r >= this many wave transit times.
 inline constexpr double quasi_static_auto_ratio = 10.0;
 
-/// The traction -W v on the body of the absorbing outer boundary's dashpots
-/// moving at v, W = Z_d n n^T + Z_s t t^T (eq. (2)), n the outward normal.
-Eigen::Vector2d dashpot_traction(const sdg::Material& material, const Eigen::Vector2d& n, const Eigen::Vector2d& v);
-
 /// The slowest wave's transit from the wall to the farthest point of the
 /// domain: (domain_size / sqrt 2 - a) / c_s [s].
 double wave_transit_time(const RealisationSpec& spec);

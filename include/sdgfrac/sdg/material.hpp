@@ -3,6 +3,7 @@
 // elastic material (plane strain), far-field in-situ stress and the wellbore
 // pressure p(t). All quantities SI; the defaults are the paper's problem (§3)
 // with docs/fracture.md, "Defaults", where the paper is silent.
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +20,22 @@ struct Material {
   double dilatational_speed() const { return std::sqrt((lambda() + 2 * mu()) / density); }  ///< c_d, eq. (1)
   double shear_speed() const { return std::sqrt(mu() / density); }                          ///< c_s, eq. (1)
 };
+
+/// The absorbing boundary's dashpot matrix at outward normal n,
+/// W = Z_d n n^T + Z_s t t^T (Z = rho c, t the tangent; eq. (2)): a boundary
+/// moving at v takes the traction -W v.
+inline Eigen::Matrix2d dashpot_matrix(const Material& material, const Eigen::Vector2d& n) {
+  const double zd = material.density * material.dilatational_speed(), zs = material.density * material.shear_speed();
+  const Eigen::Vector2d t(-n.y(), n.x());
+  return zd * n * n.transpose() + zs * t * t.transpose();
+}
+
+/// The traction -W v those dashpots put on a boundary moving at v (W as dashpot_matrix).
+inline Eigen::Vector2d dashpot_traction(const Material& material, const Eigen::Vector2d& n, const Eigen::Vector2d& v) {
+  const double zd = material.density * material.dilatational_speed(), zs = material.density * material.shear_speed();
+  const Eigen::Vector2d t(-n.y(), n.x());
+  return -(zd * n.dot(v) * n + zs * t.dot(v) * t);
+}
 
 /// Far-field in-situ stress, compressive magnitudes: sigma_H along x,
 /// sigma_h along y, anisotropy r_s = sigma_H / sigma_h.

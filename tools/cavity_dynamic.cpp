@@ -21,6 +21,7 @@
 #include <map>
 #include <string>
 
+#include "key_value_args.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
@@ -34,11 +35,6 @@ using namespace sdgfrac;
 using namespace sdgfrac::sdg;
 
 namespace {
-
-double number(const std::map<std::string, std::string>& kv, const std::string& key, double fallback) {
-  const auto it = kv.find(key);
-  return it == kv.end() ? fallback : std::stod(it->second);
-}
 
 /// The triangle holding x and x's barycentric coordinates in it.
 std::pair<int, Eigen::Vector3d> locate(const mesh::Mesh& m, const mesh::Point& x) {
@@ -86,28 +82,19 @@ struct Comparison : FlatFrontObserver {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> kv;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto eq = arg.find('=');
-    if (eq == std::string::npos) {
-      std::fprintf(stderr, "cavity_dynamic: expected key=value, got '%s'\n", arg.c_str());
-      return 2;
-    }
-    kv[arg.substr(0, eq)] = arg.substr(eq + 1);
-  }
+  const tools::KeyValues kv = tools::parse_key_values(argc, argv, "cavity_dynamic");
   RealisationSpec spec;
   spec.geometry.perforation_count = 0;
-  spec.mesh.h_min = number(kv, "h_min", 0.025);
-  spec.mesh.h_max = number(kv, "h_max", 0.2);
+  spec.mesh.h_min = tools::number(kv, "h_min", 0.025);
+  spec.mesh.h_max = tools::number(kv, "h_max", 0.2);
   spec.in_situ.sigma_h = 0;
-  spec.numerics.order = static_cast<int>(number(kv, "order", 1));
-  spec.numerics.causality_safety = number(kv, "safety", 0.9);
+  spec.numerics.order = static_cast<int>(tools::number(kv, "order", 1));
+  spec.numerics.causality_safety = tools::number(kv, "safety", 0.9);
   spec.numerics.threads = 1;
-  spec.numerics.curved_wall = number(kv, "curved", 1) != 0;
+  spec.numerics.curved_wall = tools::number(kv, "curved", 1) != 0;
   const double a = spec.geometry.wellbore_radius, c_d = spec.material.dilatational_speed(), unit = a / c_d;
-  const double ramp = number(kv, "ramp", 0.5) * unit, end = number(kv, "end", 10) * unit,
-               every = number(kv, "every", 0.25) * unit;
+  const double ramp = tools::number(kv, "ramp", 0.5) * unit, end = tools::number(kv, "end", 10) * unit,
+               every = tools::number(kv, "every", 0.25) * unit;
   spec.loading.peak_pressure = 1e6;
   // A step is the limit t_r -> 0 of the ramp; the engine's loading is the ramp min(t / t_r, 1).
   spec.loading.ramp_time = ramp > 0 ? ramp : 1e-3 * unit;
@@ -120,7 +107,7 @@ int main(int argc, char** argv) {
   obs.cavity.load = ramp > 0 ? WallLoad::ramp : WallLoad::step;
   obs.cavity.ramp_time = ramp;
   obs.time_unit = unit;
-  const int angles = static_cast<int>(number(kv, "angles", 24));
+  const int angles = static_cast<int>(tools::number(kv, "angles", 24));
   for (int k = 0; k < angles; ++k) {
     const double theta = (k + 0.5) * 2 * M_PI / angles;
     obs.ring.emplace_back(2 * a * std::cos(theta), 2 * a * std::sin(theta));

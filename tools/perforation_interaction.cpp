@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "key_value_args.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
@@ -33,27 +34,7 @@ using namespace sdgfrac;
 
 namespace {
 
-std::map<std::string, std::string> parse(int argc, char** argv) {
-  std::map<std::string, std::string> kv;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto eq = a.find('=');
-    if (eq == std::string::npos) {
-      std::fprintf(stderr, "perforation_interaction: expected key=value, got '%s'\n", a.c_str());
-      std::exit(2);
-    }
-    kv[a.substr(0, eq)] = a.substr(eq + 1);
-  }
-  return kv;
-}
-
-double number(const std::map<std::string, std::string>& kv, const std::string& key, double fallback) {
-  const auto it = kv.find(key);
-  return it == kv.end() ? fallback : std::stod(it->second);
-}
-
-std::vector<double> numbers(const std::map<std::string, std::string>& kv, const std::string& key,
-                            const std::string& fallback) {
+std::vector<double> numbers(const tools::KeyValues& kv, const std::string& key, const std::string& fallback) {
   const auto it = kv.find(key);
   std::stringstream in(it == kv.end() ? fallback : it->second);
   std::vector<double> out;
@@ -134,12 +115,12 @@ Case solve(const RealisationSpec& spec, const mesh::Mesh& m, double length, bool
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto kv = parse(argc, argv);
+  const auto kv = tools::parse_key_values(argc, argv, "perforation_interaction");
   RealisationSpec spec;
-  spec.mesh.h_min = number(kv, "h_min", 0.025);
-  spec.mesh.h_max = number(kv, "h_max", 0.2);
-  spec.in_situ.anisotropy = number(kv, "ratio", 1.0);
-  const double p = number(kv, "pressure", 18e6);
+  spec.mesh.h_min = tools::number(kv, "h_min", 0.025);
+  spec.mesh.h_max = tools::number(kv, "h_max", 0.2);
+  spec.in_situ.anisotropy = tools::number(kv, "ratio", 1.0);
+  const double p = tools::number(kv, "pressure", 18e6);
   const mesh::Mesh m = mesh::make_wellbore_mesh(spec.geometry, spec.mesh);
   std::printf(
       "# %zu triangles, h_min %.4g m, r_s %.3g, p %.4g MPa; sigma_nn [MPa] ahead of the tips of perforations "

@@ -20,6 +20,7 @@
 #include <map>
 #include <string>
 
+#include "key_value_args.hpp"
 #include "sdgfrac/engine/static_reference.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
@@ -30,25 +31,6 @@ using namespace sdgfrac;
 using namespace sdgfrac::sdg;
 
 namespace {
-
-std::map<std::string, std::string> parse(int argc, char** argv) {
-  std::map<std::string, std::string> kv;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto eq = a.find('=');
-    if (eq == std::string::npos) {
-      std::fprintf(stderr, "wall_drift: expected key=value, got '%s'\n", a.c_str());
-      std::exit(2);
-    }
-    kv[a.substr(0, eq)] = a.substr(eq + 1);
-  }
-  return kv;
-}
-
-double number(const std::map<std::string, std::string>& kv, const std::string& key, double fallback) {
-  const auto it = kv.find(key);
-  return it == kv.end() ? fallback : std::stod(it->second);
-}
 
 /// Polar stress of the vertex stress nucleation uses (fracture::vertex_stress).
 Eigen::Vector3d vertex_polar(const ElastodynamicsRun& run, int v, const mesh::Point& x) {
@@ -122,15 +104,15 @@ struct Drift : FlatFrontObserver {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto kv = parse(argc, argv);
+  const auto kv = tools::parse_key_values(argc, argv, "wall_drift");
   mesh::WellboreGeometry g;
   g.perforation_count = 0;
   mesh::MeshOptions o;
-  o.h_min = number(kv, "h_min", 0.025);
-  o.h_max = number(kv, "h_max", 0.2);
-  o.wall_on_circle = number(kv, "on_circle", 1) != 0;  // 0: the mesher's wall points stay on the chords
-  o.perturbation_seed = static_cast<std::uint64_t>(number(kv, "mesh_seed", 0));
-  o.split_wall_fans = number(kv, "split_fans", 1) != 0;
+  o.h_min = tools::number(kv, "h_min", 0.025);
+  o.h_max = tools::number(kv, "h_max", 0.2);
+  o.wall_on_circle = tools::number(kv, "on_circle", 1) != 0;  // 0: the mesher's wall points stay on the chords
+  o.perturbation_seed = static_cast<std::uint64_t>(tools::number(kv, "mesh_seed", 0));
+  o.split_wall_fans = tools::number(kv, "split_fans", 1) != 0;
   const mesh::Mesh mesh = mesh::make_wellbore_mesh(g, o);
   int two_triangle_wall_vertices = 0;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
@@ -138,17 +120,17 @@ int main(int argc, char** argv) {
         mesh.vertex_triangle_offset[v + 1] - mesh.vertex_triangle_offset[v] == 2)
       ++two_triangle_wall_vertices;
   std::printf("# wall vertices whose star has two triangles: %d\n", two_triangle_wall_vertices);
-  const double ramp = number(kv, "ramp", 5e-3), p_max = number(kv, "pressure", 10e6);
-  const double end = number(kv, "end", 20e-3), every = number(kv, "every", 1e-3);
-  const InSituStress in_situ{number(kv, "in_situ", 0.0), number(kv, "ratio", 1.0)};
+  const double ramp = tools::number(kv, "ramp", 5e-3), p_max = tools::number(kv, "pressure", 10e6);
+  const double end = tools::number(kv, "end", 20e-3), every = tools::number(kv, "every", 1e-3);
+  const InSituStress in_situ{tools::number(kv, "in_situ", 0.0), tools::number(kv, "ratio", 1.0)};
   auto pressure = [=](double t) { return p_max * std::min(t / ramp, 1.0); };
 
   RunSetup setup;
   setup.mesh = &mesh;
-  setup.order = static_cast<int>(number(kv, "order", 1));
-  setup.safety = number(kv, "safety", 0.9);
-  setup.threads = static_cast<int>(number(kv, "threads", 1));
-  setup.compatibility_interval = number(kv, "project", 0.0);
+  setup.order = static_cast<int>(tools::number(kv, "order", 1));
+  setup.safety = tools::number(kv, "safety", 0.9);
+  setup.threads = static_cast<int>(tools::number(kv, "threads", 1));
+  setup.compatibility_interval = tools::number(kv, "project", 0.0);
   const double a = g.wellbore_radius;
   // initial=kirsch (default): the in-situ state, wall unloaded; initial=lame:
   // Kirsch + the static Lame field of p_max (to start from the held state).
@@ -186,12 +168,12 @@ int main(int argc, char** argv) {
   obs.p = p_max;
   obs.ramp = ramp;
   obs.pressure = pressure;
-  obs.profile = number(kv, "profile", 0) != 0;
+  obs.profile = tools::number(kv, "profile", 0) != 0;
   std::vector<double> flats;
   for (double t = every; t < end - 0.5 * every; t += every) flats.push_back(t);
   ElastodynamicsRun run(setup);
   run.run(end, flats, &obs);
-  if (number(kv, "vertices", 0) != 0) {
+  if (tools::number(kv, "vertices", 0) != 0) {
     // Per wall vertex at the end: angle, the two chord lengths, hoop error / p.
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
       if (!(mesh.vertex_tags[v] & mesh::vertex_wellbore_wall)) continue;

@@ -69,15 +69,28 @@ statics::TractionField ramp_dashpot_load(const RealisationSpec& spec, const stat
   };
 }
 
-/// One branch's two static fields: the unit field, then the in-situ
-/// correction, which with the steady ramp also carries the outer dashpots'
-/// force of the unit field's velocity (so it is solved second). Returns
-/// (correction, unit).
-std::pair<statics::StaticField, statics::StaticField> solve_branch(const RealisationSpec& spec,
-                                                                   const statics::StaticProblem& problem,
-                                                                   statics::RigidBodyGauge gauge,
-                                                                   const statics::StaticLoad& unit,
-                                                                   statics::StaticLoad correction) {
+/// One branch's two static fields (docs/quasi-static-start.md, "Two linear
+/// branches"): closed, no slits and the wall under the unit pressure; open,
+/// slits whose faces carry it too. The unit field is solved first, then the
+/// in-situ correction (wall, and open faces, made traction-free at p = 0),
+/// which with the steady ramp also carries the outer dashpots' force of the
+/// unit field's velocity. Returns (correction, unit).
+std::pair<statics::StaticField, statics::StaticField> solve_branch(const RealisationSpec& spec, const mesh::Mesh& mesh,
+                                                                   PerforationBranch branch) {
+  const bool open = branch == PerforationBranch::open;
+  // Slits: every perforation edge (the default, empty) or none.
+  std::vector<bool> slits = open ? std::vector<bool>{} : std::vector<bool>(mesh.edge_count(), false);
+  const statics::StaticProblem problem(mesh, spec.material, static_order, std::move(slits));
+  const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing ? statics::RigidBodyGauge::outer_impedance
+                                                                              : statics::RigidBodyGauge::zero_momentum;
+  const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
+    return -wellbore_initial_state(spec, x).head<3>();
+  };
+  statics::StaticLoad unit = open ? statics::StaticLoad::unit_wellbore_pressure() : statics::StaticLoad{};
+  unit.wall = wall_pressure(spec);
+  statics::StaticLoad correction;
+  correction.wall = wall_traction(spec, minus_in_situ);
+  if (open) correction.perforation = statics::traction_of(minus_in_situ);
   statics::StaticField unit_field = problem.solve(unit, gauge);
   if (with_ramp_lag(spec)) correction.outer = ramp_dashpot_load(spec, unit_field);
   statics::StaticField in_situ = problem.solve(correction, gauge);
@@ -103,38 +116,12 @@ QuasiStaticField::QuasiStaticField(const RealisationSpec& spec, const mesh::Mesh
     : spec_(spec),
       mesh_(mesh),
       closed_{[&] {
-        // Closed perforations: no slits; the wall under the unit pressure.
-        const statics::StaticProblem problem(mesh, spec.material, static_order,
-                                             std::vector<bool>(mesh.edge_count(), false));
-        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing
-                               ? statics::RigidBodyGauge::outer_impedance
-                               : statics::RigidBodyGauge::zero_momentum;
-        const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
-          return -wellbore_initial_state(spec, x).head<3>();
-        };
-        statics::StaticLoad unit;
-        unit.wall = wall_pressure(spec);
-        statics::StaticLoad correction;  // the wall made traction-free
-        correction.wall = wall_traction(spec, minus_in_situ);
-        auto [in_situ, unit_field] = solve_branch(spec, problem, gauge, unit, std::move(correction));
-        return Branch{std::move(in_situ), std::move(unit_field), std::nullopt, std::nullopt};
+        auto [in_situ, unit] = solve_branch(spec, mesh, PerforationBranch::closed);
+        return Branch{std::move(in_situ), std::move(unit), std::nullopt, std::nullopt};
       }()},
       open_{[&] {
-        // Open perforations: slits whose faces carry the pressure.
-        const statics::StaticProblem problem(mesh, spec.material, static_order);
-        const auto gauge = spec.numerics.outer_boundary == OuterBoundary::absorbing
-                               ? statics::RigidBodyGauge::outer_impedance
-                               : statics::RigidBodyGauge::zero_momentum;
-        const statics::StressField minus_in_situ = [&spec](const mesh::Point& x) -> Eigen::Vector3d {
-          return -wellbore_initial_state(spec, x).head<3>();
-        };
-        statics::StaticLoad unit = statics::StaticLoad::unit_wellbore_pressure();
-        unit.wall = wall_pressure(spec);
-        statics::StaticLoad correction;  // wall and faces traction-free at p = 0
-        correction.wall = wall_traction(spec, minus_in_situ);
-        correction.perforation = statics::traction_of(minus_in_situ);
-        auto [in_situ, unit_field] = solve_branch(spec, problem, gauge, unit, std::move(correction));
-        return Branch{std::move(in_situ), std::move(unit_field), std::nullopt, std::nullopt};
+        auto [in_situ, unit] = solve_branch(spec, mesh, PerforationBranch::open);
+        return Branch{std::move(in_situ), std::move(unit), std::nullopt, std::nullopt};
       }()} {
   // p_c: the closed branch's bonded normal traction sigma_nn(p) = s0 + p s1
   // reaches the open faces' -p at a perforation point: p = -s0 / (1 + s1).

@@ -42,11 +42,10 @@ def main(argv):
     transit = float(argv[3])
     radius = float(argv[4]) if len(argv) == 5 else 0.5
     near = np.hypot(xy[:, 0], xy[:, 1]) <= radius
-    rest = full[min(full)]
+    first = min(full)
+    rest = full[first]
     print("t [ms]  t/transit  rms rel. difference  max rel. difference")
-    for t in sorted(set(full) & set(steady)):
-        if t == min(full):
-            continue
+    for t in sorted((set(full) & set(steady)) - {first}):
         change = (steady[t] - rest)[near]
         diff = (full[t] - steady[t])[near]
         scale = np.sqrt(np.mean(np.sum(change**2, axis=1)))

@@ -82,6 +82,51 @@ double CrackGrowth::arrival_seen_from(int vertex, int w) const {
   return t;
 }
 
+std::optional<CrackGrowth::RequestPlan> CrackGrowth::plan_request(int vertex, const EffectiveStressMaximum& r,
+                                                                  const CrackArrival& here) const {
+  const mesh::Mesh& m = cracks_->mesh();
+  const bool on_crack = std::isfinite(here.time);
+  const auto& away = here.forward;
+  // Already served by a crack edge of V running this way?
+  for (int e : set().crack_edges_at(vertex)) {  // with the edges made for the requests before
+    const auto& v = m.edges[e].vertices;
+    const Eigen::Vector2d d = m.vertices[v[0] == vertex ? v[1] : v[0]] - m.vertices[vertex];
+    if (away && d.dot(*away) <= 0) continue;  // the crack V came along does not serve a forward request
+    if (line_misalignment(std::atan2(d.y(), d.x()), r.crack_angle) <= options_.satisfied_angle) return std::nullopt;
+  }
+  std::vector<bool> excluded(m.edge_count(), false);
+  for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k)
+    excluded[m.vertex_edges[k]] = set().is_crack(m.vertex_edges[k]);
+  const auto choice = best_aligned_edge(m, vertex, r.crack_angle, excluded, away);
+  if (!choice || choice->misalignment > options_.max_misalignment) return std::nullopt;
+  const int far = choice->far_vertex;
+  RequestPlan plan{*choice, -1, 0.0};
+  // Which crack vertex this edge extends, and since when the crack is there.
+  if (on_crack) {
+    plan.from = vertex, plan.t_from = here.time;
+  } else if (const double t_far = arrival_seen_from(vertex, far); std::isfinite(t_far)) {
+    // A nucleus at V joining the crack at W = far: the crack advancing W -> V.
+    // It may not run backwards from W either (W's forward direction).
+    const auto& w_forward = arrival_[static_cast<std::size_t>(far)].forward;
+    if (w_forward && (m.vertices[vertex] - m.vertices[far]).dot(*w_forward) <= 0) return std::nullopt;
+    plan.from = far, plan.t_from = t_far;
+  }
+  return plan;
+}
+
+bool CrackGrowth::would_grow(int vertex, const Eigen::Matrix2d& stress) const {
+  const mesh::Mesh& m = cracks_->mesh();
+  if (!options_.requests_on_outer_boundary &&
+      (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
+    return false;
+  const double strength = cracks_->state().vertex_strength()[vertex];
+  const auto requests = crack_requests(stress, shear_criterion(cracks_->state().model()), strength, options_.samples);
+  if (requests.empty()) return false;
+  const CrackArrival here = arrival_from_edges(vertex);
+  return std::any_of(requests.begin(), requests.end(),
+                     [&](const EffectiveStressMaximum& r) { return plan_request(vertex, r, here).has_value(); });
+}
+
 std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, const Eigen::Matrix2d& stress,
                                                    const FrontTime& front_time, std::int64_t tent) {
   std::vector<GrowthEvent> made;
@@ -95,56 +140,30 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   const auto requests = crack_requests(stress, shear_criterion(cracks_->state().model()), strength, options_.samples);
   if (requests.empty()) return made;
   const CrackArrival here = arrival_[static_cast<std::size_t>(vertex)];
-  const bool on_crack = std::isfinite(here.time);
-  const auto& away = here.forward;
   for (const auto& r : requests) {
-    // Already served by a crack edge of V running this way?
-    bool served = false;
-    for (int e : set().crack_edges_at(vertex)) {  // with the edges made for the requests before
-      const auto& v = m.edges[e].vertices;
-      const Eigen::Vector2d d = m.vertices[v[0] == vertex ? v[1] : v[0]] - m.vertices[vertex];
-      if (away && d.dot(*away) <= 0) continue;  // the crack V came along does not serve a forward request
-      served = line_misalignment(std::atan2(d.y(), d.x()), r.crack_angle) <= options_.satisfied_angle;
-      if (served) break;
-    }
-    if (served) continue;
-    std::vector<bool> excluded(m.edge_count(), false);
-    for (int k = m.vertex_edge_offset[vertex]; k < m.vertex_edge_offset[vertex + 1]; ++k)
-      excluded[m.vertex_edges[k]] = set().is_crack(m.vertex_edges[k]);
-    const auto choice = best_aligned_edge(m, vertex, r.crack_angle, excluded, away);
-    if (!choice || choice->misalignment > options_.max_misalignment) continue;
-    const int far = choice->far_vertex;
-    const double length = (m.vertices[far] - m.vertices[vertex]).norm();
-    // Which crack vertex this edge extends, and since when the crack is there.
-    int from = -1;
-    double t_from = 0;
-    if (on_crack) {
-      from = vertex, t_from = here.time;
-    } else if (const double t_far = arrival_seen_from(vertex, far); std::isfinite(t_far)) {
-      // A nucleus at V joining the crack at W = far: the crack advancing W -> V.
-      // It may not run backwards from W either (W's forward direction).
-      const auto& w_forward = arrival_[static_cast<std::size_t>(far)].forward;
-      if (w_forward && (m.vertices[vertex] - m.vertices[far]).dot(*w_forward) <= 0) continue;
-      from = far, t_from = t_far;
-    }
-    if (from >= 0 && t_top < t_from + length / options_.max_tip_speed) {  // the tip cannot be at the far end yet
+    const auto plan = plan_request(vertex, r, here);
+    if (!plan) continue;
+    const EdgeChoice& choice = plan->choice;
+    const double length = (m.vertices[choice.far_vertex] - m.vertices[vertex]).norm();
+    if (plan->from >= 0 &&
+        t_top < plan->t_from + length / options_.max_tip_speed) {  // the tip cannot be at the far end yet
       deferred_.fetch_add(1, std::memory_order_relaxed);
       continue;
     }
-    const auto& ev = m.edges[choice->edge].vertices;
+    const auto& ev = m.edges[choice.edge].vertices;
     const double t0 = ev[0] == vertex ? t_top : front_time(ev[0]);
     const double t1 = ev[1] == vertex ? t_top : front_time(ev[1]);
-    cracks_->add_crack(choice->edge, t0, t1);
-    made_at_[static_cast<std::size_t>(choice->edge)] = t_top;
+    cracks_->add_crack(choice.edge, t0, t1);
+    made_at_[static_cast<std::size_t>(choice.edge)] = t_top;
     GrowthEvent event;
     event.vertex = vertex;
-    event.edge = choice->edge;
+    event.edge = choice.edge;
     event.time = t_top;
     event.crack_angle = r.crack_angle;
-    event.misalignment = choice->misalignment;
+    event.misalignment = choice.misalignment;
     event.effective_stress = r.effective_stress;
-    event.at_tip = on_crack;
-    event.from_vertex = from;
+    event.at_tip = std::isfinite(here.time);
+    event.from_vertex = plan->from;
     event.tent = tent;
     made.push_back(event);
   }

@@ -266,3 +266,33 @@ TEST(CrackGrowth, NucleusDoesNotJoinATipFromBehind) {
   const auto made = growth.check_vertex(V, 1e-5, stress(T / 2, T / 2, T / 2), [](int) { return 0.0; });
   for (const auto& e : made) EXPECT_NE(e.edge, g.edge(7, 7, 8, 6));
 }
+
+TEST(CrackGrowth, WouldGrowSaysWhatCheckVertexWouldDoAndChangesNothing) {
+  // The quiet-stretch jump's prediction (engine/quiet_jump.hpp) asks would_grow;
+  // check_vertex on the same stress is the independent answer.
+  auto g = grid::make_grid_cracks(12, 0, 0);
+  CrackInterface cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  CrackGrowth growth(cracks);
+  const int V = g.id(3, 4);
+  auto front = [](int) { return 2e-6; };
+  EXPECT_FALSE(growth.would_grow(V, stress(2.9e6, 0, 0)));  // below strength
+  EXPECT_TRUE(growth.would_grow(V, stress(4e6, 0, 0)));
+  EXPECT_TRUE(growth.events().empty());
+  EXPECT_TRUE(cracks.crack_set().crack_edges().empty());
+  ASSERT_EQ(growth.check_vertex(V, 5e-6, stress(4e6, 0, 0), front).size(), 1u);
+  EXPECT_TRUE(growth.would_grow(V, stress(4e6, 0, 0)));  // the other way along the line is still open
+  ASSERT_EQ(growth.check_vertex(V, 6e-6, stress(4e6, 0, 0), front).size(), 1u);
+  EXPECT_FALSE(growth.would_grow(V, stress(4e6, 0, 0)));  // both ways served
+  EXPECT_TRUE(growth.check_vertex(V, 7e-6, stress(4e6, 0, 0), front).empty());
+  // A request across the crack: whatever check_vertex does, would_grow said it first.
+  const bool predicted = growth.would_grow(V, stress(0, 4e6, 0));
+  EXPECT_EQ(predicted, !growth.check_vertex(V, 8e-6, stress(0, 4e6, 0), front).empty());
+  // A request the tip-speed limit would defer still counts: the growth is imminent.
+  CrackInterface slow_cracks(g.mesh, DamageModel{}, Loading{}, std::vector<double>(g.mesh.vertex_count(), 3e6));
+  GrowthOptions slow;
+  slow.max_tip_speed = 1.0;  // m/s
+  CrackGrowth limited(slow_cracks, slow);
+  ASSERT_EQ(limited.check_vertex(V, 5e-6, stress(4e6, 0, 0), front).size(), 1u);
+  EXPECT_TRUE(limited.check_vertex(V, 6e-6, stress(4e6, 0, 0), front).empty());  // deferred
+  EXPECT_TRUE(limited.would_grow(V, stress(4e6, 0, 0)));
+}

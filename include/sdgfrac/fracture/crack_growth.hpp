@@ -94,6 +94,12 @@ class CrackGrowth {
   /// times from tent.neighbour_times. The one call a per-tent hook of the SDG
   /// run needs.
   std::vector<GrowthEvent> check_tent(const sdg::Tent& tent, const sdg::FrontSolution& front);
+  /// Whether check_vertex with this stress at V would request an edge it
+  /// does not yet have (served requests and edges misaligned beyond
+  /// max_misalignment do not count; a request the tip-speed limit would
+  /// defer does). Changes nothing: the quiet-stretch jump's prediction of
+  /// the next growth (engine/quiet_jump.hpp). Call between tents only.
+  bool would_grow(int vertex, const Eigen::Matrix2d& stress) const;
 
   /// Every edge made so far, sorted by (time, edge): the same for any thread count.
   std::vector<GrowthEvent> events() const;
@@ -108,6 +114,16 @@ class CrackGrowth {
  private:
   const CrackSet& set() const { return cracks_->crack_set(); }
   double made_time(int edge) const;  // of a crack edge
+  /// The edge a request at V would take, and the crack vertex it extends
+  /// (from = -1: a nucleus on no crack) with the time the crack got there;
+  /// nullopt when a crack edge of V serves the request or no edge may take it.
+  struct RequestPlan {
+    EdgeChoice choice;
+    int from = -1;
+    double t_from = 0.0;
+  };
+  std::optional<RequestPlan> plan_request(int vertex, const EffectiveStressMaximum& request,
+                                          const CrackArrival& here) const;
   CrackArrival arrival_from_edges(int vertex) const;
   /// When the crack reached W, as a tent at neighbour V may know it: W's
   /// record, or a crack edge of W in V's star.

@@ -219,4 +219,30 @@ double InterfaceState::dissipated_energy() const { return total(&InterfacePoint:
 
 double InterfaceState::fluid_work() const { return total(&InterfacePoint::fluid_work); }
 
+InterfaceState::PointsSnapshot InterfaceState::snapshot() const {
+  PointsSnapshot s;
+  for (int e : cracks_->crack_edges()) s.emplace_back(e, slot(e).points);
+  return s;
+}
+
+void InterfaceState::jump(const PointsSnapshot& earlier, double from, double t, double work_ratio) {
+  std::vector<const std::vector<InterfacePoint>*> before(slots_.size(), nullptr);
+  for (const auto& [e, points] : earlier) before[static_cast<std::size_t>(e)] = &points;
+  const std::vector<int> edges = cracks_->crack_edges();
+  for (int e : edges) {
+    std::vector<InterfacePoint> points = slot(e).points;
+    const auto* a = before[static_cast<std::size_t>(e)];
+    for (std::size_t q = 0; q < points.size(); ++q) {
+      if (std::abs(points[q].time - from) > 1e-9 * std::abs(from))
+        throw std::logic_error("InterfaceState::jump: the crack points are not on one flat front");
+      if (a) {
+        points[q] = extrapolate_point((*a)[q], points[q], t, work_ratio);
+      } else {
+        points[q].time = t;
+      }
+    }
+    commit(e, std::move(points));
+  }
+}
+
 }  // namespace sdgfrac::fracture

@@ -88,4 +88,17 @@ double interpolate_damage(const EdgeQuadrature& rule, const std::vector<double>&
       rule, [&damage](std::size_t i) { return damage[i]; }, xi);
 }
 
+InterfacePoint extrapolate_point(const InterfacePoint& a, const InterfacePoint& b, double t, double work_ratio) {
+  const double span = b.time - a.time;
+  if (!(span > 0) || t < b.time) throw std::invalid_argument("extrapolate_point: needs a.time < b.time <= t");
+  const double f = (t - b.time) / span;
+  InterfacePoint p = b;
+  p.time = t;
+  p.damage = std::clamp(b.damage + f * (b.damage - a.damage), b.damage, 1.0);
+  p.jump = b.jump + f * (b.jump - a.jump);
+  p.dissipated = b.dissipated + f * (b.dissipated - a.dissipated);
+  p.fluid_work = b.fluid_work + work_ratio * (b.fluid_work - a.fluid_work);
+  return p;
+}
+
 }  // namespace sdgfrac::fracture

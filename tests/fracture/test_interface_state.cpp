@@ -222,3 +222,28 @@ TEST(Perforations, PressureEntersNewCracksOnlyWhenConnectedAndEnabled) {
   EXPECT_THROW(on.add_crack(grown, 0, 0), std::invalid_argument);
   EXPECT_THROW(on.add_crack(g.edge(0, 0, 1, 0), 0, 0), std::invalid_argument);  // outer boundary
 }
+
+TEST(InterfacePointJump, ExtrapolatesAtTheRatesBetweenTwoStatesAndNeverHeals) {
+  InterfacePoint a, b;
+  a.time = 1.0e-3, b.time = 1.5e-3;
+  a.damage = 0.2, b.damage = 0.25;
+  a.jump = Vector2d(1e-6, -2e-6), b.jump = Vector2d(2e-6, -1e-6);
+  a.dissipated = 3.0, b.dissipated = 3.5;
+  a.fluid_work = 1.0, b.fluid_work = 2.0;
+  b.mode.mode = ContactMode::contact_slip;
+  // To t = 2.5 ms: twice the span from a to b, so twice each increment.
+  const InterfacePoint c = extrapolate_point(a, b, 2.5e-3, 3.0);
+  EXPECT_DOUBLE_EQ(c.time, 2.5e-3);
+  EXPECT_NEAR(c.damage, 0.35, 1e-15);
+  EXPECT_NEAR(c.jump.x(), 4e-6, 1e-21);
+  EXPECT_NEAR(c.jump.y(), 1e-6, 1e-21);
+  EXPECT_NEAR(c.dissipated, 4.5, 1e-14);
+  EXPECT_NEAR(c.fluid_work, 2.0 + 3.0 * 1.0, 1e-14);  // work_ratio x its increment
+  EXPECT_EQ(c.mode.mode, ContactMode::contact_slip);
+  // D stays in [D_b, 1]: a falling D is held, a steep one stops at 1.
+  a.damage = 0.3;
+  EXPECT_DOUBLE_EQ(extrapolate_point(a, b, 2.5e-3, 1.0).damage, 0.25);
+  a.damage = 0.0, b.damage = 0.6;
+  EXPECT_DOUBLE_EQ(extrapolate_point(a, b, 2.5e-3, 1.0).damage, 1.0);
+  EXPECT_THROW(extrapolate_point(b, a, 2.5e-3, 1.0), std::invalid_argument);
+}

@@ -128,6 +128,17 @@ class InterfaceState {
   /// commits and drops the prediction. std::logic_error without a prediction.
   void correct(int edge, const IntervalFunction& interval, const TraceFunction& traces);
 
+  // --- Quiet-stretch jump (engine/quiet_jump.hpp) ---
+  /// The points of every crack edge, on a flat front.
+  using PointsSnapshot = std::vector<std::pair<int, std::vector<InterfacePoint>>>;
+  PointsSnapshot snapshot() const;
+  /// Carries every crack edge from its points in `earlier` (a snapshot on
+  /// an earlier flat front) and its current ones, on the flat front `from`, to time t
+  /// (extrapolate_point); an edge made since `earlier` only moves to t.
+  /// damaged_at is set to t where the mean D reaches fully_damaged.
+  /// std::logic_error when a point is not at `from`.
+  void jump(const PointsSnapshot& earlier, double from, double t, double work_ratio);
+
   /// Totals over all crack edges: sum over points of weight * length * value [J/m].
   double dissipated_energy() const;
   double fluid_work() const;

@@ -64,6 +64,15 @@ enum class DamageTargetRule {
 InterfacePoint advance_point(const InterfacePoint& p, const InterfaceTargets& start, const InterfaceTargets& end,
                              double t_end, const DamageModel& model, double strength, DamageTargetRule rule);
 
+/// A point carried over a quiet stretch (the quiet-stretch jump,
+/// engine/quiet_jump.hpp): from its state `a` at a.time and `b` at b.time
+/// to time t >= b.time at the rates between them. D, the jump delta and the
+/// dissipation go on linearly in time, D kept in [D_b, 1] (damage never
+/// heals); the fluid work grows by `work_ratio` times its increment from a
+/// to b (the work of a pressure that rises with the ramp,
+/// quiet_jump.hpp). The mode stays that of b. Pure function.
+InterfacePoint extrapolate_point(const InterfacePoint& a, const InterfacePoint& b, double t, double work_ratio);
+
 /// Damage to use in the re-solve of a predictor-corrector step: the midpoint
 /// of the damage before and after the predictor, (D_old + D_pred)/2.
 double corrector_damage(double before, double predicted);

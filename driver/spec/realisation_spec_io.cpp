@@ -193,6 +193,11 @@ std::vector<Entry> make_entries() {
              "stop this long after the first perforation activation (0 = never)"),
       number("numerics.stop_when_quiet", D::time, FIELD(numerics.stop_when_quiet),
              "stop when nothing has grown for this long once p = p_max (0 = never)"),
+      choice<QuietJump>("numerics.quiet_jump",
+                        {{"off", QuietJump::off}, {"on", QuietJump::on}, {"auto", QuietJump::automatic}},
+                        FIELD(numerics.quiet_jump),
+                        "jump over the quiet stretches between growth events of a slow ramp (auto: when t_r >= "
+                        "200 wave transit times)"),
       {{"output.snapshot_times", ValueKind::number_list, D::time, {}, "flat-front snapshot times"},
        [](RealisationSpec& s, const Value& v) { s.output.snapshot_times = std::get<std::vector<double>>(v); },
        [](const RealisationSpec& s) { return Value(s.output.snapshot_times); }},
@@ -548,6 +553,8 @@ void validate(const RealisationSpec& s, const std::string& source) {
     refuse(source, "numerics.quasi_static_gamma", s.numerics.quasi_static_gamma, "must be in (0, 1]");
   non_negative("numerics.stop_after_breakdown", s.numerics.stop_after_breakdown);
   non_negative("numerics.stop_when_quiet", s.numerics.stop_when_quiet);
+  if (s.numerics.quiet_jump == QuietJump::on && s.numerics.energy_audit)
+    throw InputError(source, "numerics.quiet_jump", "\"on\"", "cannot be used with numerics.energy_audit = true");
   double previous = 0;
   for (double t : s.output.snapshot_times) {
     if (!(t > previous && t < s.numerics.end_time))

@@ -30,6 +30,8 @@ std::vector<std::pair<std::string, double>> named_metrics(const Metrics& m) {
       {"predicted_nucleation_pressure", m.predicted_nucleation_pressure},
       {"predicted_nucleation_vertex", m.predicted_nucleation_vertex},
       {"stop_reason", m.stop_reason},
+      {"quiet_jumps", m.quiet_jumps},
+      {"jumped_time", m.jumped_time},
   };
 }
 

@@ -11,6 +11,7 @@
 #include "sdgfrac/engine/field_recorder.hpp"
 #include "sdgfrac/engine/network_options.hpp"
 #include "sdgfrac/engine/quasi_static_start.hpp"
+#include "sdgfrac/engine/quiet_jump.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
@@ -36,15 +37,18 @@ struct EnergyWatch : sdg::FlatFrontObserver {
   const fracture::InterfaceState* cracks = nullptr;
   double initial_strain = 0;
   std::vector<EnergySample> history;
+  double work_offset = 0;  ///< boundary work of the segments before this run and of the jumps between them
   sdg::FlatFrontObserver* next = nullptr;  ///< also told of every flat front (field snapshots)
+  QuietJumpPlanner* jump = nullptr;        ///< told last, so that it sees the front the others recorded
 
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
     sdg::FrontEnergy e = run.energy();
     if (!std::isfinite(e.kinetic) || !std::isfinite(e.strain))
       throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
-    history.push_back({t, run.boundary_work() + cracks->fluid_work(), e.kinetic, e.strain - initial_strain,
-                       cracks->dissipated_energy()});
+    history.push_back({t, work_offset + run.boundary_work() + cracks->fluid_work(), e.kinetic,
+                       e.strain - initial_strain, cracks->dissipated_energy()});
     if (next) next->flat_front(run, t);
+    if (jump) jump->on_flat_front(run, t);
   }
 };
 
@@ -118,14 +122,24 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const double start_time = setup.start_time;
   // Stop rules (stop_rules.hpp), checked on flat fronts.
   StopRules stop_rules(spec, mesh, cracks, growth);
-  if (stop_rules.active()) setup.stop_at_flat = [&stop_rules](double t) { return stop_rules.should_stop(t); };
+  // Quiet-stretch jump (quiet_jump.hpp): the run goes on in segments, each
+  // from the flat front a jump lands on.
+  QuietJumpPlanner jump(spec, mesh, cracks, growth, stop_rules, start_time);
+  setup.stop_at_flat = [&stop_rules, &jump](double t) {
+    if (stop_rules.active() && stop_rules.should_stop(t)) {
+      jump.disarm();
+      return true;
+    }
+    return jump.armed();
+  };
 
-  sdg::ElastodynamicsRun run(setup);
-  const sdg::FrontEnergy initial = run.energy();
+  auto run = std::make_unique<sdg::ElastodynamicsRun>(setup);
+  const sdg::FrontEnergy initial = run->energy();
   EnergyWatch watch;
   watch.cracks = &cracks.state();
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
+  if (jump.enabled()) watch.jump = &jump;
   const fracture::NetworkOptions network = network_options(spec);  // docs/design.md, "Metrics"
   result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
   for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
@@ -137,6 +151,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const double interval = spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
   for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
   for (double t : stop_rules.check_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
+  for (double t : jump.flat_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
   std::erase_if(flat_times, [start_time](double t) { return t <= start_time; });  // before a quasi-static start
   std::sort(flat_times.begin(), flat_times.end());
   flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
@@ -144,11 +159,26 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   snapshot_times.push_back(spec.numerics.end_time);
   FieldRecorder fields(cracks, snapshot_times);  // output.fields (field_recorder.hpp)
   if (spec.output.fields) {
-    fields.record(run, 0.0);
+    fields.record(*run, 0.0);
     watch.next = &fields;
   }
-  const sdg::PitchStatistics stats = run.run(spec.numerics.end_time, flat_times, &watch);
-  if (run.stopped()) {
+  sdg::PitchStatistics stats{};
+  for (;;) {
+    const sdg::PitchStatistics segment = run->run(spec.numerics.end_time, flat_times, &watch);
+    stats.tents += segment.tents;
+    stats.tetrahedra += segment.tetrahedra;
+    if (run->stopped() || !jump.armed()) break;
+    const QuietJumpPlanner::Landing landing = jump.land(*run);
+    watch.work_offset += run->boundary_work() + landing.boundary_work;
+    setup.start_time = landing.to;
+    setup.initial_coefficients = landing.front;
+    std::erase_if(flat_times, [&landing](double t) { return t <= landing.to; });
+    run = std::make_unique<sdg::ElastodynamicsRun>(setup);
+    const sdg::FrontEnergy e = run->energy();
+    watch.history.push_back({landing.to, watch.work_offset + cracks.state().fluid_work(), e.kinetic,
+                             e.strain - initial.strain, cracks.state().dissipated_energy()});
+  }
+  if (run->stopped()) {
     if (over_time) throw RunAborted("wall-time limit of " + std::to_string(limit) + " s reached");
     throw RunAborted("stopped by the caller");
   }
@@ -156,25 +186,27 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   Metrics& m = result.metrics;
   m.tents = stats.tents;
   m.tetrahedra = stats.tetrahedra;
-  m.simulated_time = run.final_time();
-  m.stop_reason = static_cast<int>(run.ended_by_stop_rule() ? stop_rules.record().reason : StopReason::end_time);
-  const sdg::FrontEnergy final_energy = run.energy();
+  m.simulated_time = run->final_time();
+  m.stop_reason = static_cast<int>(run->ended_by_stop_rule() ? stop_rules.record().reason : StopReason::end_time);
+  m.quiet_jumps = jump.jumps();
+  m.jumped_time = jump.jumped_time();
+  const sdg::FrontEnergy final_energy = run->energy();
   m.kinetic_energy = final_energy.kinetic;
   m.strain_energy = final_energy.strain - initial.strain;
-  m.input_work = run.boundary_work() + cracks.state().fluid_work();
+  m.input_work = watch.work_offset + run->boundary_work() + cracks.state().fluid_work();
   m.dissipated_energy = cracks.state().dissipated_energy();
   const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy);
   m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
   if (spec.numerics.energy_audit) {
     EnergyAudit& a = result.energy_audit;
     a.computed = true;
-    a.numerical_dissipation = run.numerical_dissipation();
-    a.interface_work = run.interface_work();
-    for (double d : run.ledger().inflow_dissipation) a.inflow_dissipation += d;
-    for (int e : cracks.crack_set().crack_edges()) a.crack_facet_dissipation += run.ledger().facet_dissipation[e];
+    a.numerical_dissipation = run->numerical_dissipation();
+    a.interface_work = run->interface_work();
+    for (double d : run->ledger().inflow_dissipation) a.inflow_dissipation += d;
+    for (int e : cracks.crack_set().crack_edges()) a.crack_facet_dissipation += run->ledger().facet_dissipation[e];
     // Wall work = Delta(K + U) + numerical dissipation + interface work (the interface's s*.w holds the fluid work).
     a.closure =
-        run.boundary_work() - (final_energy.total() - initial.total()) - a.numerical_dissipation - a.interface_work;
+        run->boundary_work() - (final_energy.total() - initial.total()) - a.numerical_dissipation - a.interface_work;
     a.interface_bookkeeping = (m.dissipated_energy - cracks.state().fluid_work()) - a.interface_work;
   }
 

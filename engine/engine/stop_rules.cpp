@@ -38,29 +38,31 @@ std::vector<double> StopRules::check_times(double start, double end) const {
   return times;
 }
 
-bool StopRules::should_stop(double t) {
+bool StopRules::broken_down() {
+  if (std::isfinite(record_.breakdown_time)) return true;
   const fracture::NetworkOptions options = network_options(spec_);  // docs/design.md, "Metrics", as the final metrics
   const CrackNetwork network = cracks_.network();
-  if (after_breakdown_ > 0) {
-    if (!std::isfinite(record_.breakdown_time)) {
-      const std::vector<double> growth = fracture::perforation_growth(mesh_, network, options);
-      if (std::any_of(growth.begin(), growth.end(), [&](double g) { return g >= options.activation_length; })) {
-        Metrics m;
-        fracture::activation_from_damage_times(
-            mesh_, network, options, [this](double s) { return spec_.loading.pressure(s); }, m);
-        double first = std::numeric_limits<double>::infinity();
-        for (const PerforationMetrics& p : m.perforations)
-          if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);
-        if (std::isfinite(first)) record_.breakdown_time = first;
-      }
-    }
-    if (std::isfinite(record_.breakdown_time) && t >= record_.breakdown_time + after_breakdown_) {
-      record_.reason = StopReason::breakdown;
-      record_.time = t;
-      return true;
-    }
+  const std::vector<double> growth = fracture::perforation_growth(mesh_, network, options);
+  if (std::none_of(growth.begin(), growth.end(), [&](double g) { return g >= options.activation_length; }))
+    return false;
+  Metrics m;
+  fracture::activation_from_damage_times(
+      mesh_, network, options, [this](double s) { return spec_.loading.pressure(s); }, m);
+  double first = std::numeric_limits<double>::infinity();
+  for (const PerforationMetrics& p : m.perforations)
+    if (std::isfinite(p.activation_time)) first = std::min(first, p.activation_time);
+  if (std::isfinite(first)) record_.breakdown_time = first;
+  return std::isfinite(first);
+}
+
+bool StopRules::should_stop(double t) {
+  if (after_breakdown_ > 0 && broken_down() && t >= record_.breakdown_time + after_breakdown_) {
+    record_.reason = StopReason::breakdown;
+    record_.time = t;
+    return true;
   }
   if (when_quiet_ > 0 && t >= spec_.loading.ramp_time) {
+    const CrackNetwork network = cracks_.network();
     double last = -std::numeric_limits<double>::infinity();
     for (const GrowthEvent& e : growth_.events()) last = std::max(last, e.time);
     for (double d : network.damaged_at)

@@ -31,7 +31,13 @@ ElastodynamicsRun::ElastodynamicsRun(RunSetup setup)
   } else {
     solver_ = make_tent_solver(setup_.order, ts);
   }
-  if (setup_.initial) front_.project(mesh_, setup_.initial);
+  if (!setup_.initial_coefficients.empty()) {
+    if (setup_.initial_coefficients.size() != front_.data().size())
+      throw std::invalid_argument("ElastodynamicsRun: initial_coefficients has the wrong size");
+    std::copy(setup_.initial_coefficients.begin(), setup_.initial_coefficients.end(), front_.coefficients(0));
+  } else if (setup_.initial) {
+    front_.project(mesh_, setup_.initial);
+  }
   if (setup_.energy_audit) ledger_.start_audit(mesh_.edge_count(), mesh_.triangle_count());
 }
 

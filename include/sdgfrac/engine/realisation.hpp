@@ -39,6 +39,8 @@ struct Metrics : fracture::NetworkMetrics {
   double predicted_nucleation_pressure = not_computed;  ///< p_1 from the static field [Pa]
   int predicted_nucleation_vertex = -1;  ///< the vertex that nucleates first at p_1 (-1: none / not computed)
   int stop_reason = 0;                   ///< 0 end_time, 1 stop_after_breakdown, 2 stop_when_quiet
+  int quiet_jumps = 0;                   ///< quiet-stretch jumps taken (engine/quiet_jump.hpp)
+  double jumped_time = 0.0;              ///< simulated time they skipped [s]
 };
 
 /// Scalar metrics as (name, value) pairs in a fixed order, for stores and JSON.

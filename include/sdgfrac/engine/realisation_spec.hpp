@@ -28,6 +28,9 @@ enum class OuterBoundary { absorbing, traction };
 /// Start from the quasi-static state (docs/quasi-static-start.md): off, on,
 /// or automatic (on when t_r >= quasi_static_auto_ratio x the wave transit time).
 enum class QuasiStaticStart { off, on, automatic };
+/// Quiet-stretch jump (engine/quiet_jump.hpp): off, on, or automatic (on
+/// for slow ramps, quiet_jump_auto_ratio there).
+enum class QuietJump { off, on, automatic };
 
 /// The stress of the quasi-static state (docs/quasi-static-start.md):
 /// stationary, the dynamic scheme's own static limit on the run's mesh and
@@ -58,8 +61,9 @@ struct Numerics {
   double quasi_static_gamma = 0.8;  ///< gamma: the dynamic run starts where p = gamma p_1 (docs/quasi-static-start.md)
   QuasiStaticStress quasi_static_stress = QuasiStaticStress::stationary;
   QuasiStaticLag quasi_static_lag = QuasiStaticLag::steady_ramp;
-  double stop_after_breakdown = 0.0;  ///< [s] stop this long after the first perforation activation; 0 = never
-  double stop_when_quiet = 0.0;       ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
+  double stop_after_breakdown = 0.0;      ///< [s] stop this long after the first perforation activation; 0 = never
+  double stop_when_quiet = 0.0;           ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
+  QuietJump quiet_jump = QuietJump::off;  ///< jump over the quiet stretches of a slow ramp (engine/quiet_jump.hpp)
 };
 
 struct Output {

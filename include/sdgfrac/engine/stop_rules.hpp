@@ -40,6 +40,9 @@ class StopRules {
   /// On the flat front t: true when a rule says stop (then record() says why).
   bool should_stop(double t);
   const StopRecord& record() const { return record_; }
+  /// On a flat front: whether a perforation has activated by now (the
+  /// breakdown, whatever the rules; record().breakdown_time once seen).
+  bool broken_down();
 
  private:
   const RealisationSpec& spec_;

@@ -31,6 +31,10 @@ struct RunSetup {
   BoundaryConditions boundary;
   std::function<State(const mesh::Point&)> initial;  ///< q at t = start_time (empty: at rest, stress-free)
   double start_time = 0.0;                           ///< the flat front the run starts from [s] (a quasi-static start)
+  /// The front at start_time as FrontSolution::data() holds it (a run
+  /// continued after a quiet-stretch jump); when not empty it takes the
+  /// place of `initial`.
+  std::vector<double> initial_coefficients;
   /// Optional: supplies the targets of some interior edges and is told what
   /// each tent did to them (EdgeTargetModel).
   EdgeTargetModel* edge_model = nullptr;

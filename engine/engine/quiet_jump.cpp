@@ -1,0 +1,293 @@
+// Quiet-stretch jump (quiet_jump.hpp, docs/quasi-static-start.md).
+#include "sdgfrac/engine/quiet_jump.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/LU>
+
+#include "sdgfrac/engine/quasi_static_start.hpp"
+#include "sdgfrac/fracture/contact.hpp"
+#include "sdgfrac/sdg/edge_frame.hpp"
+
+namespace sdgfrac {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+/// sigma(t) = sigma_b + k (sigma_b - sigma_a), k = (t - t_b) / (t_b - t_a).
+Eigen::Matrix2d extrapolated_stress(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b, double k) {
+  return b + k * (b - a);
+}
+
+/// Barycentric coordinates of x in triangle t.
+Eigen::Vector3d barycentric(const mesh::Mesh& mesh, int t, const mesh::Point& x) {
+  const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
+  const mesh::Point &p0 = mesh.vertices[tri[0]], &p1 = mesh.vertices[tri[1]], &p2 = mesh.vertices[tri[2]];
+  Eigen::Matrix2d m;
+  m.col(0) = p1 - p0, m.col(1) = p2 - p0;
+  const Eigen::Vector2d l = m.partialPivLu().solve(x - p0);
+  return {1 - l[0] - l[1], l[0], l[1]};
+}
+
+/// The trace of one side of a crack point on a front: traction sigma n and
+/// velocity in the edge's local frame.
+fracture::RiemannSide side_trace(const sdg::FrontSolution& front, int t, const Eigen::Vector3d& lambda,
+                                 const sdg::EdgeFrame& frame, const Eigen::Vector2d& impedance) {
+  const sdg::State q = front.evaluate(t, lambda);
+  Eigen::Matrix2d sigma;
+  sigma << q[0], q[2], q[2], q[1];
+  return {frame.to_local(sigma * frame.n), frame.to_local(Eigen::Vector2d(q[3], q[4])), impedance};
+}
+
+bool same_mode(const fracture::DebondedMode& a, const fracture::DebondedMode& b) {
+  if (a.mode != b.mode) return false;
+  return a.mode != fracture::ContactMode::contact_slip || (a.slip_direction > 0) == (b.slip_direction > 0);
+}
+
+}  // namespace
+
+bool quiet_jump_requested(const RealisationSpec& spec) {
+  if (spec.numerics.energy_audit) return false;  // the audit's tallies cover the solved tents only
+  switch (spec.numerics.quiet_jump) {
+    case QuietJump::off: return false;
+    case QuietJump::on: return true;
+    case QuietJump::automatic: break;
+  }
+  return spec.loading.ramp_time >= quiet_jump_auto_ratio * wave_transit_time(spec);
+}
+
+QuietJumpOptions quiet_jump_options(const RealisationSpec& spec) {
+  const double transit = wave_transit_time(spec);
+  QuietJumpOptions o;
+  o.interval = 0.5 * transit;
+  o.settle = transit;
+  o.window = transit;
+  o.lead = transit;
+  o.min_jump = 2 * transit;
+  return o;
+}
+
+std::vector<double> extrapolate_front(const std::vector<double>& a, const std::vector<double>& b, double f) {
+  if (a.size() != b.size() || b.size() % 5 != 0) throw std::invalid_argument("extrapolate_front: sizes differ");
+  std::vector<double> c = b;
+  for (std::size_t i = 0; i < c.size(); i += 5)
+    for (std::size_t k = 0; k < 3; ++k) c[i + k] += f * (b[i + k] - a[i + k]);  // sxx, syy, sxy; vx, vy stay
+  return c;
+}
+
+double pressure_integral(const sdg::Loading& loading, double t0, double t1) {
+  constexpr int panels = 64;
+  const double h = (t1 - t0) / panels;
+  double sum = loading.pressure(t0) + loading.pressure(t1);
+  for (int i = 1; i < panels; ++i) sum += (i % 2 ? 4 : 2) * loading.pressure(t0 + i * h);
+  return sum * h / 3;
+}
+
+QuietJumpPlanner::QuietJumpPlanner(const RealisationSpec& spec, const mesh::Mesh& mesh,
+                                   fracture::CrackInterface& cracks, const fracture::CrackGrowth& growth,
+                                   StopRules& stop_rules, double start_time)
+    : spec_(spec),
+      mesh_(mesh),
+      cracks_(cracks),
+      growth_(growth),
+      stop_rules_(stop_rules),
+      options_(quiet_jump_options(spec)),
+      enabled_(quiet_jump_requested(spec)),
+      segment_start_(start_time) {}
+
+std::vector<double> QuietJumpPlanner::flat_times(double start, double end) const {
+  std::vector<double> times;
+  if (!enabled_) return times;
+  const double last = std::min(spec_.loading.ramp_time, end);
+  for (int k = 1; start + k * options_.interval < last * (1 - 1e-12); ++k)
+    times.push_back(start + k * options_.interval);
+  return times;
+}
+
+double QuietJumpPlanner::last_event() const {
+  double last = segment_start_;  // a jump's landing counts as an event: its own transient must settle
+  for (const GrowthEvent& e : growth_.events()) last = std::max(last, e.time);
+  const fracture::InterfaceState& state = cracks_.state();
+  for (int e : cracks_.crack_set().crack_edges())
+    if (const double d = state.damaged_at(e); std::isfinite(d)) last = std::max(last, d);
+  return last;
+}
+
+namespace {
+
+/// Whether a crack point on both fronts has changed its debonded mode.
+bool modes_changed(const fracture::InterfaceState::PointsSnapshot& before,
+                   const fracture::InterfaceState::PointsSnapshot& now) {
+  std::size_t i = 0;
+  for (const auto& [e, points] : now) {
+    while (i < before.size() && before[i].first < e) ++i;
+    if (i == before.size() || before[i].first != e) continue;  // a new crack edge: an event of its own
+    for (std::size_t q = 0; q < points.size(); ++q)
+      if (!same_mode(before[i].second[q].mode, points[q].mode)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+QuietJumpPlanner::Sample QuietJumpPlanner::sample(const sdg::ElastodynamicsRun& run, double t) const {
+  Sample s{t, run.front(), cracks_.state().snapshot(), 0.0, 0.0};
+  const auto& work = run.ledger().boundary_work;
+  for (std::size_t e = 0; e < work.size(); ++e)
+    (mesh_.edges[e].tag == mesh::EdgeTag::wellbore_wall ? s.wall_work : s.other_work) += work[e];
+  return s;
+}
+
+bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t) {
+  target_.reset();
+  if (!enabled_ || broken_down_ || t >= spec_.loading.ramp_time) return false;
+  if (stop_rules_.broken_down()) {  // the activation stage is dynamic: no more jumps
+    broken_down_ = true;
+    return false;
+  }
+  // A crack point whose debonded mode changed since the last flat front is an event too.
+  fracture::InterfaceState::PointsSnapshot points = cracks_.state().snapshot();
+  if (modes_changed(previous_, points)) last_mode_change_ = t;
+  previous_ = std::move(points);
+  const double quiet_from = std::max(last_event(), last_mode_change_) + options_.settle;
+  const double slack = 1e-9 * t;
+  if (t < quiet_from - slack) {
+    a_.reset();
+    return false;
+  }
+  if (!a_ || a_->time < quiet_from - slack) {
+    a_ = sample(run, t);
+    return false;
+  }
+  if (t - a_->time < options_.window - slack) return false;
+  const double to = target(run, t);
+  if (to - t < options_.min_jump) return false;
+  target_ = to;
+  return true;
+}
+
+double QuietJumpPlanner::target(const sdg::ElastodynamicsRun& run, double t_b) const {
+  const double t_a = a_->time;
+  // The run goes on for `lead` at least before the end and each snapshot (it must reach them).
+  double horizon = std::min(spec_.loading.ramp_time, spec_.numerics.end_time - options_.lead);
+  for (double s : spec_.output.snapshot_times)
+    if (s > t_b) horizon = std::min(horizon, s - options_.lead);
+  // Damage: no edge may reach fully_damaged within `lead` of the landing, no
+  // point may rise by more than max_damage_step.
+  const fracture::InterfaceState& state = cracks_.state();
+  const auto& weights = state.quadrature().weights;
+  std::vector<const std::vector<fracture::InterfacePoint>*> before(mesh_.edge_count(), nullptr);
+  for (const auto& [e, points] : a_->points) before[static_cast<std::size_t>(e)] = &points;
+  for (int e : cracks_.crack_set().crack_edges()) {
+    const auto* a = before[static_cast<std::size_t>(e)];
+    if (!a || std::isfinite(state.damaged_at(e))) continue;
+    const auto& b = state.points(e);
+    double mean = 0, mean_rate = 0;
+    for (std::size_t q = 0; q < b.size(); ++q) {
+      const double rate = (b[q].damage - (*a)[q].damage) / (t_b - t_a);
+      mean += weights[q] * b[q].damage;
+      mean_rate += weights[q] * rate;
+      if (rate > 0) horizon = std::min(horizon, t_b + options_.max_damage_step / rate);
+    }
+    if (mean_rate > 0) horizon = std::min(horizon, t_b + (fracture::fully_damaged - mean) / mean_rate - options_.lead);
+  }
+  if (horizon - t_b < options_.min_jump) return t_b;
+  // Growth: rule (8) at every vertex on the extrapolated stress, on a grid of
+  // lead / 4; the landing is `lead` before the last grid time without growth.
+  const sdg::FrontSolution& front_b = run.front();
+  const int n = static_cast<int>(mesh_.vertices.size());
+  std::vector<Eigen::Matrix2d> sigma_a(n), sigma_b(n);
+  for (int v = 0; v < n; ++v) {
+    sigma_a[v] = fracture::vertex_stress(mesh_, a_->front, v);
+    sigma_b[v] = fracture::vertex_stress(mesh_, front_b, v);
+  }
+  auto grows_at = [&](double t) {
+    const double k = (t - t_b) / (t_b - t_a);
+    for (int v = 0; v < n; ++v)
+      if (growth_.would_grow(v, extrapolated_stress(sigma_a[v], sigma_b[v], k))) return true;
+    return false;
+  };
+  // Contact: the debonded mode of every crack point (contact.hpp) on the
+  // extrapolated traces and opening must stay what it is at t_b; a face that
+  // opens or closes, or starts or stops sliding, ends the linear stretch.
+  struct FacePoint {
+    int edge;
+    fracture::RiemannSide plus_a, plus_b, minus_a, minus_b;
+    double opening_a, opening_b;
+    fracture::DebondedMode now;
+  };
+  std::vector<FacePoint> faces;
+  const Eigen::Vector2d impedance(spec_.material.density * spec_.material.dilatational_speed(),
+                                  spec_.material.density * spec_.material.shear_speed());
+  const double friction = state.model().friction;
+  for (const auto& [e, points_a] : a_->points) {
+    const auto& edge = mesh_.edges[static_cast<std::size_t>(e)];
+    if (edge.triangles[1] < 0) continue;
+    const sdg::EdgeFrame frame = sdg::edge_frame(mesh_, e);
+    const auto& points_b = state.points(e);
+    for (std::size_t q = 0; q < points_b.size(); ++q) {
+      const mesh::Point x = frame.origin + state.quadrature().points[q] * frame.length * frame.tangent;
+      const Eigen::Vector3d lp = barycentric(mesh_, edge.triangles[0], x),
+                            lm = barycentric(mesh_, edge.triangles[1], x);
+      FacePoint f{e,
+                  side_trace(a_->front, edge.triangles[0], lp, frame, impedance),
+                  side_trace(front_b, edge.triangles[0], lp, frame, impedance),
+                  side_trace(a_->front, edge.triangles[1], lm, frame, impedance),
+                  side_trace(front_b, edge.triangles[1], lm, frame, impedance),
+                  points_a[q].jump[0],
+                  points_b[q].jump[0],
+                  {}};
+      f.now = fracture::select_debonded_mode(f.plus_b, f.minus_b, state.open_traction(e, t_b), friction, f.opening_b);
+      faces.push_back(f);
+    }
+  }
+  auto mode_changes_at = [&](double t) {
+    const double k = (t - t_b) / (t_b - t_a);
+    for (const FacePoint& f : faces) {
+      fracture::RiemannSide plus = f.plus_b, minus = f.minus_b;  // velocities stay, tractions move
+      plus.traction += k * (f.plus_b.traction - f.plus_a.traction);
+      minus.traction += k * (f.minus_b.traction - f.minus_a.traction);
+      const double opening = f.opening_b + k * (f.opening_b - f.opening_a);
+      if (!same_mode(fracture::select_debonded_mode(plus, minus, state.open_traction(f.edge, t), friction, opening),
+                     f.now))
+        return true;
+    }
+    return false;
+  };
+  auto event_at = [&](double t) { return grows_at(t) || mode_changes_at(t); };
+  if (grows_at(t_b)) return t_b;  // a request is pending already (the tip-speed limit holds it back)
+  const double step = 0.25 * options_.lead;
+  double quiet = t_b;  // the last grid time without growth
+  while (quiet < horizon) {
+    const double next = std::min(quiet + step, horizon);
+    if (event_at(next)) return std::min(horizon, quiet - options_.lead);
+    quiet = next;
+  }
+  return horizon;
+}
+
+QuietJumpPlanner::Landing QuietJumpPlanner::land(const sdg::ElastodynamicsRun& run) {
+  if (!target_ || !a_) throw std::logic_error("QuietJumpPlanner::land: no jump armed");
+  const Sample b = sample(run, run.final_time());
+  Landing l;
+  l.from = b.time;
+  l.to = *target_;
+  const double f = (l.to - l.from) / (b.time - a_->time);
+  const double work_ratio =
+      pressure_integral(spec_.loading, l.from, l.to) / pressure_integral(spec_.loading, a_->time, l.from);
+  l.front = extrapolate_front(a_->front.data(), b.front.data(), f);
+  l.boundary_work = work_ratio * (b.wall_work - a_->wall_work) + f * (b.other_work - a_->other_work);
+  cracks_.state().jump(a_->points, l.from, l.to, work_ratio);
+  ++jumps_;
+  jumped_ += l.to - l.from;
+  segment_start_ = l.to;
+  a_.reset();
+  target_.reset();
+  return l;
+}
+
+}  // namespace sdgfrac

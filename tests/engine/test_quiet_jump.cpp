@@ -1,0 +1,132 @@
+// The quiet-stretch jump (engine/quiet_jump.hpp; docs/quasi-static-start.md,
+// "Quiet-stretch jump"): its pure parts against closed forms, and a jumped
+// run against the full run of the same realisation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sdgfrac/common/errors.hpp"
+#include "sdgfrac/engine/quasi_static_start.hpp"
+#include "sdgfrac/engine/quiet_jump.hpp"
+#include "sdgfrac/engine/realisation.hpp"
+
+using namespace sdgfrac;
+
+TEST(QuietJump, AutoIsOnForRampsOfTwoHundredTransitsOrLongerAndNeverWithTheAudit) {
+  RealisationSpec spec;
+  spec.numerics.quiet_jump = QuietJump::automatic;
+  const double transit = wave_transit_time(spec);
+  spec.loading.ramp_time = 199 * transit;
+  EXPECT_FALSE(quiet_jump_requested(spec));
+  spec.loading.ramp_time = 200 * transit;
+  EXPECT_TRUE(quiet_jump_requested(spec));
+  spec.numerics.energy_audit = true;
+  EXPECT_FALSE(quiet_jump_requested(spec));
+  spec.numerics.energy_audit = false;
+  spec.numerics.quiet_jump = QuietJump::off;
+  EXPECT_FALSE(quiet_jump_requested(spec));
+  spec.loading.ramp_time = 1e-3;
+  spec.numerics.quiet_jump = QuietJump::on;
+  EXPECT_TRUE(quiet_jump_requested(spec));
+  const QuietJumpOptions o = quiet_jump_options(spec);
+  EXPECT_DOUBLE_EQ(o.settle, transit);
+  EXPECT_DOUBLE_EQ(o.lead, transit);
+  EXPECT_DOUBLE_EQ(o.interval, 0.5 * transit);
+}
+
+TEST(QuietJump, ExtrapolatedFrontMovesStressesAtTheirRateAndHoldsVelocities) {
+  // Two triangles' worth of blocks (sxx, syy, sxy, vx, vy).
+  const std::vector<double> a = {1, 2, 3, 4, 5, -1, 0, 1, 2, 3};
+  const std::vector<double> b = {2, 2, 5, 4.5, 6, -3, 1, 1, 2, 2};
+  const std::vector<double> c = extrapolate_front(a, b, 2.5);
+  const std::vector<double> expected = {4.5, 2, 10, 4.5, 6, -8, 3.5, 1, 2, 2};
+  ASSERT_EQ(c.size(), expected.size());
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_DOUBLE_EQ(c[i], expected[i]) << i;
+  EXPECT_THROW(extrapolate_front(a, std::vector<double>(5, 0.0), 1.0), std::invalid_argument);
+}
+
+TEST(QuietJump, PressureIntegralIsTheRampsClosedForm) {
+  sdg::Loading l;
+  l.peak_pressure = 80e6;
+  l.ramp_time = 1.0;
+  // int_{t0}^{t1} p_max s / t_r ds on the ramp, and past t_r the held p_max.
+  EXPECT_NEAR(pressure_integral(l, 0.1, 0.3), 80e6 * (0.09 - 0.01) / 2, 1e-6);
+  EXPECT_NEAR(pressure_integral(l, 1.0, 1.5), 80e6 * 0.5, 1e-6);
+  EXPECT_NEAR(pressure_integral(l, 0.5, 1.5), 80e6 * (0.375 + 0.5), 80e6 * 1e-4);  // the kink costs Simpson a little
+}
+
+namespace {
+
+/// A coarse, crack-free realisation (strength out of reach) on a slow ramp.
+RealisationSpec crack_free_ramp() {
+  RealisationSpec spec;
+  spec.mesh.h_min = 0.05;
+  spec.mesh.h_max = 0.3;
+  spec.nucleation.model = NucleationModel::deterministic;
+  spec.nucleation.deterministic_strength = 1e9;
+  spec.loading.ramp_time = 20e-3;
+  spec.numerics.end_time = 9e-3;
+  spec.numerics.quasi_static_start = QuasiStaticStart::on;  // the steady ramp from t_0 = 0.25 ms: no start-up waves
+  spec.numerics.quasi_static_gamma = 0.0125;
+  spec.output.fields = true;  // the snapshot at the end time
+  return spec;
+}
+
+double largest(const std::vector<double>& x) {
+  double m = 0;
+  for (double v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
+}  // namespace
+
+TEST(QuietJump, CrackFreeJumpedRunLandsOnTheFullRunsSteadyRamp) {
+  // The quasi-static start puts the rock on the steady ramp at 0.25 ms; the
+  // perforations open at p = sigma_h (0.6 ms), a change of their faces'
+  // mode, after which the planner waits a transit, measures the rates over
+  // the next one and jumps to lead before the next predicted event (or the
+  // end). The full run from the same start is the independent answer at
+  // 9 ms: stress differences (against the change since t = 0) within
+  // 2.5 % at the worst vertex and 0.3 % rms, energies within 1 %.
+  RealisationSpec spec = crack_free_ramp();
+  spec.numerics.quiet_jump = QuietJump::off;
+  const RealisationResult full = run_realisation(spec);
+  spec.numerics.quiet_jump = QuietJump::on;
+  const RealisationResult jumped = run_realisation(spec);
+  ASSERT_GE(jumped.metrics.quiet_jumps, 1);
+  EXPECT_LT(jumped.metrics.tetrahedra, 0.7 * full.metrics.tetrahedra);
+  EXPECT_DOUBLE_EQ(jumped.metrics.simulated_time, full.metrics.simulated_time);
+  EXPECT_TRUE(jumped.growth_events.empty());
+
+  ASSERT_FALSE(full.field_snapshots.empty());
+  ASSERT_FALSE(jumped.field_snapshots.empty());
+  const sdg::PointFields& f = full.field_snapshots.back().fields.vertex;
+  const sdg::PointFields& j = jumped.field_snapshots.back().fields.vertex;
+  EXPECT_DOUBLE_EQ(full.field_snapshots.back().time, 9e-3);
+  EXPECT_DOUBLE_EQ(jumped.field_snapshots.back().time, 9e-3);
+  const sdg::PointFields& f0 = full.field_snapshots.front().fields.vertex;  // t = 0: the in-situ state
+  std::vector<double> change(f.stress.size()), error(f.stress.size());
+  for (std::size_t i = 0; i < f.stress.size(); ++i) {
+    change[i] = f.stress[i] - f0.stress[i];
+    error[i] = j.stress[i] - f.stress[i];
+  }
+  std::printf(
+      "  largest stress change %.3f MPa, largest difference jumped - full %.4f MPa; "
+      "%d jumps over %.2f ms; tetrahedra %lld against %lld\n",
+      largest(change) / 1e6, largest(error) / 1e6, jumped.metrics.quiet_jumps, jumped.metrics.jumped_time * 1e3,
+      static_cast<long long>(jumped.metrics.tetrahedra), static_cast<long long>(full.metrics.tetrahedra));
+  double square = 0;
+  for (double e : error) square += e * e;
+  const double rms = std::sqrt(square / static_cast<double>(error.size()));
+  std::printf("  rms difference %.4f MPa\n", rms / 1e6);
+  // The largest differences sit at a perforation tip, where a contact zone
+  // changes after the second landing (the mode change the planner predicts).
+  EXPECT_LT(largest(error), 0.025 * largest(change));
+  EXPECT_LT(rms, 0.003 * largest(change));
+  EXPECT_NEAR(jumped.metrics.strain_energy, full.metrics.strain_energy, 0.01 * std::abs(full.metrics.strain_energy));
+  EXPECT_NEAR(jumped.metrics.input_work, full.metrics.input_work, 0.01 * std::abs(full.metrics.input_work));
+  EXPECT_LT(jumped.metrics.energy_balance_error, full.metrics.energy_balance_error + 0.01);
+}

@@ -18,11 +18,6 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
-/// sigma(t) = sigma_b + k (sigma_b - sigma_a), k = (t - t_b) / (t_b - t_a).
-Eigen::Matrix2d extrapolated_stress(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b, double k) {
-  return b + k * (b - a);
-}
-
 /// Barycentric coordinates of x in triangle t.
 Eigen::Vector3d barycentric(const mesh::Mesh& mesh, int t, const mesh::Point& x) {
   const auto& tri = mesh.triangles[static_cast<std::size_t>(t)];
@@ -65,18 +60,36 @@ QuietJumpOptions quiet_jump_options(const RealisationSpec& spec) {
   QuietJumpOptions o;
   o.interval = 0.5 * transit;
   o.settle = transit;
-  o.window = transit;
+  o.window = 1.5 * transit;
   o.lead = transit;
   o.min_jump = 2 * transit;
   return o;
 }
 
-std::vector<double> extrapolate_front(const std::vector<double>& a, const std::vector<double>& b, double f) {
-  if (a.size() != b.size() || b.size() % 5 != 0) throw std::invalid_argument("extrapolate_front: sizes differ");
+std::vector<double> extrapolate_front(const std::vector<double>& b, const std::vector<double>& rate, double dt) {
+  if (rate.size() != b.size() || b.size() % 5 != 0) throw std::invalid_argument("extrapolate_front: sizes differ");
   std::vector<double> c = b;
   for (std::size_t i = 0; i < c.size(); i += 5)
-    for (std::size_t k = 0; k < 3; ++k) c[i + k] += f * (b[i + k] - a[i + k]);  // sxx, syy, sxy; vx, vy stay
+    for (std::size_t k = 0; k < 3; ++k) c[i + k] += dt * rate[i + k];  // sxx, syy, sxy; vx, vy stay
   return c;
+}
+
+std::vector<double> fitted_rate(const std::vector<double>& times,
+                                const std::vector<const std::vector<double>*>& values) {
+  const std::size_t n = times.size();
+  if (n < 2 || values.size() != n) throw std::invalid_argument("fitted_rate: needs two samples or more");
+  double mean = 0;
+  for (double t : times) mean += t / static_cast<double>(n);
+  double sxx = 0;
+  for (double t : times) sxx += (t - mean) * (t - mean);
+  if (!(sxx > 0)) throw std::invalid_argument("fitted_rate: the sample times coincide");
+  std::vector<double> rate(values.front()->size(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (values[i]->size() != rate.size()) throw std::invalid_argument("fitted_rate: sizes differ");
+    const double w = (times[i] - mean) / sxx;
+    for (std::size_t k = 0; k < rate.size(); ++k) rate[k] += w * (*values[i])[k];
+  }
+  return rate;
 }
 
 double pressure_integral(const sdg::Loading& loading, double t0, double t1) {
@@ -147,6 +160,7 @@ bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t
   if (!enabled_ || broken_down_ || t >= spec_.loading.ramp_time) return false;
   if (stop_rules_.broken_down()) {  // the activation stage is dynamic: no more jumps
     broken_down_ = true;
+    window_.clear();
     return false;
   }
   // A crack point whose debonded mode changed since the last flat front is an event too.
@@ -155,23 +169,20 @@ bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t
   previous_ = std::move(points);
   const double quiet_from = std::max(last_event(), last_mode_change_) + options_.settle;
   const double slack = 1e-9 * t;
-  if (t < quiet_from - slack) {
-    a_.reset();
-    return false;
-  }
-  if (!a_ || a_->time < quiet_from - slack) {
-    a_ = sample(run, t);
-    return false;
-  }
-  if (t - a_->time < options_.window - slack) return false;
-  const double to = target(run, t);
+  if (t < quiet_from - slack || (!window_.empty() && window_.front().time < quiet_from - slack)) window_.clear();
+  if (t < quiet_from - slack) return false;
+  window_.push_back(sample(run, t));
+  if (t - window_.front().time < options_.window - slack) return false;
+  const double to = target(t);
   if (to - t < options_.min_jump) return false;
   target_ = to;
   return true;
 }
 
-double QuietJumpPlanner::target(const sdg::ElastodynamicsRun& run, double t_b) const {
-  const double t_a = a_->time;
+double QuietJumpPlanner::target(double t_b) const {
+  const Sample& a = window_.front();
+  const Sample& b = window_.back();
+  const double t_a = a.time;
   // The run goes on for `lead` at least before the end and each snapshot (it must reach them).
   double horizon = std::min(spec_.loading.ramp_time, spec_.numerics.end_time - options_.lead);
   for (double s : spec_.output.snapshot_times)
@@ -181,34 +192,44 @@ double QuietJumpPlanner::target(const sdg::ElastodynamicsRun& run, double t_b) c
   const fracture::InterfaceState& state = cracks_.state();
   const auto& weights = state.quadrature().weights;
   std::vector<const std::vector<fracture::InterfacePoint>*> before(mesh_.edge_count(), nullptr);
-  for (const auto& [e, points] : a_->points) before[static_cast<std::size_t>(e)] = &points;
+  for (const auto& [e, points] : a.points) before[static_cast<std::size_t>(e)] = &points;
   for (int e : cracks_.crack_set().crack_edges()) {
-    const auto* a = before[static_cast<std::size_t>(e)];
-    if (!a || std::isfinite(state.damaged_at(e))) continue;
-    const auto& b = state.points(e);
+    const auto* pa = before[static_cast<std::size_t>(e)];
+    if (!pa || std::isfinite(state.damaged_at(e))) continue;
+    const auto& pb = state.points(e);
     double mean = 0, mean_rate = 0;
-    for (std::size_t q = 0; q < b.size(); ++q) {
-      const double rate = (b[q].damage - (*a)[q].damage) / (t_b - t_a);
-      mean += weights[q] * b[q].damage;
+    for (std::size_t q = 0; q < pb.size(); ++q) {
+      const double rate = (pb[q].damage - (*pa)[q].damage) / (t_b - t_a);
+      mean += weights[q] * pb[q].damage;
       mean_rate += weights[q] * rate;
       if (rate > 0) horizon = std::min(horizon, t_b + options_.max_damage_step / rate);
     }
     if (mean_rate > 0) horizon = std::min(horizon, t_b + (fracture::fully_damaged - mean) / mean_rate - options_.lead);
   }
   if (horizon - t_b < options_.min_jump) return t_b;
-  // Growth: rule (8) at every vertex on the extrapolated stress, on a grid of
-  // lead / 4; the landing is `lead` before the last grid time without growth.
-  const sdg::FrontSolution& front_b = run.front();
+  // Growth: rule (8) at every vertex on the extrapolated stress, on a grid
+  // of lead / 4; the landing
+  // is `lead` before the last grid time without growth. The stress rates are
+  // least-squares slopes over the window's fronts (the waves left by the last
+  // event average out).
   const int n = static_cast<int>(mesh_.vertices.size());
-  std::vector<Eigen::Matrix2d> sigma_a(n), sigma_b(n);
-  for (int v = 0; v < n; ++v) {
-    sigma_a[v] = fracture::vertex_stress(mesh_, a_->front, v);
-    sigma_b[v] = fracture::vertex_stress(mesh_, front_b, v);
+  std::vector<double> times;
+  std::vector<std::vector<double>> stresses(window_.size(), std::vector<double>(4 * static_cast<std::size_t>(n)));
+  std::vector<const std::vector<double>*> series;
+  for (std::size_t i = 0; i < window_.size(); ++i) {
+    times.push_back(window_[i].time);
+    for (int v = 0; v < n; ++v) {
+      const Eigen::Matrix2d sigma = fracture::vertex_stress(mesh_, window_[i].front, v);
+      std::copy(sigma.data(), sigma.data() + 4, stresses[i].begin() + 4 * v);
+    }
+    series.push_back(&stresses[i]);
   }
+  const std::vector<double> rate = fitted_rate(times, series);
   auto grows_at = [&](double t) {
-    const double k = (t - t_b) / (t_b - t_a);
-    for (int v = 0; v < n; ++v)
-      if (growth_.would_grow(v, extrapolated_stress(sigma_a[v], sigma_b[v], k))) return true;
+    for (int v = 0; v < n; ++v) {
+      const Eigen::Map<const Eigen::Matrix2d> sigma(stresses.back().data() + 4 * v), dsigma(rate.data() + 4 * v);
+      if (growth_.would_grow(v, sigma + (t - t_b) * dsigma)) return true;
+    }
     return false;
   };
   // Contact: the debonded mode of every crack point (contact.hpp) on the
@@ -224,7 +245,7 @@ double QuietJumpPlanner::target(const sdg::ElastodynamicsRun& run, double t_b) c
   const Eigen::Vector2d impedance(spec_.material.density * spec_.material.dilatational_speed(),
                                   spec_.material.density * spec_.material.shear_speed());
   const double friction = state.model().friction;
-  for (const auto& [e, points_a] : a_->points) {
+  for (const auto& [e, points_a] : a.points) {
     const auto& edge = mesh_.edges[static_cast<std::size_t>(e)];
     if (edge.triangles[1] < 0) continue;
     const sdg::EdgeFrame frame = sdg::edge_frame(mesh_, e);
@@ -234,10 +255,10 @@ double QuietJumpPlanner::target(const sdg::ElastodynamicsRun& run, double t_b) c
       const Eigen::Vector3d lp = barycentric(mesh_, edge.triangles[0], x),
                             lm = barycentric(mesh_, edge.triangles[1], x);
       FacePoint f{e,
-                  side_trace(a_->front, edge.triangles[0], lp, frame, impedance),
-                  side_trace(front_b, edge.triangles[0], lp, frame, impedance),
-                  side_trace(a_->front, edge.triangles[1], lm, frame, impedance),
-                  side_trace(front_b, edge.triangles[1], lm, frame, impedance),
+                  side_trace(a.front, edge.triangles[0], lp, frame, impedance),
+                  side_trace(b.front, edge.triangles[0], lp, frame, impedance),
+                  side_trace(a.front, edge.triangles[1], lm, frame, impedance),
+                  side_trace(b.front, edge.triangles[1], lm, frame, impedance),
                   points_a[q].jump[0],
                   points_b[q].jump[0],
                   {}};
@@ -258,34 +279,38 @@ double QuietJumpPlanner::target(const sdg::ElastodynamicsRun& run, double t_b) c
     }
     return false;
   };
-  auto event_at = [&](double t) { return grows_at(t) || mode_changes_at(t); };
   if (grows_at(t_b)) return t_b;  // a request is pending already (the tip-speed limit holds it back)
   const double step = 0.25 * options_.lead;
-  double quiet = t_b;  // the last grid time without growth
+  double quiet = t_b;  // the last grid time without an event
   while (quiet < horizon) {
     const double next = std::min(quiet + step, horizon);
-    if (event_at(next)) return std::min(horizon, quiet - options_.lead);
+    if (grows_at(next) || mode_changes_at(next)) return std::min(horizon, quiet - options_.lead);
     quiet = next;
   }
   return horizon;
 }
 
 QuietJumpPlanner::Landing QuietJumpPlanner::land(const sdg::ElastodynamicsRun& run) {
-  if (!target_ || !a_) throw std::logic_error("QuietJumpPlanner::land: no jump armed");
-  const Sample b = sample(run, run.final_time());
+  if (!target_ || window_.size() < 2) throw std::logic_error("QuietJumpPlanner::land: no jump armed");
+  const Sample& a = window_.front();
+  const Sample& b = window_.back();
+  if (b.time != run.final_time()) throw std::logic_error("QuietJumpPlanner::land: not the run that armed the jump");
   Landing l;
   l.from = b.time;
   l.to = *target_;
-  const double f = (l.to - l.from) / (b.time - a_->time);
+  std::vector<double> times;
+  std::vector<const std::vector<double>*> fronts;
+  for (const Sample& s : window_) times.push_back(s.time), fronts.push_back(&s.front.data());
+  l.front = extrapolate_front(b.front.data(), fitted_rate(times, fronts), l.to - l.from);
+  const double f = (l.to - l.from) / (b.time - a.time);
   const double work_ratio =
-      pressure_integral(spec_.loading, l.from, l.to) / pressure_integral(spec_.loading, a_->time, l.from);
-  l.front = extrapolate_front(a_->front.data(), b.front.data(), f);
-  l.boundary_work = work_ratio * (b.wall_work - a_->wall_work) + f * (b.other_work - a_->other_work);
-  cracks_.state().jump(a_->points, l.from, l.to, work_ratio);
+      pressure_integral(spec_.loading, l.from, l.to) / pressure_integral(spec_.loading, a.time, l.from);
+  l.boundary_work = work_ratio * (b.wall_work - a.wall_work) + f * (b.other_work - a.other_work);
+  cracks_.state().jump(a.points, l.from, l.to, work_ratio);
   ++jumps_;
   jumped_ += l.to - l.from;
   segment_start_ = l.to;
-  a_.reset();
+  window_.clear();
   target_.reset();
   return l;
 }

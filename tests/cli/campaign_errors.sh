@@ -81,6 +81,13 @@ expect qs_lag 12 numerics.quasi_static_lag half
 printf '%sstop_when_quiet = "-1ms"\n' "$base" >"$WORK/quiet_negative.toml"
 expect quiet_negative 12 numerics.stop_when_quiet -1ms
 
+printf '%squiet_jump = "sometimes"\n' "$base" >"$WORK/jump_mode.toml"
+expect jump_mode 12 numerics.quiet_jump sometimes
+
+# The jump and the energy audit exclude each other (the audit covers solved tents only).
+printf '%squiet_jump = "on"\nenergy_audit = true\n' "$base" >"$WORK/jump_audit.toml"
+expect jump_audit 12 numerics.quiet_jump on
+
 printf '%s[sample."loading.peak_pressure"]\ndistribution = "gaussian"\nmean = "40MPa"\n' "$base" >"$WORK/bad_distribution.toml"
 expect bad_distribution 13 sample.loading.peak_pressure.distribution gaussian
 

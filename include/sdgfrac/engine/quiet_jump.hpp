@@ -1,24 +1,26 @@
 #pragma once
-// Quiet-stretch jump (docs/quasi-static-start.md, "Quiet-stretch jump"): a
+// Quiet-stretch jump (docs/quiet-jump.md): a
 // slowly loaded realisation grows in clusters of events separated by long
 // quiet stretches in which the rock sits on the steady ramp of its current
 // crack network. There the state moves at constant rates: the stress and
 // the interface jumps grow linearly with the load, the velocity is the
 // ramp's constant one, partly damaged crack edges creep. The jump measures
-// those rates from the run itself (two flat fronts at least `window` apart,
-// the first `settle` after the last event: a growth, an edge becoming fully
-// damaged, a crack point changing its debonded mode, a jump's landing), predicts from them the next
-// event: growth (rule (8) at every vertex, CrackGrowth::would_grow, on the
-// extrapolated vertex stresses) or a change of the debonded mode of a crack
-// point (a face opening, closing, starting or stopping to slide:
-// select_debonded_mode on the extrapolated traces and opening), on a grid of
-// lead / 4, and continues the run `lead` before it from the extrapolated state:
+// those rates from the run itself: least-squares slopes over the flat fronts
+// (every `interval`) of a window at least `window` long that starts `settle`
+// after the last event (a growth, an edge becoming fully damaged, a crack
+// point changing its debonded mode, a jump's landing). It predicts from them
+// the next event: growth (rule (8) at every vertex, CrackGrowth::would_grow,
+// on the extrapolated vertex stresses) or a change of the debonded mode of a crack point (a face
+// opening, closing, starting or stopping to slide: select_debonded_mode on
+// the extrapolated traces and opening), on a grid of lead / 4, and continues
+// the run `lead` before it from the extrapolated state:
 //
-//   q(t) = q(t_b) + (t - t_b) (q(t_b) - q(t_a)) / (t_b - t_a)    stresses and interface points
-//   v(t) = v(t_b)                                                 velocities (constant on the ramp)
+//   sigma(t) = sigma(t_b) + (t - t_b) d sigma / dt    stresses (the fitted slopes)
+//   v(t) = v(t_b)                                     velocities (constant on the ramp)
+//   D, delta, dissipation at their rates over the window (extrapolate_point)
 //
 // The work of the wall and perforation pressures over the jump is their work
-// from t_a to t_b times int_{t_b}^{t} p / int_{t_a}^{t_b} p (a power
+// over the window times int_{t_b}^{t} p / int_{window} p (a power
 // proportional to p at constant velocities); the rest of the boundary work
 // (the outer dashpots and far-field tractions at constant velocity) and the
 // dissipation go on linearly. No jump is taken after t_r or after the
@@ -56,10 +58,15 @@ struct QuietJumpOptions {
 };
 QuietJumpOptions quiet_jump_options(const RealisationSpec& spec);
 
-/// The front extrapolated from fronts a and b (FrontSolution::data(), blocks
-/// of 5 per Bernstein function: sxx, syy, sxy, vx, vy) by the factor
-/// f = (t - t_b) / (t_b - t_a): stresses b + f (b - a), velocities b. Pure.
-std::vector<double> extrapolate_front(const std::vector<double>& a, const std::vector<double>& b, double f);
+/// The front b (FrontSolution::data(), blocks of 5 per Bernstein function:
+/// sxx, syy, sxy, vx, vy) moved on by dt at `rate`: stresses b + dt rate,
+/// velocities those of b. Pure.
+std::vector<double> extrapolate_front(const std::vector<double>& b, const std::vector<double>& rate, double dt);
+
+/// Least-squares slope, entry by entry, of values[i] against times[i]
+/// (two samples or more at distinct times). Pure.
+std::vector<double> fitted_rate(const std::vector<double>& times,
+                                const std::vector<const std::vector<double>*>& values);
 
 /// int_{t0}^{t1} p(s) ds of a pressure history, by Simpson's rule on 64 panels
 /// (exact for the linear ramp while t1 <= t_r). Pure.
@@ -101,7 +108,7 @@ class QuietJumpPlanner {
   Sample sample(const sdg::ElastodynamicsRun& run, double t) const;
   double last_event() const;
   /// The time to jump to from the current front b (t_b): <= t_b when no jump.
-  double target(const sdg::ElastodynamicsRun& run, double t_b) const;
+  double target(double t_b) const;
 
   const RealisationSpec& spec_;
   const mesh::Mesh& mesh_;
@@ -114,7 +121,7 @@ class QuietJumpPlanner {
   double segment_start_;
   fracture::InterfaceState::PointsSnapshot previous_;  ///< the crack points on the last flat front
   double last_mode_change_ = -std::numeric_limits<double>::infinity();
-  std::optional<Sample> a_;
+  std::vector<Sample> window_;  ///< the quiet flat fronts since quiet_from (the last is the current one)
   std::optional<double> target_;
   int jumps_ = 0;
   double jumped_ = 0;

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -15,8 +14,6 @@
 namespace sdgfrac {
 
 namespace {
-
-constexpr double infinity = std::numeric_limits<double>::infinity();
 
 /// Barycentric coordinates of x in triangle t.
 Eigen::Vector3d barycentric(const mesh::Mesh& mesh, int t, const mesh::Point& x) {

@@ -152,3 +152,20 @@ TEST(QuietJump, CrackFreeJumpedRunLandsOnTheFullRunsSteadyRamp) {
   EXPECT_NEAR(jumped.metrics.input_work, full.metrics.input_work, 0.01 * std::abs(full.metrics.input_work));
   EXPECT_LT(jumped.metrics.energy_balance_error, full.metrics.energy_balance_error + 0.01);
 }
+
+TEST(QuietJump, JumpedRunIsTheSameOnOneAndTwoThreads) {
+  // The jump is planned on flat fronts from quantities summed in a fixed
+  // order, and the tent order does not depend on threads: the same bits.
+  RealisationSpec spec = crack_free_ramp();
+  spec.numerics.quiet_jump = QuietJump::on;
+  const RealisationResult one = run_realisation(spec);
+  spec.numerics.threads = 2;
+  const RealisationResult two = run_realisation(spec);
+  ASSERT_GE(one.metrics.quiet_jumps, 1);
+  EXPECT_EQ(one.metrics.quiet_jumps, two.metrics.quiet_jumps);
+  EXPECT_EQ(one.metrics.jumped_time, two.metrics.jumped_time);
+  EXPECT_EQ(one.metrics.tetrahedra, two.metrics.tetrahedra);
+  EXPECT_EQ(one.metrics.strain_energy, two.metrics.strain_energy);
+  EXPECT_EQ(one.metrics.input_work, two.metrics.input_work);
+  EXPECT_EQ(one.field_snapshots.back().fields.vertex.stress, two.field_snapshots.back().fields.vertex.stress);
+}

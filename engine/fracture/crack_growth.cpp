@@ -114,13 +114,16 @@ std::optional<CrackGrowth::RequestPlan> CrackGrowth::plan_request(int vertex, co
   return plan;
 }
 
-bool CrackGrowth::would_grow(int vertex, const Eigen::Matrix2d& stress) const {
-  const mesh::Mesh& m = cracks_->mesh();
+std::vector<EffectiveStressMaximum> CrackGrowth::requests_at(int vertex, const Eigen::Matrix2d& stress) const {
   if (!options_.requests_on_outer_boundary &&
-      (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
-    return false;
+      (cracks_->mesh().vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
+    return {};
   const double strength = cracks_->state().vertex_strength()[vertex];
-  const auto requests = crack_requests(stress, shear_criterion(cracks_->state().model()), strength, options_.samples);
+  return crack_requests(stress, shear_criterion(cracks_->state().model()), strength, options_.samples);
+}
+
+bool CrackGrowth::would_grow(int vertex, const Eigen::Matrix2d& stress) const {
+  const auto requests = requests_at(vertex, stress);
   if (requests.empty()) return false;
   const CrackArrival here = arrival_from_edges(vertex);
   return std::any_of(requests.begin(), requests.end(),
@@ -133,11 +136,7 @@ std::vector<GrowthEvent> CrackGrowth::check_vertex(int vertex, double t_top, con
   const mesh::Mesh& m = cracks_->mesh();
   // V's record: edges made at V by its neighbours since its last tent are in now.
   arrival_[static_cast<std::size_t>(vertex)] = arrival_from_edges(vertex);
-  if (!options_.requests_on_outer_boundary &&
-      (m.vertex_tags[static_cast<std::size_t>(vertex)] & mesh::vertex_outer_boundary))
-    return made;
-  const double strength = cracks_->state().vertex_strength()[vertex];
-  const auto requests = crack_requests(stress, shear_criterion(cracks_->state().model()), strength, options_.samples);
+  const auto requests = requests_at(vertex, stress);
   if (requests.empty()) return made;
   const CrackArrival here = arrival_[static_cast<std::size_t>(vertex)];
   for (const auto& r : requests) {

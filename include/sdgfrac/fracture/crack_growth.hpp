@@ -122,6 +122,8 @@ class CrackGrowth {
     int from = -1;
     double t_from = 0.0;
   };
+  /// The crack requests at V under `stress` (none on the outer boundary unless asked for).
+  std::vector<EffectiveStressMaximum> requests_at(int vertex, const Eigen::Matrix2d& stress) const;
   std::optional<RequestPlan> plan_request(int vertex, const EffectiveStressMaximum& request,
                                           const CrackArrival& here) const;
   CrackArrival arrival_from_edges(int vertex) const;

@@ -169,6 +169,10 @@ bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t
   if (t < quiet_from - slack || (!window_.empty() && window_.front().time < quiet_from - slack)) window_.clear();
   if (t < quiet_from - slack) return false;
   window_.push_back(sample(run, t));
+  // A long quiet stretch with an event predicted close ahead: the window
+  // slides, at most three times its length (memory: one front per sample).
+  while (window_.size() > 2 && window_.back().time - window_[1].time >= 3 * options_.window - slack)
+    window_.erase(window_.begin());
   if (t - window_.front().time < options_.window - slack) return false;
   const double to = target(t);
   if (to - t < options_.min_jump) return false;

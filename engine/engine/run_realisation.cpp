@@ -125,8 +125,12 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   // Quiet-stretch jump (quiet_jump.hpp): the run goes on in segments, each
   // from the flat front a jump lands on.
   QuietJumpPlanner jump(spec, mesh, cracks, growth, stop_rules, start_time);
-  setup.stop_at_flat = [&stop_rules, &jump](double t) {
-    if (stop_rules.active() && stop_rules.should_stop(t)) {
+  // The fronts only the jump asks for do not check the stop rules: a jumped
+  // run stops on the fronts the run without jumps would stop on.
+  std::vector<double> planner_only;
+  setup.stop_at_flat = [&stop_rules, &jump, &planner_only](double t) {
+    if (stop_rules.active() && !std::binary_search(planner_only.begin(), planner_only.end(), t) &&
+        stop_rules.should_stop(t)) {
       jump.disarm();
       return true;
     }
@@ -151,10 +155,14 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   const double interval = spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
   for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
   for (double t : stop_rules.check_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
-  for (double t : jump.flat_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
   std::erase_if(flat_times, [start_time](double t) { return t <= start_time; });  // before a quasi-static start
   std::sort(flat_times.begin(), flat_times.end());
   flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
+  for (double t : jump.flat_times(start_time, spec.numerics.end_time))
+    if (!std::binary_search(flat_times.begin(), flat_times.end(), t)) planner_only.push_back(t);
+  std::sort(planner_only.begin(), planner_only.end());
+  flat_times.insert(flat_times.end(), planner_only.begin(), planner_only.end());
+  std::sort(flat_times.begin(), flat_times.end());
   std::vector<double> snapshot_times = spec.output.snapshot_times;
   snapshot_times.push_back(spec.numerics.end_time);
   FieldRecorder fields(cracks, snapshot_times);  // output.fields (field_recorder.hpp)

@@ -5,6 +5,8 @@ stretches could save"), from the growth times of finished runs.
 
     jump_bound.py STORE [transit settle lead]
         defaults 0.72 ms (a transit of the default domain), 1 and 0.5 transits
+    jump_bound.py --run BULK_FILE METRICS_JSON [transit settle lead]
+        one run of `sdgfrac simulate --json --out`: its bulk file and its metrics
 
 For each realisation of STORE (its start_time t_0 and simulated_time t_stop
 in campaign.sqlite, its growth times in bulk/realisation_<id>.h5) an ideal
@@ -46,7 +48,24 @@ def realisations(store):
             yield rid, t_0, t_stop, f["growth/time"][()]
 
 
+def one_run(args):
+    """The bound for one simulate run: its bulk file and metrics JSON."""
+    import json
+    with open(args[1]) as f:
+        m = json.load(f)
+    with h5py.File(args[0], "r") as f:
+        events = f["growth/time"][()]
+    transit, settle, lead = (float(a) for a in (args[2:5] if len(args) >= 5 else (0.72e-3, 1, 0.5)))
+    t_0, t_stop = m["start_time"], m["simulated_time"]
+    need = needed_dynamics(events, t_0, t_stop, lead * transit, settle * transit)
+    print(f"{events.size} events; settle {settle:g} and lead {lead:g} transits of {transit * 1e3:g} ms: "
+          f"{need * 1e3:.1f} of {(t_stop - t_0) * 1e3:.1f} ms of dynamics, speed-up {(t_stop - t_0) / need:.2f}x")
+
+
 def main():
+    if sys.argv[1] == "--run":
+        one_run(sys.argv[2:])
+        return
     store = sys.argv[1]
     transit, settle, lead = (float(a) for a in (sys.argv[2:5] if len(sys.argv) >= 5 else (0.72e-3, 1, 0.5)))
     full_sum = jump_sum = 0.0

@@ -1,4 +1,4 @@
-// Quiet-stretch jump (quiet_jump.hpp, docs/quasi-static-start.md).
+// Quiet-stretch jump (quiet_jump.hpp, docs/quiet-jump.md).
 #include "sdgfrac/engine/quiet_jump.hpp"
 
 #include <algorithm>

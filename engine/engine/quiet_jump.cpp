@@ -145,7 +145,13 @@ bool modes_changed(const fracture::InterfaceState::PointsSnapshot& before,
 }  // namespace
 
 QuietJumpPlanner::Sample QuietJumpPlanner::sample(const sdg::ElastodynamicsRun& run, double t) const {
-  Sample s{t, run.front(), cracks_.state().snapshot(), 0.0, 0.0};
+  Sample s{t, run.front(), {}, cracks_.state().snapshot(), 0.0, 0.0};
+  const int n = static_cast<int>(mesh_.vertices.size());
+  s.vertex_stress.resize(4 * static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    const Eigen::Matrix2d sigma = fracture::vertex_stress(mesh_, s.front, v);
+    std::copy(sigma.data(), sigma.data() + 4, s.vertex_stress.begin() + 4 * v);
+  }
   const auto& work = run.ledger().boundary_work;
   for (std::size_t e = 0; e < work.size(); ++e)
     (mesh_.edges[e].tag == mesh::EdgeTag::wellbore_wall ? s.wall_work : s.other_work) += work[e];
@@ -215,20 +221,12 @@ double QuietJumpPlanner::target(double t_b) const {
   // event average out).
   const int n = static_cast<int>(mesh_.vertices.size());
   std::vector<double> times;
-  std::vector<std::vector<double>> stresses(window_.size(), std::vector<double>(4 * static_cast<std::size_t>(n)));
   std::vector<const std::vector<double>*> series;
-  for (std::size_t i = 0; i < window_.size(); ++i) {
-    times.push_back(window_[i].time);
-    for (int v = 0; v < n; ++v) {
-      const Eigen::Matrix2d sigma = fracture::vertex_stress(mesh_, window_[i].front, v);
-      std::copy(sigma.data(), sigma.data() + 4, stresses[i].begin() + 4 * v);
-    }
-    series.push_back(&stresses[i]);
-  }
+  for (const Sample& w : window_) times.push_back(w.time), series.push_back(&w.vertex_stress);
   const std::vector<double> rate = fitted_rate(times, series);
   auto grows_at = [&](double t) {
     for (int v = 0; v < n; ++v) {
-      const Eigen::Map<const Eigen::Matrix2d> sigma(stresses.back().data() + 4 * v), dsigma(rate.data() + 4 * v);
+      const Eigen::Map<const Eigen::Matrix2d> sigma(b.vertex_stress.data() + 4 * v), dsigma(rate.data() + 4 * v);
       if (growth_.would_grow(v, sigma + (t - t_b) * dsigma)) return true;
     }
     return false;

@@ -41,12 +41,17 @@ struct EnergyWatch : sdg::FlatFrontObserver {
   sdg::FlatFrontObserver* next = nullptr;  ///< also told of every flat front (field snapshots)
   QuietJumpPlanner* jump = nullptr;        ///< told last, so that it sees the front the others recorded
 
-  void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
+  /// The energy sample of the run's flat front t (also a jump's landing).
+  void record(const sdg::ElastodynamicsRun& run, double t) {
     sdg::FrontEnergy e = run.energy();
     if (!std::isfinite(e.kinetic) || !std::isfinite(e.strain))
       throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
     history.push_back({t, work_offset + run.boundary_work() + cracks->fluid_work(), e.kinetic,
                        e.strain - initial_strain, cracks->dissipated_energy()});
+  }
+
+  void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
+    record(run, t);
     if (next) next->flat_front(run, t);
     if (jump) jump->on_flat_front(run, t);
   }
@@ -182,9 +187,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     setup.initial_coefficients = landing.front;
     std::erase_if(flat_times, [&landing](double t) { return t <= landing.to; });
     run = std::make_unique<sdg::ElastodynamicsRun>(setup);
-    const sdg::FrontEnergy e = run->energy();
-    watch.history.push_back({landing.to, watch.work_offset + cracks.state().fluid_work(), e.kinetic,
-                             e.strain - initial.strain, cracks.state().dissipated_energy()});
+    watch.record(*run, landing.to);
   }
   if (run->stopped()) {
     if (over_time) throw RunAborted("wall-time limit of " + std::to_string(limit) + " s reached");

@@ -102,6 +102,7 @@ class QuietJumpPlanner {
   struct Sample {
     double time = 0;
     sdg::FrontSolution front;
+    std::vector<double> vertex_stress;  ///< sigma at every vertex (fracture::vertex_stress), 4 per vertex, column-major
     fracture::InterfaceState::PointsSnapshot points;
     double wall_work = 0, other_work = 0;  ///< the run's boundary work on pressure-loaded edges and the rest
   };

@@ -19,11 +19,14 @@ namespace sdgfrac::spec {
 
 namespace {
 
-using Value = std::variant<double, long long, bool, std::string, std::vector<double>>;
+/// A key's value. Integers are long long, and unsigned long long only above
+/// its range (the 64-bit seeds that a campaign derives reach 2^64 - 1).
+using Value = std::variant<double, long long, unsigned long long, bool, std::string, std::vector<double>>;
 
 /// Accepted values of an integer key (both ends included).
 struct IntegerRange {
-  long long min, max;
+  long long min;
+  unsigned long long max;
 };
 
 struct Entry {
@@ -35,15 +38,27 @@ struct Entry {
   std::optional<IntegerRange> range = std::nullopt;
 };
 
-/// The values a field of type T holds exactly, as long long.
+/// The values a field of type T holds exactly.
 template <class T>
 IntegerRange range_of_type() {
   const long long lo = std::is_signed_v<T> ? static_cast<long long>(std::numeric_limits<T>::min()) : 0;
-  const long long hi = std::numeric_limits<T>::max() >
-                               static_cast<std::make_unsigned_t<long long>>(std::numeric_limits<long long>::max())
-                           ? std::numeric_limits<long long>::max()
-                           : static_cast<long long>(std::numeric_limits<T>::max());
-  return {lo, hi};
+  return {lo, static_cast<unsigned long long>(std::numeric_limits<T>::max())};
+}
+
+/// An integer Value as the field type T (the value is in T's range: checked before).
+template <class T>
+T integer_as(const Value& v) {
+  if (const auto* u = std::get_if<unsigned long long>(&v)) return static_cast<T>(*u);
+  return static_cast<T>(std::get<long long>(v));
+}
+
+/// A field's integer as a Value: long long where it fits.
+template <class T>
+Value integer_value(T field) {
+  if constexpr (std::is_unsigned_v<T>)
+    if (static_cast<unsigned long long>(field) > static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+      return static_cast<unsigned long long>(field);
+  return static_cast<long long>(field);
 }
 
 template <class Member>
@@ -63,12 +78,8 @@ Entry integer(std::string key, Member member, std::string help, std::optional<In
   r.min = std::max(r.min, type_range.min);
   r.max = std::min(r.max, type_range.max);
   return {{std::move(key), ValueKind::integer, Dimension::dimensionless, {}, std::move(help)},
-          [member](RealisationSpec& s, const Value& v) {
-            member(s) = static_cast<std::remove_reference_t<decltype(member(s))>>(std::get<long long>(v));
-          },
-          [member](const RealisationSpec& s) {
-            return Value(static_cast<long long>(member(const_cast<RealisationSpec&>(s))));
-          },
+          [member](RealisationSpec& s, const Value& v) { member(s) = integer_as<Field>(v); },
+          [member](const RealisationSpec& s) { return integer_value<Field>(member(const_cast<RealisationSpec&>(s))); },
           r};
 }
 
@@ -289,8 +300,12 @@ Value parse_value(const KeyInfo& info, const std::string& raw, const std::string
     case ValueKind::integer: {
       long long v = 0;
       auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-      if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
+      if (ec == std::errc::result_out_of_range && end == text.data() + text.size()) {
+        unsigned long long u = 0;  // above the signed range: an unsigned 64-bit seed?
+        const auto [uend, uec] = std::from_chars(text.data(), text.data() + text.size(), u);
+        if (uec == std::errc{} && uend == text.data() + text.size()) return u;
         throw InputError(source, info.key, text, "outside the 64-bit integer range");
+      }
       if (ec != std::errc{} || end != text.data() + text.size() || text.empty())
         throw InputError(source, info.key, text, "expected an integer");
       return v;
@@ -375,9 +390,16 @@ void apply_table(RealisationSpec& spec, const toml::table& table, const std::str
   }
 }
 
+/// Whether an integer Value lies in `range`.
+bool in_range(const IntegerRange& range, const Value& v) {
+  if (const auto* u = std::get_if<unsigned long long>(&v)) return *u <= range.max;
+  const long long i = std::get<long long>(v);
+  return i >= range.min && (i < 0 || static_cast<unsigned long long>(i) <= range.max);
+}
+
 /// Refuses an integer outside the entry's range, before it is stored.
-void check_range(const Entry& e, long long value, const std::string& text, const std::string& source) {
-  if (!e.range || (value >= e.range->min && value <= e.range->max)) return;
+void check_range(const Entry& e, const Value& value, const std::string& text, const std::string& source) {
+  if (!e.range || in_range(*e.range, value)) return;
   throw InputError(source, e.info.key, text,
                    "must be between " + std::to_string(e.range->min) + " and " + std::to_string(e.range->max));
 }
@@ -409,7 +431,7 @@ void set_key(RealisationSpec& spec, const std::string& key, const std::string& t
     if (static_cast<unsigned char>(ch) < 0x20 && ch != ' ' && ch != '\t')
       throw InputError(source, key, text, "contains a control character");
   const Value v = parse_value(e.info, text, source);
-  if (auto i = std::get_if<long long>(&v)) check_range(e, *i, trim(text), source);
+  if (e.info.kind == ValueKind::integer) check_range(e, v, trim(text), source);
   e.set(spec, v);
 }
 
@@ -424,12 +446,16 @@ void set_number(RealisationSpec& spec, const std::string& key, double value_in_s
   } else if (e.info.kind == ValueKind::integer) {
     if (value_in_si != std::floor(value_in_si))
       throw InputError(source, key, format_number(value_in_si), "expected an integer");
-    // Compared as doubles first: the conversion to long long is undefined outside its range.
-    if (e.range &&
-        !(value_in_si >= static_cast<double>(e.range->min) && value_in_si <= static_cast<double>(e.range->max)))
-      check_range(e, value_in_si < 0 ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max(),
-                  format_number(value_in_si), source);
-    const auto i = static_cast<long long>(value_in_si);
+    // Compared as doubles first: the conversion is undefined outside the 64-bit ranges.
+    constexpr double two_63 = 9223372036854775808.0, two_64 = 18446744073709551616.0;
+    if (!(value_in_si >= -two_63 && value_in_si < two_64)) {
+      const Value beyond = value_in_si < 0 ? Value(std::numeric_limits<long long>::min())
+                                           : Value(std::numeric_limits<unsigned long long>::max());
+      check_range(e, beyond, format_number(value_in_si), source);
+      throw InputError(source, key, format_number(value_in_si), "outside the 64-bit integer range");
+    }
+    const Value i = value_in_si >= two_63 ? Value(static_cast<unsigned long long>(value_in_si))
+                                          : Value(static_cast<long long>(value_in_si));
     check_range(e, i, format_number(value_in_si), source);
     e.set(spec, i);
   } else {
@@ -442,6 +468,7 @@ std::string get_key(const RealisationSpec& spec, const std::string& key) {
   Value v = e.get(spec);
   if (auto d = std::get_if<double>(&v)) return format_number(*d);
   if (auto i = std::get_if<long long>(&v)) return std::to_string(*i);
+  if (auto u = std::get_if<unsigned long long>(&v)) return std::to_string(*u);
   if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (auto s = std::get_if<std::string>(&v)) return *s;
   std::string text = "[";
@@ -592,7 +619,9 @@ std::string to_toml(const RealisationSpec& spec) {
       table = t;
     }
     std::string value = get_key(spec, key);
-    if (e.info.kind == ValueKind::choice) value = "\"" + value + "\"";
+    // TOML integers are signed 64-bit: a seed above 2^63 - 1 is written as a string (read back as text).
+    if (e.info.kind == ValueKind::choice || std::holds_alternative<unsigned long long>(e.get(spec)))
+      value = "\"" + value + "\"";
     out += name + " = " + value + "\n";
   }
   return out;

@@ -40,6 +40,23 @@ for id in 1 $last; do
     echo "ok   rerun $id: $(grep '^MATCH' "$WORK/rerun")"
   else echo "FAIL: rerun $id"; cat "$WORK/rerun"; fail=1; fi
 done
+# Alone with `simulate`: the realisation whose derived strength seed is the
+# largest (above 2^63 - 1 for this master seed) from its seed and ramp time.
+read -r big_id big_seed ramp <<<"$(sqlite3 -separator ' ' "$WORK/two/campaign.sqlite" "SELECT id,
+  json_extract(seeds_json, '$.strength'), json_extract(parameters_json, '$.\"loading.ramp_time\"') FROM realisations
+  ORDER BY length(json_extract(seeds_json, '$.strength')) DESC, json_extract(seeds_json, '$.strength') DESC LIMIT 1")"
+if [ "${#big_seed}" -lt 19 ] || { [ "${#big_seed}" -eq 19 ] && [[ "$big_seed" < "9223372036854775808" ]]; }; then
+  echo "FAIL: no strength seed above 2^63 - 1 among the realisations ($big_seed)"; fail=1
+fi
+printf '[nucleation]\nmodel = "weibull"\n[mesh]\nh_min = "0.075m"\nh_max = "0.4m"\n[numerics]\norder = 1\nend_time = "20us"\n' >"$WORK/alone.toml"
+"$SDGFRAC" simulate "$WORK/alone.toml" --quiet --json --out "$WORK/alone" --set seeds.strength="$big_seed" \
+  --set loading.ramp_time="$ramp" >"$WORK/alone.json" 2>"$WORK/alone.err" || { echo "FAIL: simulate with seed $big_seed: $(cat "$WORK/alone.err")"; fail=1; }
+for name in tetrahedra weakest_strength dissipated_energy; do
+  stored=$(sqlite3 "$WORK/two/campaign.sqlite" "SELECT printf('%.17g', value) FROM metrics WHERE realisation_id = $big_id AND name = '$name'")
+  alone=$(sqlite3 :memory: "SELECT printf('%.17g', json_extract(readfile('$WORK/alone.json'), '$.$name'))" 2>/dev/null)
+  if [ -n "$stored" ] && [ "$stored" = "$alone" ]; then echo "ok   simulate seed $big_seed (realisation $big_id): $name $alone as stored";
+  else echo "FAIL: simulate seed $big_seed: $name $alone, stored $stored"; fail=1; fi
+done
 # A stored metric changed by one ulp is reported (exit 1).
 cp -r "$WORK/two" "$WORK/tampered"
 sqlite3 "$WORK/tampered/campaign.sqlite" "UPDATE metrics SET value = value * (1 + 2.3e-16) + 1e-300 WHERE realisation_id = 1 AND name = 'triangles'"

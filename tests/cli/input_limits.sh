@@ -30,6 +30,11 @@ refuse perforations_wrap "geometry.perforation_count = '4294967297'" -- $(mesh -
 refuse threads_wrap "numerics.threads = '4294967296'" -- $(mesh --set numerics.threads=4294967296)
 refuse order_64bit "outside the 64-bit integer range" -- $(mesh --set numerics.order=99999999999999999999)
 refuse seed_negative "seeds.strength = '-1'" -- $(mesh --set seeds.strength=-1)
+refuse seed_2_64 "outside the 64-bit integer range" -- $(mesh --set seeds.strength=18446744073709551616)
+# A campaign's derived seeds fill the unsigned 64-bit range (seeds_json); they must be accepted.
+if "$SDGFRAC" mesh --set seeds.mesh=18446744073709551615 --out "$WORK/big_seed.h5" >/dev/null 2>"$WORK/err"; then
+  echo "ok   seeds.mesh = 2^64 - 1 accepted"
+else echo "FAIL big_seed: $(cat "$WORK/err")"; fail=1; fi
 printf '[numerics]\norder = 4294967297\n' >"$WORK/order.toml"
 refuse order_toml "order.toml:2" -- mesh "$WORK/order.toml" --out "$WORK/never.h5"
 [ ! -e "$WORK/never.h5" ] || { echo "FAIL: a refused command wrote output"; fail=1; }

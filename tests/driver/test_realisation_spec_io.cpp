@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/spec/realisation_spec_io.hpp"
@@ -147,6 +149,41 @@ TEST(RealisationSpec, CanonicalTomlRoundTripsExactly) {
   EXPECT_EQ(back.seeds.strength, 1234567890123u);
   EXPECT_EQ(back.nucleation.model, NucleationModel::deterministic);
   for (const auto& key : spec::realisation_keys()) EXPECT_EQ(spec::get_key(back, key.key), spec::get_key(s, key.key));
+}
+
+// A campaign derives 64-bit seeds (docs/store.md, seeds_json); half of them
+// lie above 2^63 - 1, and `simulate --set seeds.strength=...` must take them.
+TEST(RealisationSpec, SeedsTakeTheWholeUnsigned64BitRange) {
+  RealisationSpec s;
+  spec::set_key(s, "seeds.strength", "18446744073709551615", "t");  // 2^64 - 1
+  EXPECT_EQ(s.seeds.strength, std::numeric_limits<std::uint64_t>::max());
+  spec::set_key(s, "seeds.mesh", "9223372036854775808", "t");  // 2^63
+  EXPECT_EQ(s.seeds.mesh, std::uint64_t{1} << 63U);
+  EXPECT_EQ(spec::get_key(s, "seeds.strength"), "18446744073709551615");
+
+  // TOML integers are signed: the canonical file writes such a seed as a string and reads it back.
+  const std::string text = spec::to_toml(s);
+  EXPECT_NE(text.find("strength = \"18446744073709551615\""), std::string::npos) << text;
+  RealisationSpec back = spec::load_realisation_spec(write_file("big_seed.toml", text), {});
+  EXPECT_EQ(back.seeds.strength, s.seeds.strength);
+  EXPECT_EQ(back.seeds.mesh, s.seeds.mesh);
+
+  spec::set_number(s, "seeds.strength", 1.8446744073709550e19, "t");  // the largest double below 2^64
+  EXPECT_EQ(s.seeds.strength, 18446744073709549568u);
+
+  auto refused = [](const std::string& key, const std::string& value, const std::string& why) {
+    RealisationSpec r;
+    const InputError e = expect_input_error([&] { spec::set_key(r, key, value, "t"); });
+    EXPECT_EQ(e.key(), key);
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+  };
+  refused("seeds.strength", "18446744073709551616", "outside the 64-bit integer range");  // 2^64
+  refused("seeds.strength", "-1", "must be between 0 and 18446744073709551615");
+  refused("numerics.threads", "9223372036854775808", "must be between 1 and 256");
+  refused("numerics.order", "18446744073709551615", "must be between 1 and 3");
+  RealisationSpec r;
+  EXPECT_THROW(spec::set_number(r, "seeds.strength", 1.8446744073709552e19, "t"), InputError);  // 2^64
+  EXPECT_THROW(spec::set_number(r, "numerics.threads", 1e19, "t"), InputError);
 }
 
 TEST(RealisationSpec, OverridesApplyAfterTheFile) {

@@ -13,6 +13,7 @@
 // centroid) and tetrahedra within r, and the speed-up 1 / share(r) that a
 // mesh costing nothing beyond r would give. With vertices=FILE it also
 // writes "x y tetrahedra" per vertex (analysis/python/adaptive_bound.py).
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -48,17 +49,19 @@ int main(int argc, char** argv) {
       "# %zu vertices, %zu triangles, %.0f tetrahedra in %.3g s (%.3f tents per vertex per us)\n", m.vertex_count(),
       m.triangle_count(), total, pitch.end_time,
       static_cast<double>(pitcher.tents_pitched()) / static_cast<double>(m.vertex_count()) / (pitch.end_time * 1e6));
+  std::vector<double> centroid_r;  // distance of each triangle's centroid from the axis
+  for (const std::array<int, 3>& t : m.triangles)
+    centroid_r.push_back(((m.vertices[static_cast<std::size_t>(t[0])] + m.vertices[static_cast<std::size_t>(t[1])] +
+                           m.vertices[static_cast<std::size_t>(t[2])]) /
+                          3.0)
+                             .norm());
   std::printf("# r [m]  vertices  triangles  tetrahedra  1/share\n");
   for (double r : {0.125, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.8, 1.0, 1.5}) {
-    double vertices = 0, triangles = 0, tets = 0;
+    double vertices = 0, tets = 0;
     for (std::size_t v = 0; v < m.vertex_count(); ++v)
       if (m.vertices[v].norm() <= r) vertices += 1, tets += tetrahedra[v];
-    for (const std::array<int, 3>& t : m.triangles) {
-      const mesh::Point c = (m.vertices[static_cast<std::size_t>(t[0])] + m.vertices[static_cast<std::size_t>(t[1])] +
-                             m.vertices[static_cast<std::size_t>(t[2])]) /
-                            3.0;
-      if (c.norm() <= r) triangles += 1;
-    }
+    const auto triangles =
+        static_cast<double>(std::count_if(centroid_r.begin(), centroid_r.end(), [r](double c) { return c <= r; }));
     std::printf("%7.3f  %8.3f  %9.3f  %10.3f  %7.2f\n", r, vertices / static_cast<double>(m.vertex_count()),
                 triangles / static_cast<double>(m.triangle_count()), tets / total, total / tets);
   }

@@ -45,17 +45,18 @@ def bounds(points, weights, bulk, width, samples=2001):
     total = weights.sum()
     grown_vertices = edge_vertices[edges]  # (events, 2)
     reach = np.maximum.accumulate(np.linalg.norm(x[grown_vertices], axis=2).max(axis=1))
-    # Distance of every mesh vertex to the vertices of the first k grown edges, for all k at once.
+    # Distance of every mesh vertex to the vertices of the edges grown so far, event by event.
     near = np.full(len(points), np.inf)
-    band_share = []  # share after each event
-    for a, b in grown_vertices:
+    band_share, circle_share = [], []  # shares after each event
+    for (a, b), reach_now in zip(grown_vertices, reach):
         for v in (a, b):
             near = np.minimum(near, np.linalg.norm(points - x[v], axis=1))
         band_share.append(weights[base | (near <= width)].sum() / total)
+        circle_share.append(weights[r <= max(r_tips, reach_now + width)].sum() / total)
     t = np.linspace(front_times[0], front_times[-1], samples)
     k = np.searchsorted(times, t, side="right") - 1
     base_share = weights[base].sum() / total
-    circle = np.array([weights[r <= max(r_tips, (reach[i] if i >= 0 else 0) + width)].sum() / total for i in k])
+    circle = np.array([circle_share[i] if i >= 0 else base_share for i in k])
     band = np.array([band_share[i] if i >= 0 else base_share for i in k])
     return 1.0 / circle.mean(), 1.0 / band.mean(), 1.0 / base_share, front_times[0], front_times[-1]
 

@@ -48,7 +48,8 @@ read -r big_id big_seed ramp <<<"$(sqlite3 -separator ' ' "$WORK/two/campaign.sq
 if [ "${#big_seed}" -lt 19 ] || { [ "${#big_seed}" -eq 19 ] && [[ "$big_seed" < "9223372036854775808" ]]; }; then
   echo "FAIL: no strength seed above 2^63 - 1 among the realisations ($big_seed)"; fail=1
 fi
-printf '[nucleation]\nmodel = "weibull"\n[mesh]\nh_min = "0.075m"\nh_max = "0.4m"\n[numerics]\norder = 1\nend_time = "20us"\n' >"$WORK/alone.toml"
+# The realisation spec: the campaign file's own tables, without [campaign], [grid] and [store].
+awk '/^\[/ { keep = ($0 !~ /^\[(campaign|grid|store)\]/) } keep' "$WORK/d.toml" >"$WORK/alone.toml"
 "$SDGFRAC" simulate "$WORK/alone.toml" --quiet --json --out "$WORK/alone" --set seeds.strength="$big_seed" \
   --set loading.ramp_time="$ramp" >"$WORK/alone.json" 2>"$WORK/alone.err" || { echo "FAIL: simulate with seed $big_seed: $(cat "$WORK/alone.err")"; fail=1; }
 for name in tetrahedra weakest_strength dissipated_energy; do

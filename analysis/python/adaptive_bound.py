@@ -2,6 +2,13 @@
 could give a finished run (docs/performance.md, "Where the tetrahedra are").
 
 Usage: adaptive_bound.py VERTEX_WEIGHTS BULK [WIDTH ...]
+       adaptive_bound.py --grown OUT BULK
+
+The second form writes the run's grown crack vertices for
+tools/adaptive_mesh_cost.cpp, which meshes and pitches the fine-along-the-
+cracks meshes for real instead of pricing the rest at zero: a first line
+"t_0 t_1" (the dynamics), then "t x y" per vertex of a grown edge, in time
+order.
 
 VERTEX_WEIGHTS is the `vertices=FILE` output of `tent_cost_by_radius`
 (tools/): "x y tetrahedra" per vertex of the run's mesh, the tetrahedra of
@@ -27,14 +34,16 @@ def read_weights(path):
     return data[:, :2], data[:, 2]
 
 
-def bounds(points, weights, bulk, width, samples=2001):
+def read_run(bulk):
+    """The run's vertices, edge vertices, edge tags, growth times and edges, and flat-front times."""
     with h5py.File(bulk, "r") as f:
-        x = f["mesh/vertices"][:]
-        edge_vertices = f["mesh/edge_vertices"][:]
-        times = f["growth/time"][:]
-        edges = f["growth/edge"][:]
-        front_times = f["energy/time"][:]
-        perforation = f["mesh/edge_tags"][:] == 3  # EdgeTag::perforation (include/sdgfrac/mesh/mesh.hpp)
+        return (f["mesh/vertices"][:], f["mesh/edge_vertices"][:], f["mesh/edge_tags"][:], f["growth/time"][:],
+                f["growth/edge"][:], f["energy/time"][:])
+
+
+def bounds(points, weights, bulk, width, samples=2001):
+    x, edge_vertices, tags, times, edges, front_times = read_run(bulk)
+    perforation = tags == 3  # EdgeTag::perforation (include/sdgfrac/mesh/mesh.hpp)
     if len(x) != len(points) or np.abs(x - points).max() > 1e-9:
         raise SystemExit("adaptive_bound.py: the weights are not of the run's mesh")
     order = np.argsort(times)
@@ -61,7 +70,20 @@ def bounds(points, weights, bulk, width, samples=2001):
     return 1.0 / circle.mean(), 1.0 / band.mean(), 1.0 / base_share, front_times[0], front_times[-1]
 
 
+def write_grown(path, bulk):
+    x, edge_vertices, _, times, edges, front_times = read_run(bulk)
+    order = np.argsort(times, kind="stable")
+    with open(path, "w") as out:
+        out.write(f"{front_times[0]!r} {front_times[-1]!r}\n")
+        for i in order:
+            for v in edge_vertices[edges[i]]:
+                out.write(f"{times[i]!r} {x[v, 0]!r} {x[v, 1]!r}\n")
+
+
 def main(argv):
+    if len(argv) == 4 and argv[1] == "--grown":
+        write_grown(argv[2], argv[3])
+        return 0
     if len(argv) < 3:
         print(__doc__)
         return 2

@@ -143,6 +143,7 @@ void validate(const WellboreGeometry& g, const MeshOptions& m) {
 }
 
 double target_edge_length(const WellboreGeometry& g, const MeshOptions& m, const Point& x) {
+  if (m.size_field) return m.size_field(x);
   double grading = m.grading_length > 0 ? m.grading_length : g.domain_size / 2 - g.wellbore_radius;
   double slope = (m.h_max - m.h_min) / grading;
   return std::min(m.h_max, m.h_min + slope * feature_distance(g, x));

@@ -261,6 +261,39 @@ TEST(WellboreMesh, PerturbationSeedChangesTheMeshAndKeepsItsQuality) {
   EXPECT_NEAR(sum, 4.0 - wall_polygon_area(p7), 1e-10);
 }
 
+TEST(WellboreMesh, SizeFieldReplacesTheLinearGrading) {
+  // Fine (3 cm) on the right of x = 0.5, coarse (15 cm) elsewhere. The linear
+  // grading would give 8-15 cm out there (h_min 2 cm at d = 0 to h_max 15 cm
+  // at d = 0.9 m), so edges <= 3 cm on the right can come only from the field.
+  MeshOptions m = coarse_options();
+  m.size_field = [](const Point& x) { return x.x() > 0.5 ? 0.03 : 0.15; };
+  const Mesh mesh = make_wellbore_mesh(WellboreGeometry{}, m);
+  const Mesh graded = make_wellbore_mesh(WellboreGeometry{}, coarse_options());
+  auto longest_edge = [](const Mesh& of, int t) {
+    const auto& tri = of.triangles[t];
+    double longest = 0;
+    for (int i = 0; i < 3; ++i)
+      longest = std::max(longest, (of.vertices[tri[i]] - of.vertices[tri[(i + 1) % 3]]).norm());
+    return longest;
+  };
+  auto right_side = [](const Mesh& of, int t) {
+    const auto& tri = of.triangles[t];
+    return (of.vertices[tri[0]] + of.vertices[tri[1]] + of.vertices[tri[2]]).x() / 3 > 0.5;
+  };
+  double longest_right = 0, graded_longest_right = 0;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    if (right_side(mesh, int(t))) longest_right = std::max(longest_right, longest_edge(mesh, int(t)));
+  for (std::size_t t = 0; t < graded.triangle_count(); ++t)
+    if (right_side(graded, int(t))) graded_longest_right = std::max(graded_longest_right, longest_edge(graded, int(t)));
+  EXPECT_LE(longest_right, 0.03 * (1 + 1e-9));
+  EXPECT_GT(graded_longest_right, 0.06);
+  EXPECT_GE(smallest_angle_deg(mesh), 20.0);
+  double sum = 0;
+  for (double a : mesh.patch_area) sum += a;
+  EXPECT_NEAR(sum, 4.0 - wall_polygon_area(mesh), 1e-10);
+  EXPECT_DOUBLE_EQ(target_edge_length(WellboreGeometry{}, m, Point(0.9, 0.0)), 0.03);
+}
+
 TEST(WellboreMesh, BadInputNamesTheOption) {
   auto expect_refused = [](WellboreGeometry g, MeshOptions m, const std::string& key) {
     try {

@@ -30,6 +30,11 @@ struct MeshOptions {
   /// Give every wall vertex at least three triangles (split_two_triangle_wall_fans):
   /// under a held load the wall stress creeps at a wall vertex with two (docs/mesh.md).
   bool split_wall_fans = true;
+  /// When set, the target edge length h(x) in place of the linear grading
+  /// (target_edge_length): for studies of other gradings, such as a mesh fine
+  /// only along given cracks (tools/adaptive_mesh_cost.cpp). Not a spec key.
+  /// The wall and the perforations are still pre-split at h_min.
+  std::function<double(const Point&)> size_field;
 };
 
 /// Checks the geometry and options; throws InputError naming the option
@@ -64,7 +69,8 @@ struct MeshingStopped : std::runtime_error {
 };
 
 /// Target edge length h(x) at a point: h_min at the wall and tips, linear
-/// growth with distance, h_max far away.
+/// growth with distance, h_max far away; options.size_field(x) when that is
+/// set (validate()'s triangle estimate still assumes the linear grading).
 double target_edge_length(const WellboreGeometry& geometry, const MeshOptions& options, const Point& x);
 
 /// Meshes the domain. Deterministic: identical inputs give identical meshes.

@@ -35,6 +35,22 @@ fracture::RiemannSide side_trace(const sdg::FrontSolution& front, int t, const E
   return {frame.to_local(sigma * frame.n), frame.to_local(Eigen::Vector2d(q[3], q[4])), impedance};
 }
 
+/// The traces of both sides of crack edge e at the point s in [0, 1] along it, on a front.
+std::pair<fracture::RiemannSide, fracture::RiemannSide> point_traces(const mesh::Mesh& mesh,
+                                                                     const sdg::FrontSolution& front, int e, double s,
+                                                                     const Eigen::Vector2d& impedance) {
+  const auto& edge = mesh.edges[static_cast<std::size_t>(e)];
+  const sdg::EdgeFrame frame = sdg::edge_frame(mesh, e);
+  const mesh::Point x = frame.origin + s * frame.length * frame.tangent;
+  return {side_trace(front, edge.triangles[0], barycentric(mesh, edge.triangles[0], x), frame, impedance),
+          side_trace(front, edge.triangles[1], barycentric(mesh, edge.triangles[1], x), frame, impedance)};
+}
+
+Eigen::Vector2d impedance_of(const RealisationSpec& spec) {
+  return {spec.material.density * spec.material.dilatational_speed(),
+          spec.material.density * spec.material.shear_speed()};
+}
+
 bool same_mode(const fracture::DebondedMode& a, const fracture::DebondedMode& b) {
   if (a.mode != b.mode) return false;
   return a.mode != fracture::ContactMode::contact_slip || (a.slip_direction > 0) == (b.slip_direction > 0);
@@ -127,22 +143,26 @@ double QuietJumpPlanner::last_event() const {
   return last;
 }
 
-namespace {
-
-/// Whether a crack point on both fronts has changed its debonded mode.
-bool modes_changed(const fracture::InterfaceState::PointsSnapshot& before,
-                   const fracture::InterfaceState::PointsSnapshot& now) {
+bool QuietJumpPlanner::mode_changed(const fracture::InterfaceState::PointsSnapshot& now,
+                                    const sdg::FrontSolution& front, double t) const {
+  const fracture::InterfaceState& state = cracks_.state();
+  const double tolerance = options_.contact_tolerance * spec_.loading.pressure(t);
+  const Eigen::Vector2d impedance = impedance_of(spec_);
   std::size_t i = 0;
   for (const auto& [e, points] : now) {
-    while (i < before.size() && before[i].first < e) ++i;
-    if (i == before.size() || before[i].first != e) continue;  // a new crack edge: an event of its own
-    for (std::size_t q = 0; q < points.size(); ++q)
-      if (!same_mode(before[i].second[q].mode, points[q].mode)) return true;
+    while (i < previous_.size() && previous_[i].first < e) ++i;
+    if (i == previous_.size() || previous_[i].first != e) continue;  // a new crack edge: an event of its own
+    for (std::size_t q = 0; q < points.size(); ++q) {
+      const fracture::DebondedMode& before = previous_[i].second[q].mode;
+      if (same_mode(before, points[q].mode)) continue;
+      const auto [plus, minus] = point_traces(mesh_, front, e, state.quadrature().points[q], impedance);
+      if (fracture::mode_change_traction(plus, minus, points[q].damage, state.open_traction(e, t),
+                                         state.model().friction, before, points[q].mode) > tolerance)
+        return true;
+    }
   }
   return false;
 }
-
-}  // namespace
 
 QuietJumpPlanner::Sample QuietJumpPlanner::sample(const sdg::ElastodynamicsRun& run, double t) const {
   Sample s{t, run.front(), {}, cracks_.state().snapshot(), 0.0, 0.0};
@@ -168,7 +188,7 @@ bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t
   }
   // A crack point whose debonded mode changed since the last flat front is an event too.
   fracture::InterfaceState::PointsSnapshot points = cracks_.state().snapshot();
-  if (modes_changed(previous_, points)) last_mode_change_ = t;
+  if (mode_changed(points, run.front(), t)) last_mode_change_ = t;
   previous_ = std::move(points);
   const double quiet_from = std::max(last_event(), last_mode_change_) + options_.settle;
   const double slack = 1e-9 * t;
@@ -233,33 +253,25 @@ double QuietJumpPlanner::target(double t_b) const {
   };
   // Contact: the debonded mode of every crack point (contact.hpp) on the
   // extrapolated traces and opening must stay what it is at t_b; a face that
-  // opens or closes, or starts or stops sliding, ends the linear stretch.
+  // opens or closes, or starts or stops sliding, ends the linear stretch once
+  // that moves its traction target by more than the contact tolerance.
   struct FacePoint {
     int edge;
     fracture::RiemannSide plus_a, plus_b, minus_a, minus_b;
-    double opening_a, opening_b;
+    double opening_a, opening_b, damage;
     fracture::DebondedMode now;
   };
   std::vector<FacePoint> faces;
-  const Eigen::Vector2d impedance(spec_.material.density * spec_.material.dilatational_speed(),
-                                  spec_.material.density * spec_.material.shear_speed());
+  const Eigen::Vector2d impedance = impedance_of(spec_);
   const double friction = state.model().friction;
   for (const auto& [e, points_a] : a.points) {
-    const auto& edge = mesh_.edges[static_cast<std::size_t>(e)];
-    if (edge.triangles[1] < 0) continue;
-    const sdg::EdgeFrame frame = sdg::edge_frame(mesh_, e);
+    if (mesh_.edges[static_cast<std::size_t>(e)].triangles[1] < 0) continue;
     const auto& points_b = state.points(e);
     for (std::size_t q = 0; q < points_b.size(); ++q) {
-      const mesh::Point x = frame.origin + state.quadrature().points[q] * frame.length * frame.tangent;
-      const Eigen::Vector3d lp = barycentric(mesh_, edge.triangles[0], x),
-                            lm = barycentric(mesh_, edge.triangles[1], x);
-      FacePoint f{e,
-                  side_trace(a.front, edge.triangles[0], lp, frame, impedance),
-                  side_trace(b.front, edge.triangles[0], lp, frame, impedance),
-                  side_trace(a.front, edge.triangles[1], lm, frame, impedance),
-                  side_trace(b.front, edge.triangles[1], lm, frame, impedance),
-                  points_a[q].jump[0],
-                  points_b[q].jump[0],
+      const double s = state.quadrature().points[q];
+      const auto [plus_a, minus_a] = point_traces(mesh_, a.front, e, s, impedance);
+      const auto [plus_b, minus_b] = point_traces(mesh_, b.front, e, s, impedance);
+      FacePoint f{e, plus_a, plus_b, minus_a, minus_b, points_a[q].jump[0], points_b[q].jump[0], points_b[q].damage,
                   {}};
       f.now = fracture::select_debonded_mode(f.plus_b, f.minus_b, state.open_traction(e, t_b), friction, f.opening_b);
       faces.push_back(f);
@@ -267,13 +279,16 @@ double QuietJumpPlanner::target(double t_b) const {
   }
   auto mode_changes_at = [&](double t) {
     const double k = (t - t_b) / (t_b - t_a);
+    const double tolerance = options_.contact_tolerance * spec_.loading.pressure(t);
     for (const FacePoint& f : faces) {
       fracture::RiemannSide plus = f.plus_b, minus = f.minus_b;  // velocities stay, tractions move
       plus.traction += k * (f.plus_b.traction - f.plus_a.traction);
       minus.traction += k * (f.minus_b.traction - f.minus_a.traction);
       const double opening = f.opening_b + k * (f.opening_b - f.opening_a);
-      if (!same_mode(fracture::select_debonded_mode(plus, minus, state.open_traction(f.edge, t), friction, opening),
-                     f.now))
+      const Eigen::Vector2d open = state.open_traction(f.edge, t);
+      const fracture::DebondedMode then = fracture::select_debonded_mode(plus, minus, open, friction, opening);
+      if (!same_mode(then, f.now) &&
+          fracture::mode_change_traction(plus, minus, f.damage, open, friction, f.now, then) > tolerance)
         return true;
     }
     return false;

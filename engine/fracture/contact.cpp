@@ -125,6 +125,14 @@ InterfaceTargets interface_targets_in_mode(const RiemannSide& plus, const Rieman
   return t;
 }
 
+double mode_change_traction(const RiemannSide& plus, const RiemannSide& minus, double damage,
+                            const Eigen::Vector2d& open_traction, double friction, const DebondedMode& from,
+                            const DebondedMode& to) {
+  const RiemannTarget a = debonded_target_in_mode(plus, minus, open_traction, friction, from);
+  const RiemannTarget b = debonded_target_in_mode(plus, minus, open_traction, friction, to);
+  return damage * (b.traction - a.traction).norm();  // (5): the bonded part is the same in both
+}
+
 sdg::AffineTarget debonded_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,
                                           const Eigen::Vector2d& open_traction, double friction,
                                           const DebondedMode& mode) {

@@ -228,3 +228,24 @@ TEST(LaggedMode, ClosedFormAffineMapEqualsTheTargetsInEveryMode) {
       }
     }
 }
+
+TEST(LaggedMode, ModeChangeTractionIsTheJumpOfTheLawTimesD) {
+  const double mu = 0.5, sn = -1e6, z = rho * cs;
+  const DebondedMode separation{ContactMode::separation, 0.0}, stick{ContactMode::contact_stick, 0.0},
+      slip{ContactMode::contact_slip, 1.0};
+  // Just past the cone's edge (SlipSwitchesToStickExactlyAtTheConeEdge): the
+  // stick traction is 1.01 mu |s_n|, the slip one mu |s_n|.
+  const double w_edge = 2 * mu * std::abs(sn) / z;
+  const auto p = side({sn, 0}, {0, 0}), m = side({sn, 0}, {0, 1.01 * w_edge});
+  EXPECT_NEAR(mode_change_traction(p, m, 0.5, Vector2d::Zero(), mu, stick, slip), 0.5 * 0.01 * mu * std::abs(sn), 1e-6);
+  EXPECT_EQ(mode_change_traction(p, m, 0.5, Vector2d::Zero(), mu, slip, slip), 0.0);
+  // Identical sides at rest under compression and shear: stick carries the
+  // traces' traction, separation the open faces' S = 0.
+  const auto q = side({-5e6, 0.5e6}, {0, 0});
+  EXPECT_NEAR(mode_change_traction(q, q, 0.8, Vector2d::Zero(), mu, stick, separation), 0.8 * std::hypot(5e6, 0.5e6),
+              1e-6);
+  EXPECT_EQ(mode_change_traction(q, q, 0.0, Vector2d::Zero(), mu, stick, separation), 0.0);  // intact: bonded
+  // At zero contact pressure separation and slip agree (the law is continuous there).
+  const auto r = side({0, 1e6}, {0, 0});
+  EXPECT_NEAR(mode_change_traction(r, r, 1.0, Vector2d::Zero(), mu, separation, slip), 0.0, 1e-6);
+}

@@ -8,7 +8,7 @@
 // those rates from the run itself: least-squares slopes over the flat fronts
 // (every `interval`) of a window at least `window` long that starts `settle`
 // after the last event (a growth, an edge becoming fully damaged, a crack
-// point changing its debonded mode, a jump's landing). It predicts from them
+// point changing its debonded mode by more than a tolerance, a jump's landing). It predicts from them
 // the next event: growth (rule (8) at every vertex, CrackGrowth::would_grow,
 // on the extrapolated vertex stresses) or a change of the debonded mode of a crack point (a face
 // opening, closing, starting or stopping to slide: select_debonded_mode on
@@ -55,6 +55,11 @@ struct QuietJumpOptions {
   double lead = 0;               ///< T: the run continues this long before the predicted growth
   double min_jump = 0;           ///< 2 T: shorter jumps are not taken
   double max_damage_step = 0.1;  ///< largest rise of D at a point over one jump
+  /// A crack point's change of debonded mode is an event when it moves the
+  /// point's traction target (5) by more than this times p(t)
+  /// (fracture::mode_change_traction); smaller changes are a point
+  /// crossing a boundary of the contact law, where the law is continuous.
+  double contact_tolerance = 0.01;
 };
 QuietJumpOptions quiet_jump_options(const RealisationSpec& spec);
 
@@ -108,6 +113,10 @@ class QuietJumpPlanner {
   };
   Sample sample(const sdg::ElastodynamicsRun& run, double t) const;
   double last_event() const;
+  /// Whether a crack point of `now` (the current flat front, at t) changed its
+  /// debonded mode since previous_ by more than the contact tolerance.
+  bool mode_changed(const fracture::InterfaceState::PointsSnapshot& now, const sdg::FrontSolution& front,
+                    double t) const;
   /// The time to jump to from the current front b (t_b): <= t_b when no jump.
   double target(double t_b) const;
 

@@ -94,6 +94,19 @@ InterfaceTargets interface_targets_in_mode(const RiemannSide& plus, const Rieman
                                            const Eigen::Vector2d& open_traction, double friction,
                                            const DebondedMode& mode);
 
+/// How far the macroscopic traction target (5) of an interface point moves
+/// when its debonded mode changes from `from` to `to` at the same traces:
+/// |s*_to - s*_from| = D |s_D,to - s_D,from|. By the characteristics each
+/// side's velocity target moves by that over its impedance. The Coulomb
+/// contact law is continuous in the traces at its mode boundaries
+/// (separation to slip at zero contact pressure, slip to stick at the cone's
+/// edge), so a point that only crosses a boundary moves little; a gap that
+/// closes under pressure, or a crack that opens under shear, moves by the
+/// jump of the law.
+double mode_change_traction(const RiemannSide& plus, const RiemannSide& minus, double damage,
+                            const Eigen::Vector2d& open_traction, double friction, const DebondedMode& from,
+                            const DebondedMode& to);
+
 /// The affine map of debonded_target_in_mode (closed form: affine_target.hpp
 /// for separation and stick, the cone edge for slip).
 sdg::AffineTarget debonded_affine_in_mode(const Eigen::Vector2d& z_plus, const Eigen::Vector2d& z_minus,

@@ -186,7 +186,7 @@ bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t
     window_.clear();
     return false;
   }
-  // A crack point whose debonded mode changed since the last flat front is an event too.
+  // A crack point whose debonded mode changed since the last flat front, by more than the tolerance, is an event too.
   fracture::InterfaceState::PointsSnapshot points = cracks_.state().snapshot();
   if (mode_changed(points, run.front(), t)) last_mode_change_ = t;
   previous_ = std::move(points);

@@ -8,12 +8,13 @@
 // those rates from the run itself: least-squares slopes over the flat fronts
 // (every `interval`) of a window at least `window` long that starts `settle`
 // after the last event (a growth, an edge becoming fully damaged, a crack
-// point changing its debonded mode by more than a tolerance, a jump's landing). It predicts from them
-// the next event: growth (rule (8) at every vertex, CrackGrowth::would_grow,
-// on the extrapolated vertex stresses) or a change of the debonded mode of a crack point (a face
-// opening, closing, starting or stopping to slide: select_debonded_mode on
-// the extrapolated traces and opening), on a grid of lead / 4, and continues
-// the run `lead` before it from the extrapolated state:
+// point changing its debonded mode by more than a tolerance, a jump's
+// landing). It predicts from them the next event: growth (rule (8) at every
+// vertex, CrackGrowth::would_grow, on the extrapolated vertex stresses) or a
+// change of the debonded mode of a crack point larger than the tolerance (a
+// face opening, closing, starting or stopping to slide: select_debonded_mode
+// on the extrapolated traces and opening), on a grid of lead / 4, and
+// continues the run `lead` before it from the extrapolated state:
 //
 //   sigma(t) = sigma(t_b) + (t - t_b) d sigma / dt    stresses (the fitted slopes)
 //   v(t) = v(t_b)                                     velocities (constant on the ramp)

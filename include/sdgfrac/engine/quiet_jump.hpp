@@ -60,7 +60,7 @@ struct QuietJumpOptions {
   /// point's traction target (5) by more than this times p(t)
   /// (fracture::mode_change_traction); smaller changes are a point
   /// crossing a boundary of the contact law, where the law is continuous.
-  double contact_tolerance = 0.01;
+  double contact_tolerance = 0.001;
 };
 QuietJumpOptions quiet_jump_options(const RealisationSpec& spec);
 

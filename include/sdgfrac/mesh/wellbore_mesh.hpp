@@ -34,7 +34,7 @@ struct MeshOptions {
   /// (target_edge_length): for studies of other gradings, such as a mesh fine
   /// only along given cracks (tools/adaptive_mesh_cost.cpp). Not a spec key.
   /// The wall and the perforations are still pre-split at h_min.
-  std::function<double(const Point&)> size_field;
+  std::function<double(const Point&)> size_field{};
 };
 
 /// Checks the geometry and options; throws InputError naming the option

@@ -60,7 +60,11 @@ struct QuietJumpOptions {
   /// point's traction target (5) by more than this times p(t)
   /// (fracture::mode_change_traction); smaller changes are a point
   /// crossing a boundary of the contact law, where the law is continuous.
-  double contact_tolerance = 0.001;
+  /// 0: every change that moves it at all (the planner before the tolerance,
+  /// bit for bit on the traced run). 0.001 gains 11-22 % of the tetrahedra
+  /// but moved the breakdown of default-mesh seed 2 by +2.9 %, so it is not
+  /// the default (docs/quiet-jump.md, "A mechanical rule for the contact events").
+  double contact_tolerance = 0.0;
 };
 QuietJumpOptions quiet_jump_options(const RealisationSpec& spec);
 

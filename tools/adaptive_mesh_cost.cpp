@@ -62,16 +62,20 @@ double tetrahedra_rate(const mesh::Mesh& mesh, double pitch_time, double c_d, do
   return tetrahedra / pitch_time;
 }
 
+/// A grown crack vertex y and the default mesh's h_def(y) there.
+struct FinePoint {
+  mesh::Point y;
+  double h;
+};
+
 /// The size field of the header comment for the crack vertices `fine`.
-double adaptive_size(const mesh::WellboreGeometry& g, const mesh::MeshOptions& def,
-                     const std::vector<mesh::Point>& fine, double band, double rate, double r_nucleation,
-                     const mesh::Point& x) {
+double adaptive_size(const mesh::WellboreGeometry& g, const mesh::MeshOptions& def, const std::vector<FinePoint>& fine,
+                     double band, double rate, double r_nucleation, const mesh::Point& x) {
   const double h_def = mesh::target_edge_length(g, def, x);
   const double r = x.norm();
   double h =
       r <= r_nucleation ? h_def : mesh::target_edge_length(g, def, x * (r_nucleation / r)) + rate * (r - r_nucleation);
-  for (const mesh::Point& y : fine)
-    h = std::min(h, mesh::target_edge_length(g, def, y) + rate * std::max(0.0, (x - y).norm() - band));
+  for (const FinePoint& f : fine) h = std::min(h, f.h + rate * std::max(0.0, (x - f.y).norm() - band));
   return std::max(h_def, std::min(def.h_max, h));
 }
 
@@ -117,12 +121,13 @@ int main(int argc, char** argv) {
               t1 * 1e3);
   std::printf("# from [ms]  grown vertices  triangles  smallest angle  M tetrahedra per ms  share of the default\n");
 
-  std::vector<mesh::Point> fine;
+  std::vector<FinePoint> fine;
   double cost = 0, from = t0;
   std::size_t next = 0;
   while (true) {
     // The crack set from `from` on: every vertex grown before from + merge.
-    while (next < grown.size() && grown[next].t < from + merge) fine.push_back(grown[next++].x);
+    for (; next < grown.size() && grown[next].t < from + merge; ++next)
+      fine.push_back({grown[next].x, mesh::target_edge_length(geometry, def, grown[next].x)});
     mesh::MeshOptions options = def;
     options.size_field = [&](const mesh::Point& x) {
       return adaptive_size(geometry, def, fine, band, rate, r_nucleation, x);

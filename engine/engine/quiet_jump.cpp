@@ -35,15 +35,29 @@ fracture::RiemannSide side_trace(const sdg::FrontSolution& front, int t, const E
   return {frame.to_local(sigma * frame.n), frame.to_local(Eigen::Vector2d(q[3], q[4])), impedance};
 }
 
-/// The traces of both sides of crack edge e at the point s in [0, 1] along it, on a front.
-std::pair<fracture::RiemannSide, fracture::RiemannSide> point_traces(const mesh::Mesh& mesh,
-                                                                     const sdg::FrontSolution& front, int e, double s,
-                                                                     const Eigen::Vector2d& impedance) {
+/// Where a crack point lies: its edge's frame and its barycentric coordinates
+/// in the triangles on either side (geometry only, the same on every front).
+struct CrackPointPlace {
+  sdg::EdgeFrame frame;
+  int plus_triangle, minus_triangle;
+  Eigen::Vector3d plus_lambda, minus_lambda;
+};
+
+/// The place of the point s in [0, 1] along crack edge e.
+CrackPointPlace crack_point_place(const mesh::Mesh& mesh, int e, double s) {
   const auto& edge = mesh.edges[static_cast<std::size_t>(e)];
   const sdg::EdgeFrame frame = sdg::edge_frame(mesh, e);
   const mesh::Point x = frame.origin + s * frame.length * frame.tangent;
-  return {side_trace(front, edge.triangles[0], barycentric(mesh, edge.triangles[0], x), frame, impedance),
-          side_trace(front, edge.triangles[1], barycentric(mesh, edge.triangles[1], x), frame, impedance)};
+  return {frame, edge.triangles[0], edge.triangles[1], barycentric(mesh, edge.triangles[0], x),
+          barycentric(mesh, edge.triangles[1], x)};
+}
+
+/// The traces of both sides of a crack point on a front.
+std::pair<fracture::RiemannSide, fracture::RiemannSide> point_traces(const CrackPointPlace& at,
+                                                                     const sdg::FrontSolution& front,
+                                                                     const Eigen::Vector2d& impedance) {
+  return {side_trace(front, at.plus_triangle, at.plus_lambda, at.frame, impedance),
+          side_trace(front, at.minus_triangle, at.minus_lambda, at.frame, impedance)};
 }
 
 Eigen::Vector2d impedance_of(const RealisationSpec& spec) {
@@ -155,7 +169,8 @@ bool QuietJumpPlanner::mode_changed(const fracture::InterfaceState::PointsSnapsh
     for (std::size_t q = 0; q < points.size(); ++q) {
       const fracture::DebondedMode& before = previous_[i].second[q].mode;
       if (same_mode(before, points[q].mode)) continue;
-      const auto [plus, minus] = point_traces(mesh_, front, e, state.quadrature().points[q], impedance);
+      const auto [plus, minus] =
+          point_traces(crack_point_place(mesh_, e, state.quadrature().points[q]), front, impedance);
       if (fracture::mode_change_traction(plus, minus, points[q].damage, state.open_traction(e, t),
                                          state.model().friction, before, points[q].mode) > tolerance)
         return true;
@@ -268,9 +283,9 @@ double QuietJumpPlanner::target(double t_b) const {
     if (mesh_.edges[static_cast<std::size_t>(e)].triangles[1] < 0) continue;
     const auto& points_b = state.points(e);
     for (std::size_t q = 0; q < points_b.size(); ++q) {
-      const double s = state.quadrature().points[q];
-      const auto [plus_a, minus_a] = point_traces(mesh_, a.front, e, s, impedance);
-      const auto [plus_b, minus_b] = point_traces(mesh_, b.front, e, s, impedance);
+      const CrackPointPlace at = crack_point_place(mesh_, e, state.quadrature().points[q]);
+      const auto [plus_a, minus_a] = point_traces(at, a.front, impedance);
+      const auto [plus_b, minus_b] = point_traces(at, b.front, impedance);
       FacePoint f{e, plus_a, plus_b, minus_a, minus_b, points_a[q].jump[0], points_b[q].jump[0], points_b[q].damage,
                   {}};
       f.now = fracture::select_debonded_mode(f.plus_b, f.minus_b, state.open_traction(e, t_b), friction, f.opening_b);

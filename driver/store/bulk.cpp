@@ -34,7 +34,8 @@ void check_sizes(const BulkData& b) {
                   (b.crack_damaged_at.empty() || b.crack_damaged_at.size() == k) && b.crack_perforation.size() == k &&
                   b.energy_input_work.size() == b.energy_time.size() &&
                   b.energy_kinetic.size() == b.energy_time.size() && b.energy_strain.size() == b.energy_time.size() &&
-                  b.energy_dissipated.size() == b.energy_time.size() && growth_sizes_agree(b);
+                  b.energy_dissipated.size() == b.energy_time.size() && growth_sizes_agree(b) &&
+                  b.jump_limit.size() == b.jump_time.size() && b.jump_landing.size() == b.jump_time.size();
   if (!ok) throw std::runtime_error("bulk data: inconsistent array sizes");
   check_field_sizes(b);
 }
@@ -130,6 +131,11 @@ std::string write_bulk_files(const fs::path& store_dir, std::int64_t realisation
     f.write("/growth/crack_angle", std::span<const double>(b.growth_crack_angle), {g});
     f.write("/growth/misalignment", std::span<const double>(b.growth_misalignment), {g});
     f.write("/growth/effective_stress", std::span<const double>(b.growth_effective_stress), {g});
+    if (const std::size_t j = b.jump_time.size(); j > 0) {
+      f.write("/quiet_jump/time", std::span<const double>(b.jump_time), {j});
+      f.write("/quiet_jump/limit", std::span<const std::int32_t>(b.jump_limit), {j});
+      f.write("/quiet_jump/landing", std::span<const double>(b.jump_landing), {j});
+    }
     write_fields(f, b);
     f.write_attribute("/", "realisation_id", static_cast<double>(realisation_id));
     f.write_attribute("/", "design_point_id", static_cast<double>(design_point_id));

@@ -50,6 +50,11 @@ BulkData bulk_from_result(const RealisationResult& result) {
     b.growth_misalignment.push_back(g.misalignment);
     b.growth_effective_stress.push_back(g.effective_stress);
   }
+  for (const JumpDecision& d : result.jump_decisions) {
+    b.jump_time.push_back(d.time);
+    b.jump_limit.push_back(static_cast<std::int32_t>(d.limit));
+    b.jump_landing.push_back(d.landing);
+  }
   b.fields = result.field_snapshots;
   return b;
 }
@@ -195,6 +200,9 @@ std::vector<char> encode(const Outcome& o) {
     for (const auto* v : {&b.growth_edge, &b.growth_vertex, &b.growth_from_vertex, &b.growth_at_tip}) w.put(*v);
     for (const auto* v : {&b.growth_time, &b.growth_crack_angle, &b.growth_misalignment, &b.growth_effective_stress})
       w.put(*v);
+    w.put(b.jump_time);
+    w.put(b.jump_limit);
+    w.put(b.jump_landing);
     w.put<std::uint64_t>(b.fields.size());
     for (const FieldSnapshot& f : b.fields) w.put(f);
   }
@@ -251,6 +259,9 @@ Outcome decode(std::span<const char> bytes) {
       *v = r.get_vector<std::int32_t>();
     for (auto* v : {&b.growth_time, &b.growth_crack_angle, &b.growth_misalignment, &b.growth_effective_stress})
       *v = r.get_vector<double>();
+    b.jump_time = r.get_vector<double>();
+    b.jump_limit = r.get_vector<std::int32_t>();
+    b.jump_landing = r.get_vector<double>();
     const auto ns = r.get<std::uint64_t>();
     if (ns > bytes.size()) throw std::runtime_error("outcome message: bad snapshot count");
     for (std::uint64_t i = 0; i < ns; ++i) b.fields.push_back(r.get_field_snapshot());

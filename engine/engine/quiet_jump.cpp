@@ -148,12 +148,14 @@ std::vector<double> QuietJumpPlanner::flat_times(double start, double end) const
   return times;
 }
 
-double QuietJumpPlanner::last_event() const {
-  double last = segment_start_;  // a jump's landing counts as an event: its own transient must settle
-  for (const GrowthEvent& e : growth_.events()) last = std::max(last, e.time);
+QuietJumpPlanner::Event QuietJumpPlanner::last_event() const {
+  Event last{segment_start_, JumpLimit::settle_landing};  // a landing is an event: its own transient must settle
+  for (const GrowthEvent& e : growth_.events())
+    if (e.time > last.time) last = {e.time, JumpLimit::settle_growth};
   const fracture::InterfaceState& state = cracks_.state();
   for (int e : cracks_.crack_set().crack_edges())
-    if (const double d = state.damaged_at(e); std::isfinite(d)) last = std::max(last, d);
+    if (const double d = state.damaged_at(e); std::isfinite(d) && d > last.time)
+      last = {d, JumpLimit::settle_full_damage};
   return last;
 }
 
@@ -205,28 +207,44 @@ bool QuietJumpPlanner::on_flat_front(const sdg::ElastodynamicsRun& run, double t
   fracture::InterfaceState::PointsSnapshot points = cracks_.state().snapshot();
   if (mode_changed(points, run.front(), t)) last_mode_change_ = t;
   previous_ = std::move(points);
-  const double quiet_from = std::max(last_event(), last_mode_change_) + options_.settle;
+  const Event event = last_event();
+  const bool contact = last_mode_change_ > event.time;
+  const double quiet_from = (contact ? last_mode_change_ : event.time) + options_.settle;
   const double slack = 1e-9 * t;
   if (t < quiet_from - slack || (!window_.empty() && window_.front().time < quiet_from - slack)) window_.clear();
-  if (t < quiet_from - slack) return false;
+  if (t < quiet_from - slack) {
+    decisions_.push_back({t, contact ? JumpLimit::settle_contact : event.settle});
+    return false;
+  }
   window_.push_back(sample(run, t));
   // A long quiet stretch with an event predicted close ahead: the window
   // slides, at most three times its length (memory: one front per sample).
   while (window_.size() > 2 && window_.back().time - window_[1].time >= 3 * options_.window - slack)
     window_.erase(window_.begin());
-  if (t - window_.front().time < options_.window - slack) return false;
-  const double to = target(t);
-  if (to - t < options_.min_jump) return false;
-  target_ = to;
+  if (t - window_.front().time < options_.window - slack) {
+    decisions_.push_back({t, JumpLimit::window});
+    return false;
+  }
+  const Target to = target(t);
+  if (to.time - t < options_.min_jump) {
+    decisions_.push_back({t, to.limit});
+    return false;
+  }
+  decisions_.push_back({t, to.limit, to.time});
+  target_ = to.time;
   return true;
 }
 
-double QuietJumpPlanner::target(double t_b) const {
+QuietJumpPlanner::Target QuietJumpPlanner::target(double t_b) const {
   const Sample& a = window_.front();
   const Sample& b = window_.back();
   const double t_a = a.time;
   // The run goes on for `lead` at least before the end and each snapshot (it must reach them).
   double horizon = std::min(spec_.loading.ramp_time, spec_.numerics.end_time - options_.lead);
+  JumpLimit limit = JumpLimit::horizon;
+  auto lower = [&horizon, &limit](double to, JumpLimit why) {
+    if (to < horizon) horizon = to, limit = why;
+  };
   for (double s : spec_.output.snapshot_times)
     if (s > t_b) horizon = std::min(horizon, s - options_.lead);
   // Damage: no edge may reach fully_damaged within `lead` of the landing, no
@@ -244,11 +262,12 @@ double QuietJumpPlanner::target(double t_b) const {
       const double rate = (pb[q].damage - (*pa)[q].damage) / (t_b - t_a);
       mean += weights[q] * pb[q].damage;
       mean_rate += weights[q] * rate;
-      if (rate > 0) horizon = std::min(horizon, t_b + options_.max_damage_step / rate);
+      if (rate > 0) lower(t_b + options_.max_damage_step / rate, JumpLimit::damage_step);
     }
-    if (mean_rate > 0) horizon = std::min(horizon, t_b + (fracture::fully_damaged - mean) / mean_rate - options_.lead);
+    if (mean_rate > 0)
+      lower(t_b + (fracture::fully_damaged - mean) / mean_rate - options_.lead, JumpLimit::full_damage_ahead);
   }
-  if (horizon - t_b < options_.min_jump) return t_b;
+  if (horizon - t_b < options_.min_jump) return {t_b, limit};
   // Growth: rule (8) at every vertex on the extrapolated stress, on a grid
   // of lead / 4; the landing
   // is `lead` before the last grid time without growth. The stress rates are
@@ -308,15 +327,16 @@ double QuietJumpPlanner::target(double t_b) const {
     }
     return false;
   };
-  if (grows_at(t_b)) return t_b;  // a request is pending already (the tip-speed limit holds it back)
+  if (grows_at(t_b)) return {t_b, JumpLimit::pending_growth};  // the tip-speed limit holds a request back
   const double step = 0.25 * options_.lead;
   double quiet = t_b;  // the last grid time without an event
   while (quiet < horizon) {
     const double next = std::min(quiet + step, horizon);
-    if (grows_at(next) || mode_changes_at(next)) return std::min(horizon, quiet - options_.lead);
+    if (grows_at(next)) return {std::min(horizon, quiet - options_.lead), JumpLimit::growth_ahead};
+    if (mode_changes_at(next)) return {std::min(horizon, quiet - options_.lead), JumpLimit::contact_ahead};
     quiet = next;
   }
-  return horizon;
+  return {horizon, limit};
 }
 
 QuietJumpPlanner::Landing QuietJumpPlanner::land(const sdg::ElastodynamicsRun& run) {

@@ -201,6 +201,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   m.stop_reason = static_cast<int>(run->ended_by_stop_rule() ? stop_rules.record().reason : StopReason::end_time);
   m.quiet_jumps = jump.jumps();
   m.jumped_time = jump.jumped_time();
+  result.jump_decisions = jump.decisions();
   const sdg::FrontEnergy final_energy = run->energy();
   m.kinetic_energy = final_energy.kinetic;
   m.strain_energy = final_energy.strain - initial.strain;

@@ -202,6 +202,9 @@ TEST(Store, OutcomeSurvivesTheMpiEncodingUnchanged) {
   b.growth_crack_angle = {0.5};
   b.growth_misalignment = {0.1};
   b.growth_effective_stress = {3.1e6};
+  b.jump_time = {1e-6, 2e-6};
+  b.jump_limit = {4, 6};
+  b.jump_landing = {-1.0, 5e-6};
   o.bulk = b;
   const auto bytes = encode(o);
   const auto back = decode(bytes);
@@ -217,6 +220,9 @@ TEST(Store, OutcomeSurvivesTheMpiEncodingUnchanged) {
   EXPECT_EQ(back.bulk->growth_from_vertex, b.growth_from_vertex);
   EXPECT_EQ(back.bulk->growth_misalignment, b.growth_misalignment);
   EXPECT_EQ(back.bulk->growth_effective_stress, b.growth_effective_stress);
+  EXPECT_EQ(back.bulk->jump_time, b.jump_time);
+  EXPECT_EQ(back.bulk->jump_limit, b.jump_limit);
+  EXPECT_EQ(back.bulk->jump_landing, b.jump_landing);
   std::vector<char> truncated(bytes.begin(), bytes.end() - 3);
   EXPECT_THROW(decode(truncated), std::runtime_error);
 }
@@ -243,6 +249,9 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   b.growth_crack_angle = {2.0};
   b.growth_misalignment = {0.2};
   b.growth_effective_stress = {2.5e6};
+  b.jump_time = {1e-6, 2e-6, 3e-6};
+  b.jump_limit = {2, 4, 10};
+  b.jump_landing = {-1.0, -1.0, 9e-6};
   const auto rel = write_bulk(dir, 7, 3, b);
   EXPECT_EQ(rel, "bulk/realisation_7.h5");
   sdgfrac::io::Hdf5File f(dir / rel, sdgfrac::io::Hdf5File::Mode::read_only);
@@ -261,6 +270,9 @@ TEST(Store, BulkFileHasTheContractLayoutAndXdmfReferencesIt) {
   EXPECT_EQ(f.read_int32("/growth/from_vertex"), b.growth_from_vertex);
   EXPECT_EQ(f.read_doubles("/growth/misalignment"), b.growth_misalignment);
   EXPECT_EQ(f.read_doubles("/growth/time"), b.growth_time);
+  EXPECT_EQ(f.read_doubles("/quiet_jump/time"), b.jump_time);
+  EXPECT_EQ(f.read_int32("/quiet_jump/limit"), b.jump_limit);
+  EXPECT_EQ(f.read_doubles("/quiet_jump/landing"), b.jump_landing);
   EXPECT_EQ(f.read_double_attribute("/", "realisation_id"), 7);
   EXPECT_EQ(f.read_double_attribute("/", "design_point_id"), 3);
   std::ifstream x(dir / "bulk/realisation_7.xdmf");

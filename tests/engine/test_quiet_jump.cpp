@@ -169,3 +169,58 @@ TEST(QuietJump, JumpedRunIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(one.metrics.input_work, two.metrics.input_work);
   EXPECT_EQ(one.field_snapshots.back().fields.vertex.stress, two.field_snapshots.back().fields.vertex.stress);
 }
+
+TEST(QuietJump, DecisionsFollowThePlannersTimingsAndAddUpToItsJumps) {
+  // The planner's record (jump_decision.hpp) against the rules of
+  // quiet_jump.hpp, on the crack-free ramp: nothing grows or damages, so
+  // only the start's and the landings' settle, the contact changes of the
+  // perforation faces, the window and the horizon (or a contact change
+  // ahead) may limit a front; the jumps it records are the ones taken.
+  RealisationSpec spec = crack_free_ramp();
+  spec.numerics.quiet_jump = QuietJump::on;
+  const QuietJumpOptions o = quiet_jump_options(spec);
+  const RealisationResult r = run_realisation(spec);
+  const std::vector<JumpDecision>& d = r.jump_decisions;
+  ASSERT_GE(r.metrics.quiet_jumps, 1);
+  ASSERT_FALSE(d.empty());
+  int jumps = 0;
+  double window_from = -1;                           // the window's first front, -1 while settling
+  double jumped = 0, anchor = r.metrics.start_time;  // the start or the last landing
+  const double slack = 1e-12;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << "decision " << i << " at " << d[i].time << " s: " << to_string(d[i].limit));
+    EXPECT_GT(d[i].time, anchor);
+    EXPECT_LT(d[i].time, spec.loading.ramp_time);
+    if (i > 0) {
+      EXPECT_GT(d[i].time, d[i - 1].time);
+    }
+    // Within `settle` of the start or a landing, the front settles.
+    if (d[i].time < anchor + o.settle - slack) {
+      EXPECT_TRUE(d[i].limit == JumpLimit::settle_landing || d[i].limit == JumpLimit::settle_contact);
+    }
+    const JumpLimit l = d[i].limit;
+    EXPECT_TRUE(l == JumpLimit::settle_landing || l == JumpLimit::settle_contact || l == JumpLimit::window ||
+                l == JumpLimit::contact_ahead || l == JumpLimit::horizon);
+    // The window starts at the first quiet front and must span `window` before a decision.
+    const bool settling = l == JumpLimit::settle_landing || l == JumpLimit::settle_contact;
+    if (settling) window_from = -1;
+    if (!settling && window_from < 0) window_from = d[i].time;
+    if (l == JumpLimit::window) {
+      EXPECT_LT(d[i].time - window_from, o.window);
+    } else if (!settling) {
+      EXPECT_GE(d[i].time - window_from, o.window - 1e-9 * d[i].time);
+    }
+    if (d[i].landing >= 0) {
+      ++jumps;
+      EXPECT_GE(d[i].landing - d[i].time, o.min_jump - slack);
+      EXPECT_NE(l, JumpLimit::window);
+      jumped += d[i].landing - d[i].time;
+      anchor = d[i].landing;
+      window_from = -1;
+    }
+  }
+  EXPECT_EQ(jumps, r.metrics.quiet_jumps);
+  EXPECT_NEAR(jumped, r.metrics.jumped_time, 1e-12);
+  // The run's start is a landing: its first front settles.
+  EXPECT_EQ(d.front().limit, JumpLimit::settle_landing);
+}

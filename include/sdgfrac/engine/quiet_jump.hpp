@@ -32,6 +32,7 @@
 #include <optional>
 #include <vector>
 
+#include "sdgfrac/engine/jump_decision.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/fracture/crack_growth.hpp"
@@ -107,6 +108,8 @@ class QuietJumpPlanner {
 
   int jumps() const { return jumps_; }
   double jumped_time() const { return jumped_; }  ///< simulated time skipped [s]
+  /// One per flat front the planner looked at before t_r and the breakdown, in order.
+  const std::vector<JumpDecision>& decisions() const { return decisions_; }
 
  private:
   struct Sample {
@@ -117,13 +120,21 @@ class QuietJumpPlanner {
     double wall_work = 0, other_work = 0;  ///< the run's boundary work on pressure-loaded edges and the rest
   };
   Sample sample(const sdg::ElastodynamicsRun& run, double t) const;
-  double last_event() const;
+  struct Event {
+    double time;
+    JumpLimit settle;  ///< settle_growth, settle_full_damage or settle_landing
+  };
+  /// The last growth, full damage or landing (or the run's start).
+  Event last_event() const;
   /// Whether a crack point of `now` (the current flat front, at t) changed its
   /// debonded mode since previous_ by more than the contact tolerance.
   bool mode_changed(const fracture::InterfaceState::PointsSnapshot& now, const sdg::FrontSolution& front,
                     double t) const;
-  /// The time to jump to from the current front b (t_b): <= t_b when no jump.
-  double target(double t_b) const;
+  struct Target {
+    double time;      ///< the time to jump to from the current front b (t_b): <= t_b when no jump
+    JumpLimit limit;  ///< what set it
+  };
+  Target target(double t_b) const;
 
   const RealisationSpec& spec_;
   const mesh::Mesh& mesh_;
@@ -140,6 +151,7 @@ class QuietJumpPlanner {
   std::optional<double> target_;
   int jumps_ = 0;
   double jumped_ = 0;
+  std::vector<JumpDecision> decisions_;
 };
 
 }  // namespace sdgfrac

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sdgfrac/engine/field_snapshot.hpp"
+#include "sdgfrac/engine/jump_decision.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/fracture/crack_network.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
@@ -85,6 +86,8 @@ struct RealisationResult {
   /// end time, in order (field_recorder.hpp); empty otherwise.
   std::vector<FieldSnapshot> field_snapshots;
   std::string quasi_static_note;  ///< why the run did (not) start quasi-statically ("" when not requested)
+  /// With numerics.quiet_jump: the planner's decision on each of its flat fronts (jump_decision.hpp).
+  std::vector<JumpDecision> jump_decisions;
 };
 
 /// Receives progress and may stop a run (wall-time limits, cancellation).

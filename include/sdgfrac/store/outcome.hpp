@@ -33,6 +33,11 @@ struct BulkData {
   // Crack-edge creation events (RealisationResult::growth_events), G each.
   std::vector<std::int32_t> growth_edge, growth_vertex, growth_from_vertex, growth_at_tip;
   std::vector<double> growth_time, growth_crack_angle, growth_misalignment, growth_effective_stress;
+  // The quiet-stretch jump's decisions (RealisationResult::jump_decisions; /quiet_jump
+  // in the HDF5, written when there are any), J each: the front, what limited it
+  // (JumpLimit's code), the jump's landing or -1.
+  std::vector<double> jump_time, jump_landing;
+  std::vector<std::int32_t> jump_limit;
   /// Field snapshots (RealisationResult::field_snapshots; /fields in the HDF5), empty without output.fields.
   std::vector<FieldSnapshot> fields;
 };

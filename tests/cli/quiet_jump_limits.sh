@@ -36,11 +36,12 @@ work = sys.argv[2]
 m = json.load(open(work + "/on.json"))
 with h5py.File(work + "/on/bulk/realisation_0.h5", "r") as f:
     t, l, to = f["quiet_jump/time"][:], f["quiet_jump/limit"][:], f["quiet_jump/landing"][:]
-held, landed, jumps = jump_limits.shares(t, l, to)
+held, landed, jumps, after = jump_limits.shares(t, l, to)
 assert m["quiet_jumps"] >= 1, m["quiet_jumps"]
 assert jumps == m["quiet_jumps"], (jumps, m["quiet_jumps"])
 assert abs(sum(landed.values()) - m["jumped_time"]) < 1e-12, (sum(landed.values()), m["jumped_time"])
 assert abs(sum(held.values()) - (t[-1] - t[0] - m["jumped_time"])) < 1e-12
+assert abs(sum(after.values()) - held["window"]) < 1e-12, (after, held["window"])
 assert all(t[i] < t[i + 1] for i in range(len(t) - 1))
 assert set(l) <= set(range(len(jump_limits.LIMITS))), set(l)
 print("ok: the record's", jumps, "jumps are the run's")

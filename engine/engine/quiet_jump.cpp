@@ -246,7 +246,7 @@ QuietJumpPlanner::Target QuietJumpPlanner::target(double t_b) const {
     if (to < horizon) horizon = to, limit = why;
   };
   for (double s : spec_.output.snapshot_times)
-    if (s > t_b) horizon = std::min(horizon, s - options_.lead);
+    if (s > t_b) lower(s - options_.lead, JumpLimit::horizon);
   // Damage: no edge may reach fully_damaged within `lead` of the landing, no
   // point may rise by more than max_damage_step.
   const fracture::InterfaceState& state = cracks_.state();

@@ -23,7 +23,6 @@ enum class JumpLimit : std::int32_t {
   full_damage_ahead = 9,   ///< a crack edge's mean D would reach fully_damaged
   horizon = 10,            ///< t_r, the end time or a snapshot time
 };
-inline constexpr int jump_limit_count = 11;
 
 /// The name of a limit, as docs/quiet-jump.md writes it ("settle_growth", ...).
 const char* to_string(JumpLimit limit);

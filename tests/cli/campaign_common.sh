@@ -92,4 +92,10 @@ campaign_scratch() {
   fail=0
 }
 
+# PY: a python with h5py (SDGFRAC_PYTHON, else /usr/bin/python3); without one the test is skipped.
+need_h5py() {
+  PY=${SDGFRAC_PYTHON:-/usr/bin/python3}
+  if ! "$PY" -c "import h5py" 2>/dev/null; then echo "SKIP: no python with h5py"; exit 0; fi
+}
+
 return 0 2>/dev/null || exit 0

@@ -9,12 +9,10 @@
 # record. The run is the crack-free ramp of QuietJump.* (tests/engine/test_quiet_jump.cpp).
 # Usage: quiet_jump_limits.sh <sdgfrac> <source-dir>   (SDGFRAC_PYTHON: python with h5py)
 set -u
-SDGFRAC=$1
-SRC=$2
-PY=${SDGFRAC_PYTHON:-/usr/bin/python3}
+SDGFRAC=$1 SRC=$2
 . "$SRC/tests/cli/campaign_common.sh"
 campaign_scratch
-if ! "$PY" -c "import h5py" 2>/dev/null; then echo "SKIP: no python with h5py"; exit 0; fi
+need_h5py
 fail() { echo "FAIL: $*"; exit 1; }
 
 ramp=(--set mesh.h_min=0.05m --set mesh.h_max=0.3m --set nucleation.model=deterministic

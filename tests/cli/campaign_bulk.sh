@@ -4,12 +4,10 @@
 # with the dimensions the HDF5 file has (what ParaView's XDMF reader needs).
 # Usage: campaign_bulk.sh <sdgfrac> <source-dir>   (SDGFRAC_PYTHON: python with h5py)
 set -u
-SDGFRAC=$1
-SRC=$2
-PY=${SDGFRAC_PYTHON:-/usr/bin/python3}
+SDGFRAC=$1 SRC=$2
 . "$SRC/tests/cli/campaign_common.sh"
 campaign_scratch
-if ! "$PY" -c "import h5py" 2>/dev/null; then echo "SKIP: no python with h5py"; exit 0; fi
+need_h5py
 small_campaign "$WORK/b.toml" 1
 sed -i 's/^"loading.ramp_time" = .*/"loading.ramp_time" = ["10us"]/' "$WORK/b.toml"
 "$SDGFRAC" campaign "$WORK/b.toml" --store "$WORK/s" --quiet >/dev/null 2>&1 || { echo "FAIL: campaign"; exit 1; }

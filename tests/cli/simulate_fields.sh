@@ -8,12 +8,10 @@
 # bulk = "cracks" writes no fields.
 # Usage: simulate_fields.sh <sdgfrac> <source-dir>   (SDGFRAC_PYTHON: python with h5py)
 set -u
-SDGFRAC=$1
-SRC=$2
-PY=${SDGFRAC_PYTHON:-/usr/bin/python3}
+SDGFRAC=$1 SRC=$2
 . "$SRC/tests/cli/campaign_common.sh"
 campaign_scratch
-if ! "$PY" -c "import h5py" 2>/dev/null; then echo "SKIP: no python with h5py"; exit 0; fi
+need_h5py
 fail() { echo "FAIL: $*"; exit 1; }
 
 E=30e9 NU=0.25 RHO=2600

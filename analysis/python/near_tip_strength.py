@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Strength of the weakest vertex in each perforation's near-tip process zone
 (docs/validation.md, row 3 notes), over the bulk files of a campaign store,
-and the dissipated-energy history of one realisation (docs/performance.md).
+and the energy history of one realisation: dissipated, strain and input work
+(docs/performance.md, docs/quiet-jump.md).
 
     near_tip_strength.py STORE [tip_radius zone_length half_width]
         defaults 0.2 m (perforation tips), 0.05 m (l_pz), 0.026 m
@@ -32,8 +33,10 @@ def main():
     if sys.argv[1] == "--energy":
         with h5py.File(sys.argv[2], "r") as f:
             t, d, g = f["energy/time"][()], f["energy/dissipated"][()], f["growth/time"][()]
-        for ti, di in zip(t, d):
-            print(f"t {ti:.4f} s  growth events so far {int((g <= ti).sum()):3d}  dissipated {di:.5e} J/m")
+            strain, work = f["energy/strain"][()], f["energy/input_work"][()]
+        for ti, di, si, wi in zip(t, d, strain, work):
+            print(f"t {ti:.4f} s  growth events so far {int((g <= ti).sum()):3d}  dissipated {di:.5e} J/m"
+                  f"  strain {si:.5e} J/m  input work {wi:.5e} J/m")
         return
     tip, length, half = (float(a) for a in (sys.argv[2:5] if len(sys.argv) >= 5 else (0.2, 0.05, 0.026)))
     m = zone_minima(sys.argv[1], tip, length, half)

@@ -4,7 +4,7 @@
 // prices everything outside the fine region at zero.
 //
 //   adaptive_mesh_cost grown=FILE [band=0.025 rate=0.5 merge=0.5e-3 pitch=0.3e-3 c_d=2981 safety=0.9]
-//                      [mesh=LAST.h5]
+//                      [mesh=LAST.h5] [preserve=0|1]
 //
 // FILE ("adaptive_bound.py --grown FILE" writes it): a first line "t_0 t_1",
 // the span of the run's dynamics, then "t x y" per vertex of a grown crack
@@ -28,15 +28,23 @@
 // tetrahedron everywhere (docs/performance.md). mesh=LAST.h5 writes the last
 // crack set's mesh (with LAST.xdmf; analysis/python/adaptive_mesh_plot.py
 // draws it).
+//
+// preserve=1 builds each mesh as an h-adaptive run would
+// (mesh/adaptive_mesh.hpp): the default mesh's own triangles within `band` of
+// the nucleation disc and of the grown vertices, and a coarse mesh graded at
+// `rate` from that region's boundary elsewhere, instead of meshing the whole
+// domain afresh with the size field above.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "key_value_args.hpp"
+#include "sdgfrac/mesh/adaptive_mesh.hpp"
 #include "sdgfrac/mesh/mesh_output.hpp"
 #include "sdgfrac/mesh/wellbore_mesh.hpp"
 #include "sdgfrac/sdg/tent_pitcher.hpp"
@@ -91,6 +99,7 @@ int main(int argc, char** argv) {
   const double band = tools::number(kv, "band", 0.025), rate = tools::number(kv, "rate", 0.5);
   const double merge = tools::number(kv, "merge", 0.5e-3), pitch = tools::number(kv, "pitch", 0.3e-3);
   const double c_d = tools::number(kv, "c_d", 2981.0), safety = tools::number(kv, "safety", 0.9);
+  const bool preserve = tools::number(kv, "preserve", 0) != 0;
 
   std::ifstream in(file->second);
   double t0 = 0, t1 = 0;
@@ -119,27 +128,49 @@ int main(int argc, char** argv) {
               default_rate * 1e-9);
   std::printf("# band %.4g m, rate %.3g, merge %.3g ms; dynamics %.4g-%.4g ms\n", band, rate, merge * 1e3, t0 * 1e3,
               t1 * 1e3);
-  std::printf("# from [ms]  grown vertices  triangles  smallest angle  M tetrahedra per ms  share of the default\n");
+  std::printf(
+      "# from [ms]  grown vertices  triangles  smallest angle  M tetrahedra per ms  share of the default  split fine "
+      "triangles\n");
+
+  // preserve=1: the grown vertices as default-mesh vertices (they are the default mesh's).
+  std::vector<int> grown_vertex;
+  auto default_vertex_at = [&default_mesh](const mesh::Point& x) {
+    std::size_t best = 0;
+    for (std::size_t v = 1; v < default_mesh.vertex_count(); ++v)
+      if ((default_mesh.vertices[v] - x).squaredNorm() < (default_mesh.vertices[best] - x).squaredNorm()) best = v;
+    return static_cast<int>(best);
+  };
 
   std::vector<FinePoint> fine;
   double cost = 0, from = t0;
   std::size_t next = 0;
   while (true) {
     // The crack set from `from` on: every vertex grown before from + merge.
-    for (; next < grown.size() && grown[next].t < from + merge; ++next)
+    for (; next < grown.size() && grown[next].t < from + merge; ++next) {
       fine.push_back({grown[next].x, mesh::target_edge_length(geometry, def, grown[next].x)});
-    mesh::MeshOptions options = def;
-    options.size_field = [&](const mesh::Point& x) {
-      return adaptive_size(geometry, def, fine, band, rate, r_nucleation, x);
-    };
-    const mesh::Mesh m = mesh::make_wellbore_mesh(geometry, options);
+      if (preserve) grown_vertex.push_back(default_vertex_at(grown[next].x));
+    }
+    mesh::Mesh m;
+    int split = 0;  // preserve=1: fine triangles the coarse mesher split
+    if (preserve) {
+      const std::vector<char> region = mesh::fine_region(default_mesh, r_nucleation, grown_vertex, band);
+      mesh::AdaptiveMesh a = mesh::make_adaptive_mesh(default_mesh, region, geometry, def, {.rate = rate});
+      m = std::move(a.mesh);
+      split = a.split_fine_triangles;
+    } else {
+      mesh::MeshOptions options = def;
+      options.size_field = [&](const mesh::Point& x) {
+        return adaptive_size(geometry, def, fine, band, rate, r_nucleation, x);
+      };
+      m = mesh::make_wellbore_mesh(geometry, options);
+    }
     const double rate_now = tetrahedra_rate(m, pitch, c_d, safety);
     const double until = next < grown.size() ? std::max(grown[next].t, from) : t1;
     double angle = 180;
     for (std::size_t t = 0; t < m.triangle_count(); ++t)
       angle = std::min(angle, mesh::triangle_min_angle(m, static_cast<int>(t)) * 180 / std::numbers::pi);
-    std::printf("%10.4f  %14zu  %9zu  %14.1f  %19.4f  %.3f\n", from * 1e3, fine.size(), m.triangle_count(), angle,
-                rate_now * 1e-9, rate_now / default_rate);
+    std::printf("%10.4f  %14zu  %9zu  %14.1f  %19.4f  %.3f  %d\n", from * 1e3, fine.size(), m.triangle_count(), angle,
+                rate_now * 1e-9, rate_now / default_rate, split);
     cost += rate_now * (std::min(until, t1) - from);
     if (next >= grown.size() || until >= t1) {
       if (const auto out = kv.find("mesh"); out != kv.end()) mesh::write_mesh_files(out->second, m);

@@ -209,6 +209,18 @@ std::vector<Entry> make_entries() {
                         FIELD(numerics.quiet_jump),
                         "jump over the quiet stretches between growth events of a slow ramp (auto: when t_r >= "
                         "200 wave transit times)"),
+      boolean("numerics.adaptive_mesh", FIELD(numerics.adaptive_mesh),
+              "h-adaptive mesh: the default mesh only near the nucleation zone and the cracks, coarser elsewhere"),
+      number("numerics.adaptive_band", D::length, FIELD(numerics.adaptive_band),
+             "adaptive mesh: the fine region's reach beyond the perforation tips' circle"),
+      integer("numerics.adaptive_rings", FIELD(numerics.adaptive_rings),
+              "adaptive mesh: rings of default triangles kept around every crack vertex", IntegerRange{1, 20}),
+      number("numerics.adaptive_rate", D::dimensionless, FIELD(numerics.adaptive_rate),
+             "adaptive mesh: growth of the coarse edge length per metre away from the fine region"),
+      number("numerics.adaptive_interval", D::time, FIELD(numerics.adaptive_interval),
+             "adaptive mesh: simulated time between the flat fronts that check the cracks and remesh"),
+      number("numerics.adaptive_margin", D::dimensionless, FIELD(numerics.adaptive_margin),
+             "adaptive mesh: refine around a default vertex once its effective stress reaches this share of s_bar"),
       {{"output.snapshot_times", ValueKind::number_list, D::time, {}, "flat-front snapshot times"},
        [](RealisationSpec& s, const Value& v) { s.output.snapshot_times = std::get<std::vector<double>>(v); },
        [](const RealisationSpec& s) { return Value(s.output.snapshot_times); }},
@@ -582,6 +594,20 @@ void validate(const RealisationSpec& s, const std::string& source) {
   non_negative("numerics.stop_when_quiet", s.numerics.stop_when_quiet);
   if (s.numerics.quiet_jump == QuietJump::on && s.numerics.energy_audit)
     throw InputError(source, "numerics.quiet_jump", "\"on\"", "cannot be used with numerics.energy_audit = true");
+  non_negative("numerics.adaptive_band", s.numerics.adaptive_band);
+  if (!(s.numerics.adaptive_rate > 0 && s.numerics.adaptive_rate <= 10))
+    refuse(source, "numerics.adaptive_rate", s.numerics.adaptive_rate, "must be in (0, 10]");
+  positive("numerics.adaptive_interval", s.numerics.adaptive_interval);
+  if (!(s.numerics.adaptive_margin > 0 && s.numerics.adaptive_margin <= 1))
+    refuse(source, "numerics.adaptive_margin", s.numerics.adaptive_margin, "must be in (0, 1]");
+  if (s.numerics.adaptive_mesh && s.numerics.quiet_jump != QuietJump::off)
+    throw InputError(source, "numerics.adaptive_mesh", "true", "cannot be used with numerics.quiet_jump (yet)");
+  if (s.numerics.adaptive_mesh && s.numerics.energy_audit)
+    throw InputError(source, "numerics.adaptive_mesh", "true", "cannot be used with numerics.energy_audit = true");
+  if (s.numerics.adaptive_mesh && s.numerics.end_time / s.numerics.adaptive_interval > max_flat_fronts)
+    refuse(source, "numerics.adaptive_interval", s.numerics.adaptive_interval,
+           "would check at more than " + format_number(max_flat_fronts) +
+               " flat fronts (numerics.end_time / numerics.adaptive_interval)");
   double previous = 0;
   for (double t : s.output.snapshot_times) {
     if (!(t > previous && t < s.numerics.end_time))

@@ -32,6 +32,9 @@ std::vector<std::pair<std::string, double>> named_metrics(const Metrics& m) {
       {"stop_reason", m.stop_reason},
       {"quiet_jumps", m.quiet_jumps},
       {"jumped_time", m.jumped_time},
+      {"remeshes", m.remeshes},
+      {"redone_segments", m.redone_segments},
+      {"remesh_energy", m.remesh_energy},
   };
 }
 

@@ -8,11 +8,15 @@
 #include <memory>
 #include <stdexcept>
 
+#include "sdgfrac/engine/adaptive_realisation.hpp"
+#include "sdgfrac/engine/energy_watch.hpp"
 #include "sdgfrac/engine/field_recorder.hpp"
 #include "sdgfrac/engine/network_options.hpp"
+#include "sdgfrac/engine/network_results.hpp"
 #include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/quiet_jump.hpp"
 #include "sdgfrac/engine/realisation.hpp"
+#include "sdgfrac/engine/realisation_stage.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/engine/wellbore_boundary.hpp"
 #include "sdgfrac/fracture/crack_edge_model.hpp"
@@ -30,32 +34,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-/// Energy history on every flat front (strain energy relative to the
-/// initial Kirsch state); a non-finite energy fails the run.
-struct EnergyWatch : sdg::FlatFrontObserver {
-  const fracture::InterfaceState* cracks = nullptr;
-  double initial_strain = 0;
-  std::vector<EnergySample> history;
-  double work_offset = 0;  ///< boundary work of the segments before this run and of the jumps between them
-  sdg::FlatFrontObserver* next = nullptr;  ///< also told of every flat front (field snapshots)
-  QuietJumpPlanner* jump = nullptr;        ///< told last, so that it sees the front the others recorded
-
-  /// The energy sample of the run's flat front t (also a jump's landing).
-  void record(const sdg::ElastodynamicsRun& run, double t) {
-    sdg::FrontEnergy e = run.energy();
-    if (!std::isfinite(e.kinetic) || !std::isfinite(e.strain))
-      throw std::runtime_error("non-finite energy at t = " + std::to_string(t) + " s (solution blew up)");
-    history.push_back({t, work_offset + run.boundary_work() + cracks->fluid_work(), e.kinetic,
-                       e.strain - initial_strain, cracks->dissipated_energy()});
-  }
-
-  void flat_front(const sdg::ElastodynamicsRun& run, double t) override {
-    record(run, t);
-    if (next) next->flat_front(run, t);
-    if (jump) jump->on_flat_front(run, t);
-  }
-};
 
 }  // namespace
 
@@ -87,26 +65,19 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   result.metrics.weakest_strength = *std::min_element(result.vertex_strength.begin(), result.vertex_strength.end());
   result.metrics.triangles = static_cast<std::int64_t>(mesh.triangle_count());
 
-  fracture::CrackInterface cracks(mesh, spec.damage, spec.loading, result.vertex_strength);
-  fracture::CrackEdgeModel crack_model(cracks.state());
-
-  sdg::RunSetup setup = wellbore_run_setup(spec, mesh);  // perforation faces: overridden by the crack model
-  // Nucleation and propagation at every pitched vertex (Fig. 2), except on
-  // the outer boundary, which stands for the far field; crack tips advance
-  // at most at c_lim, by default the Rayleigh speed (docs/fracture.md).
-  fracture::GrowthOptions growth_options;
-  growth_options.max_misalignment = spec.nucleation.max_misalignment;
-  growth_options.max_tip_speed =
-      spec.nucleation.max_tip_speed > 0 ? spec.nucleation.max_tip_speed : fracture::rayleigh_speed(spec.material);
-  growth_options.requests_on_outer_boundary = false;
-  fracture::CrackGrowth growth(cracks, growth_options);
-  setup.after_tent = [&growth](const sdg::Tent& tent, const sdg::FrontSolution& front) {
-    growth.check_tent(tent, front);
-  };
-  setup.edge_model = &crack_model;
-  setup.predictor_corrector =
-      spec.damage.predictor_corrector;  // re-solve tents with crack edges (docs/predictor-corrector.md)
-  setup.keep_going = keep_going;
+  if (spec.numerics.adaptive_mesh) {  // adaptive_realisation.hpp
+    if (!run_adaptive_realisation(spec, result, keep_going)) {
+      if (over_time) throw RunAborted("wall-time limit of " + std::to_string(limit) + " s reached");
+      throw RunAborted("stopped by the caller");
+    }
+    result.metrics.wall_time = seconds_since(start);
+    if (observer) observer->progress(result.metrics.simulated_time, result.metrics.tents);
+    return result;
+  }
+  RealisationStage stage(spec, mesh, result.vertex_strength, keep_going);
+  fracture::CrackInterface& cracks = stage.cracks;
+  fracture::CrackGrowth& growth = stage.growth;
+  sdg::RunSetup& setup = stage.setup;
 
   // Quasi-static start (docs/quasi-static-start.md): the run begins at t_0,
   // where p = gamma p_1, from the static state.
@@ -149,20 +120,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
   if (jump.enabled()) watch.jump = &jump;
-  const fracture::NetworkOptions network = network_options(spec);  // docs/design.md, "Metrics"
-  result.metrics.perforations.resize(static_cast<std::size_t>(spec.geometry.perforation_count));
-  for (std::size_t k = 0; k < result.metrics.perforations.size(); ++k)
-    result.metrics.perforations[k].index = static_cast<int>(k);
-  std::vector<double> flat_times = spec.output.snapshot_times;
-  // Flat fronts for the energy history (activation times come from the
-  // edges' damaged_at, at the end): every
-  // energy_interval, or 40 per run when none is asked for.
-  const double interval = spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;
-  for (int k = 1; k * interval < spec.numerics.end_time * (1 - 1e-12); ++k) flat_times.push_back(k * interval);
-  for (double t : stop_rules.check_times(start_time, spec.numerics.end_time)) flat_times.push_back(t);
-  std::erase_if(flat_times, [start_time](double t) { return t <= start_time; });  // before a quasi-static start
-  std::sort(flat_times.begin(), flat_times.end());
-  flat_times.erase(std::unique(flat_times.begin(), flat_times.end()), flat_times.end());
+  std::vector<double> flat_times = recording_times(spec, start_time, stop_rules);
   for (double t : jump.flat_times(start_time, spec.numerics.end_time))
     if (!std::binary_search(flat_times.begin(), flat_times.end(), t)) planner_only.push_back(t);
   std::sort(planner_only.begin(), planner_only.end());
@@ -228,10 +186,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   result.growth_events = growth.events();
   result.deferred_growth = growth.deferred();
   result.cracks = cracks.network();
-  fracture::assign_perforations(mesh, result.cracks, network);
-  fracture::network_metrics(mesh, result.cracks, network, m);
-  fracture::activation_from_damage_times(
-      mesh, result.cracks, network, [&spec](double t) { return spec.loading.pressure(t); }, m);
+  finish_network_metrics(spec, mesh, result);
   m.wall_time = seconds_since(start);
   if (observer) observer->progress(m.simulated_time, m.tents);
   return result;

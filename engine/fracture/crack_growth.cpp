@@ -35,6 +35,17 @@ CrackGrowth::CrackGrowth(CrackInterface& cracks, GrowthOptions options)
   for (std::size_t v = 0; v < arrival_.size(); ++v) arrival_[v] = arrival_from_edges(static_cast<int>(v));
 }
 
+void CrackGrowth::restore(const std::vector<std::pair<int, double>>& made_at,
+                          const std::vector<std::pair<int, CrackArrival>>& arrivals, std::vector<GrowthEvent> events,
+                          std::int64_t deferred) {
+  for (const auto& [e, t] : made_at) made_at_.at(static_cast<std::size_t>(e)) = t;
+  for (std::size_t v = 0; v < arrival_.size(); ++v) arrival_[v] = arrival_from_edges(static_cast<int>(v));
+  for (const auto& [v, a] : arrivals) arrival_.at(static_cast<std::size_t>(v)) = a;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  events_ = std::move(events);
+  deferred_.store(deferred);
+}
+
 double CrackGrowth::made_time(int edge) const {
   const double t = made_at_[static_cast<std::size_t>(edge)];
   return std::isfinite(t) ? t : set().created(edge);  // a crack added by someone else

@@ -219,6 +219,16 @@ double InterfaceState::dissipated_energy() const { return total(&InterfacePoint:
 
 double InterfaceState::fluid_work() const { return total(&InterfacePoint::fluid_work); }
 
+void InterfaceState::restore_edge(int edge, std::vector<InterfacePoint> points, double damaged_at) {
+  if (!cracks_->is_crack(edge) || points.size() != rule_.points.size())
+    throw std::invalid_argument("restore_edge: not a crack edge or wrong point count");
+  Slot& c = slots_[static_cast<std::size_t>(edge)];
+  c.points = std::move(points);
+  c.damaged_at = damaged_at;
+  c.predicted.clear();
+  c.corrected.clear();
+}
+
 InterfaceState::PointsSnapshot InterfaceState::snapshot() const {
   PointsSnapshot s;
   for (int e : cracks_->crack_edges()) s.emplace_back(e, slot(e).points);

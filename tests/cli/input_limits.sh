@@ -56,6 +56,13 @@ refuse domain_1000m "the mesh would have about" -- $(mesh --set geometry.domain_
 refuse radius_tiny "geometry.wellbore_radius" -- $(mesh --set geometry.wellbore_radius=1e-9 --set mesh.h_min=1e-10)
 refuse end_time_layers "tent layers" -- $(mesh --set numerics.end_time=1e6s)
 refuse flat_fronts "flat fronts (numerics.end_time / output.energy_interval)" -- $(mesh --set output.energy_interval=1e-12)
+# --- the adaptive mesh's keys (docs/adaptivity.md) ---
+refuse adaptive_margin "numerics.adaptive_margin = '2'" -- $(mesh --set numerics.adaptive_margin=2)
+refuse adaptive_rate "numerics.adaptive_rate = '0'" -- $(mesh --set numerics.adaptive_rate=0)
+refuse adaptive_rings "numerics.adaptive_rings = '0'" -- $(mesh --set numerics.adaptive_rings=0)
+refuse adaptive_band "numerics.adaptive_band = '-1'" -- $(mesh --set numerics.adaptive_band=-1)
+refuse adaptive_interval "numerics.adaptive_interval" -- $(mesh --set numerics.adaptive_mesh=true --set numerics.adaptive_interval=1e-12)
+refuse adaptive_with_jump "cannot be used with numerics.quiet_jump" -- $(mesh --set numerics.adaptive_mesh=true --set numerics.quiet_jump=on)
 
 # --- messages stay on one line: control characters escaped ---
 refuse newline_set 'loading.ramp_time = '"'"'10\nus'"'" -- $(mesh) --set "loading.ramp_time=10

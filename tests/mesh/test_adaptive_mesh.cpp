@@ -3,6 +3,7 @@
 // elsewhere, covering the same domain.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -219,4 +220,37 @@ TEST(AdaptiveMesh, IslandsOfFineTrianglesStayConformingWhereTheMesherSplitsTheir
   EXPECT_NEAR(boundary_length(a.mesh, EdgeTag::outer_boundary), 8.0, 1e-12);  // no hanging edge inside
   for (std::size_t t = 0; t < a.mesh.triangle_count(); ++t)
     ASSERT_GT(triangle_area(a.mesh, static_cast<int>(t)), 1e-12) << "a sliver in a split fan";
+}
+
+TEST(FineRegion, RingsReachAsManyTrianglesAsTheStarsOfTheStars) {
+  const Mesh& m = default_mesh();
+  int v = 0;  // a vertex far from the disc
+  for (std::size_t i = 0; i < m.vertex_count(); ++i)
+    if ((m.vertices[i] - Point(0.6, 0.3)).norm() < (m.vertices[static_cast<std::size_t>(v)] - Point(0.6, 0.3)).norm())
+      v = static_cast<int>(i);
+  const std::vector<char> disc = fine_region(m, tips_radius, {}, 0.0);
+  auto ring_count = [&](int rings) {
+    const std::vector<char> fine = fine_region(m, tips_radius, {v}, 0.0, rings);
+    std::set<int> added;
+    for (std::size_t t = 0; t < fine.size(); ++t)
+      if (fine[t] && !disc[t]) added.insert(static_cast<int>(t));
+    return added;
+  };
+  // Independent count: ring 1 is v's star; ring 2 the triangles touching v or a neighbour of v.
+  std::set<int> star, star_of_star;
+  std::set<int> neighbours{v};
+  for (int k = m.vertex_neighbour_offset[static_cast<std::size_t>(v)];
+       k < m.vertex_neighbour_offset[static_cast<std::size_t>(v) + 1]; ++k)
+    neighbours.insert(m.vertex_neighbours[static_cast<std::size_t>(k)]);
+  for (std::size_t t = 0; t < m.triangle_count(); ++t)
+    for (int u : m.triangles[t]) {
+      if (u == v) star.insert(static_cast<int>(t));
+      if (neighbours.count(u)) star_of_star.insert(static_cast<int>(t));
+    }
+  const std::set<int> one = ring_count(1), two = ring_count(2);
+  EXPECT_TRUE(std::includes(one.begin(), one.end(), star.begin(), star.end()));
+  EXPECT_TRUE(std::includes(two.begin(), two.end(), star_of_star.begin(), star_of_star.end()));
+  EXPECT_LE(one.size(), star.size() + 6);  // only the closing adds, a few notches at most
+  EXPECT_LE(two.size(), star_of_star.size() + 12);
+  EXPECT_GT(two.size(), one.size());
 }

@@ -42,6 +42,10 @@ struct Metrics : fracture::NetworkMetrics {
   int stop_reason = 0;                   ///< 0 end_time, 1 stop_after_breakdown, 2 stop_when_quiet
   int quiet_jumps = 0;                   ///< quiet-stretch jumps taken (engine/quiet_jump.hpp)
   double jumped_time = 0.0;              ///< simulated time they skipped [s]
+  // h-adaptive mesh (engine/adaptive_refinement.hpp).
+  int remeshes = 0;            ///< working meshes made after the first
+  int redone_segments = 0;     ///< segments redone on a finer mesh (a crack left the default mesh's region)
+  double remesh_energy = 0.0;  ///< change of K + U by the front transfers at the remeshes [J/m] (<= 0)
 };
 
 /// Scalar metrics as (name, value) pairs in a fixed order, for stores and JSON.

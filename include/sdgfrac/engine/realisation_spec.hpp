@@ -64,6 +64,14 @@ struct Numerics {
   double stop_after_breakdown = 0.0;      ///< [s] stop this long after the first perforation activation; 0 = never
   double stop_when_quiet = 0.0;           ///< [s] stop when nothing has grown for this long once p = p_max; 0 = never
   QuietJump quiet_jump = QuietJump::off;  ///< jump over the quiet stretches of a slow ramp (engine/quiet_jump.hpp)
+  /// h-adaptive mesh (engine/adaptive_refinement.hpp, docs/adaptivity.md):
+  /// the default mesh only where cracks nucleate and grow, coarser elsewhere.
+  bool adaptive_mesh = false;
+  double adaptive_band = 0.05;         ///< [m] the fine region's reach beyond the nucleation disc
+  int adaptive_rings = 4;              ///< rings of default triangles kept around every crack vertex
+  double adaptive_rate = 1.0;          ///< coarse edge length growth per metre from the fine region
+  double adaptive_interval = 0.25e-3;  ///< [s] between the flat fronts that check and remesh
+  double adaptive_margin = 0.8;        ///< refine around default vertices where s >= margin s_bar
 };
 
 struct Output {

@@ -40,6 +40,9 @@ class StopRules {
   /// On the flat front t: true when a rule says stop (then record() says why).
   bool should_stop(double t);
   const StopRecord& record() const { return record_; }
+  /// Goes on from the record of the same run's rules on another mesh (an
+  /// h-adaptive run's remesh, or the flat front it goes back to).
+  void resume(const StopRecord& record) { record_ = record; }
   /// On a flat front: whether a perforation has activated by now (the
   /// breakdown, whatever the rules; record().breakdown_time once seen).
   bool broken_down();

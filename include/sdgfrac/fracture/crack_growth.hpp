@@ -48,6 +48,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "sdgfrac/fracture/crack_interface.hpp"
@@ -110,6 +111,17 @@ class CrackGrowth {
 
   /// V's record as its last check left it (initially: perforations reached at 0).
   const CrackArrival& arrival(int vertex) const { return arrival_.at(static_cast<std::size_t>(vertex)); }
+  /// When a crack edge was made (t_top of the tent that made it; its
+  /// creation time for an initial crack).
+  double made_at(int edge) const { return made_time(edge); }
+
+  /// The record of a run on another mesh carried over (crack_transfer.hpp),
+  /// in this mesh's numbers: making times per crack edge made by growth,
+  /// the vertices' records, the events and the deferred count. Call on flat
+  /// fronts only, after the crack edges have been restored.
+  void restore(const std::vector<std::pair<int, double>>& made_at,
+               const std::vector<std::pair<int, CrackArrival>>& arrivals, std::vector<GrowthEvent> events,
+               std::int64_t deferred);
 
  private:
   const CrackSet& set() const { return cracks_->crack_set(); }

@@ -139,6 +139,12 @@ class InterfaceState {
   /// std::logic_error when a point is not at `from`.
   void jump(const PointsSnapshot& earlier, double from, double t, double work_ratio);
 
+  /// The state of a crack edge carried over from another mesh of the same
+  /// edge (crack_transfer.hpp): its points and damaged_at as they were there.
+  /// Call on flat fronts only; std::invalid_argument if the edge is not a
+  /// crack or the point count differs.
+  void restore_edge(int edge, std::vector<InterfacePoint> points, double damaged_at);
+
   /// Totals over all crack edges: sum over points of weight * length * value [J/m].
   double dissipated_energy() const;
   double fluid_work() const;

@@ -34,10 +34,12 @@ struct CoarseningOptions {
 
 /// The fine region (per default-mesh triangle, 1 = fine): every triangle with
 /// a vertex within `band` of the nucleation disc |x| <= nucleation_radius or
-/// of a vertex in `crack_vertices`, closed by every triangle whose three
+/// of a vertex in `crack_vertices`, and every triangle within `rings` rings
+/// of a crack vertex (ring 1: the vertex's star; ring k + 1: the triangles
+/// touching a vertex of ring k), closed by every triangle whose three
 /// vertices all belong to fine triangles (no notches of one triangle).
 std::vector<char> fine_region(const Mesh& default_mesh, double nucleation_radius,
-                              const std::vector<int>& crack_vertices, double band);
+                              const std::vector<int>& crack_vertices, double band, int rings = 0);
 
 /// The working mesh for `fine`. The coarse part is meshed by CGAL's
 /// constrained Delaunay mesher with the default mesh's angle bound, inside

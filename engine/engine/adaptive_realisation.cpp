@@ -77,6 +77,8 @@ class AdaptiveCheck final : public sdg::FlatFrontObserver {
     checked_cracks_ = segment.stage->cracks.crack_set().crack_count();
   }
   Action action() const { return action_; }
+  /// A remesh asked for on this front is not needed: the run stops here.
+  void stand_down() { action_ = Action::none; }
   const FrontRecord& last() const { return last_; }
   const std::vector<char>& needed() const { return needed_; }
   std::vector<FieldSnapshot>& snapshots() { return snapshots_; }
@@ -205,9 +207,13 @@ bool run_adaptive_realisation(const RealisationSpec& spec, RealisationResult& re
   // The stop rules are checked on the fronts a run without adaptivity would have.
   auto wire = [&](Segment& s) {
     s.stage->setup.stop_at_flat = [&check, &s, &recorded](double t) {
-      if (check.action() != AdaptiveCheck::Action::none) return true;
-      return s.stop_rules->active() && std::binary_search(recorded.begin(), recorded.end(), t) &&
-             s.stop_rules->should_stop(t);
+      if (check.action() == AdaptiveCheck::Action::redo) return true;  // this front is not valid
+      if (s.stop_rules->active() && std::binary_search(recorded.begin(), recorded.end(), t) &&
+          s.stop_rules->should_stop(t)) {
+        check.stand_down();  // the run ends here: no remesh
+        return true;
+      }
+      return check.action() == AdaptiveCheck::Action::remesh;
     };
   };
   wire(segment);
@@ -217,8 +223,8 @@ bool run_adaptive_realisation(const RealisationSpec& spec, RealisationResult& re
   watch.initial_strain = initial.strain;
   watch.history.push_back({start_time, 0.0, initial.kinetic, 0.0, 0.0});
   check.attach(segment, watch);
+  if (spec.output.fields) check.snapshot(*run, 0.0);  // before the record, which keeps it on a redo
   check.keep(check.record(*run, start_time));
-  if (spec.output.fields) check.snapshot(*run, 0.0);
 
   sdg::PitchStatistics stats{};
   for (;;) {

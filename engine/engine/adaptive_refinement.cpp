@@ -79,8 +79,8 @@ std::vector<char> AdaptiveRefinement::needed(const fracture::CrackSet& cracks,
   }
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
-  std::vector<char> region =
-      mesh::fine_region(d, nucleation_radius_, vertices, spec_->numerics.adaptive_band, spec_->numerics.adaptive_rings);
+  // Rings around the crack and indicated vertices; the tips' circle and its band are in region_ from the start.
+  std::vector<char> region = mesh::fine_region(d, 0.0, vertices, 0.0, spec_->numerics.adaptive_rings);
   for (std::size_t t = 0; t < region.size(); ++t) region[t] = static_cast<char>(region[t] || region_[t]);
   return region;
 }

@@ -25,9 +25,10 @@ std::vector<char> fine_region(const Mesh& default_mesh, double nucleation_radius
   for (std::size_t v = 0; v < nv; ++v) {
     const Point& x = default_mesh.vertices[v];
     bool close = x.norm() <= nucleation_radius + band;
-    for (std::size_t i = 0; i < grown.size() && !close; ++i) close = (x - grown[i]).norm() <= band;
+    for (std::size_t i = 0; band > 0 && i < grown.size() && !close; ++i) close = (x - grown[i]).norm() <= band;
     near[v] = close ? 1 : 0;
   }
+  for (int v : crack_vertices) near[static_cast<std::size_t>(v)] = 1;  // distance 0
   // Rings: a vertex of ring k's triangles makes its star ring k + 1.
   std::vector<char> reached(nv, 0);
   for (int v : crack_vertices) reached[static_cast<std::size_t>(v)] = 1;

@@ -8,28 +8,15 @@
 #include <cmath>
 #include <set>
 
+#include "crack_free_ramp.hpp"
 #include "sdgfrac/engine/realisation.hpp"
 
 using namespace sdgfrac;
 
 namespace {
 
-/// A crack-free realisation (strength out of reach) on the steady ramp of a
-/// quasi-static start, on a moderately fine mesh that the adaptive mesh coarsens.
-RealisationSpec crack_free_ramp() {
-  RealisationSpec spec;
-  spec.mesh.h_min = 0.025;
-  spec.mesh.h_max = 0.2;
-  spec.nucleation.model = NucleationModel::deterministic;
-  spec.nucleation.deterministic_strength = 1e9;
-  spec.loading.ramp_time = 20e-3;
-  spec.numerics.end_time = 3e-3;
-  spec.numerics.quasi_static_start = QuasiStaticStart::on;
-  spec.numerics.quasi_static_gamma = 0.0125;
-  spec.damage.friction = 0.0;
-  spec.output.fields = true;
-  return spec;
-}
+/// A crack-free ramp on a moderately fine mesh that the adaptive mesh coarsens.
+RealisationSpec crack_free_ramp() { return test_specs::crack_free_ramp(0.025, 0.2, 3e-3); }
 
 /// A fast Weibull realisation that grows cracks within its first half millisecond.
 RealisationSpec cracking() {

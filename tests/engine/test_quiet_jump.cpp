@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "crack_free_ramp.hpp"
 #include "sdgfrac/common/errors.hpp"
 #include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/quiet_jump.hpp"
@@ -73,21 +74,8 @@ TEST(QuietJump, PressureIntegralIsTheRampsClosedForm) {
 
 namespace {
 
-/// A coarse, crack-free realisation (strength out of reach) on a slow ramp.
-RealisationSpec crack_free_ramp() {
-  RealisationSpec spec;
-  spec.mesh.h_min = 0.05;
-  spec.mesh.h_max = 0.3;
-  spec.nucleation.model = NucleationModel::deterministic;
-  spec.nucleation.deterministic_strength = 1e9;
-  spec.loading.ramp_time = 20e-3;
-  spec.numerics.end_time = 9e-3;
-  spec.numerics.quasi_static_start = QuasiStaticStart::on;  // the steady ramp from t_0 = 0.25 ms: no start-up waves
-  spec.numerics.quasi_static_gamma = 0.0125;
-  spec.damage.friction = 0.0;  // no Coulomb friction on the faces: a contact state without memory of its path
-  spec.output.fields = true;   // the snapshot at the end time
-  return spec;
-}
+/// A coarse, crack-free realisation on a slow ramp.
+RealisationSpec crack_free_ramp() { return test_specs::crack_free_ramp(0.05, 0.3, 9e-3); }
 
 double largest(const std::vector<double>& x) {
   double m = 0;

@@ -27,15 +27,19 @@ const mesh::Mesh& default_mesh() {
   return m;
 }
 
+/// The vertex of m nearest x.
+int nearest_vertex(const mesh::Mesh& m, const mesh::Point& x) {
+  std::size_t best = 0;
+  for (std::size_t v = 1; v < m.vertex_count(); ++v)
+    if ((m.vertices[v] - x).norm() < (m.vertices[best] - x).norm()) best = v;
+  return static_cast<int>(best);
+}
+
 /// The working mesh of the perforation tips' disc and 3 rings around (0.3, 0.05).
 const mesh::AdaptiveMesh& working() {
   static const mesh::AdaptiveMesh w = [] {
     const mesh::Mesh& d = default_mesh();
-    int near = 0;
-    for (std::size_t v = 0; v < d.vertex_count(); ++v)
-      if ((d.vertices[v] - mesh::Point(0.3, 0.05)).norm() <
-          (d.vertices[static_cast<std::size_t>(near)] - mesh::Point(0.3, 0.05)).norm())
-        near = static_cast<int>(v);
+    const int near = nearest_vertex(d, mesh::Point(0.3, 0.05));
     return mesh::make_adaptive_mesh(d, mesh::fine_region(d, 0.2, {near}, 0.0, 3), mesh::WellboreGeometry{}, coarse());
   }();
   return w;
@@ -68,12 +72,7 @@ struct Grown {
                         std::vector<double>(default_mesh().vertex_count(), 3e6)};
   CrackGrowth growth{cracks};
   Grown() {
-    const mesh::Mesh& d = default_mesh();
-    int v = 0;
-    for (std::size_t i = 0; i < d.vertex_count(); ++i)
-      if ((d.vertices[i] - mesh::Point(0.17, 0.05)).norm() <
-          (d.vertices[static_cast<std::size_t>(v)] - mesh::Point(0.17, 0.05)).norm())
-        v = static_cast<int>(i);
+    const int v = nearest_vertex(default_mesh(), mesh::Point(0.17, 0.05));
     auto front = [](int) { return 1e-6; };
     EXPECT_FALSE(growth.check_vertex(v, 2e-6, tension_along_y(), front).empty());
     growth.check_vertex(v, 3e-6, tension_along_y(), front);  // the other way along the line

@@ -32,6 +32,23 @@ else
   echo "skip ParaView load: no pvpython (scripts/setup.sh installs it with SDGFRAC_WITH_PARAVIEW=1)"
 fi
 
+# An h-adaptive run (docs/adaptivity.md) writes its snapshots on the default
+# mesh: the same mesh as the run above, values that hang together.
+"$SDGFRAC" simulate --quiet --set mesh.h_min=0.05m --set mesh.h_max=0.3m --set numerics.end_time=30us \
+  --set loading.ramp_time=10us --set material.youngs_modulus=$E --set material.poisson_ratio=$NU \
+  --set material.density=$RHO --set output.fields=true --set 'output.snapshot_times=[5us,15us]' \
+  --set numerics.adaptive_mesh=true --set numerics.adaptive_interval=5us \
+  --out "$WORK/adaptive" > "$WORK/adaptive.txt" 2>&1 || fail "adaptive simulate: $(cat "$WORK/adaptive.txt")"
+A5="$WORK/adaptive/bulk/realisation_0.h5"
+"$PY" "$SRC/tests/cli/check_field_snapshots.py" "$A5" $E $NU $RHO 0 5e-6 15e-6 30e-6 || exit 1
+"$PY" - "$H5" "$A5" <<'PY' || exit 1
+import sys, h5py
+with h5py.File(sys.argv[1]) as a, h5py.File(sys.argv[2]) as b:
+    assert (a["mesh/triangles"][:] == b["mesh/triangles"][:]).all(), "the adaptive run's bulk mesh is not the default mesh"
+    assert b["fields/0/vertex/stress"].shape == a["fields/0/vertex/stress"].shape
+print("ok adaptive run: snapshots on the default mesh")
+PY
+
 # A campaign keeps the same snapshots with bulk = "fields", none with "cracks".
 for bulk in fields cracks; do
   cat > "$WORK/$bulk.toml" <<TOML

@@ -9,12 +9,12 @@
 
 #include "sdgfrac/engine/adaptive_refinement.hpp"
 #include "sdgfrac/engine/energy_watch.hpp"
+#include "sdgfrac/engine/field_recorder.hpp"
 #include "sdgfrac/engine/network_results.hpp"
 #include "sdgfrac/engine/quasi_static_start.hpp"
 #include "sdgfrac/engine/realisation_stage.hpp"
 #include "sdgfrac/engine/stop_rules.hpp"
 #include "sdgfrac/fracture/crack_transfer.hpp"
-#include "sdgfrac/sdg/front_fields.hpp"
 #include "sdgfrac/sdg/front_transfer.hpp"
 
 namespace sdgfrac {
@@ -107,13 +107,7 @@ class AdaptiveCheck final : public sdg::FlatFrontObserver {
     const mesh::AdaptiveMesh& w = *segment_->working;
     const sdg::FrontSolution front =
         sdg::transfer_front(w.mesh, run.front(), d, match_to_default(w, d.triangle_count()));
-    FieldSnapshot s;
-    s.time = t;
-    s.fields = sdg::front_fields(d, front, run.medium());
-    CrackNetwork net = default_network(segment_->stage->cracks, w);
-    s.crack_edges = std::move(net.edges);
-    s.crack_damage = std::move(net.damage);
-    s.crack_opening = std::move(net.opening);
+    FieldSnapshot s = field_snapshot(d, front, run.medium(), default_network(segment_->stage->cracks, w), t);
     snapshots_.push_back(std::move(s));
   }
 

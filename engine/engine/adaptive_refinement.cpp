@@ -34,11 +34,8 @@ Eigen::Vector3d barycentric(const mesh::Mesh& m, int t, const mesh::Point& x) {
 
 AdaptiveRefinement::AdaptiveRefinement(const RealisationSpec& spec, const mesh::Mesh& default_mesh,
                                        std::vector<double> default_strength)
-    : spec_(&spec),
-      default_(&default_mesh),
-      default_strength_(std::move(default_strength)),
-      nucleation_radius_(tips_radius(spec.geometry)) {
-  region_ = mesh::fine_region(default_mesh, nucleation_radius_, {}, spec.numerics.adaptive_band, 0);
+    : spec_(&spec), default_(&default_mesh), default_strength_(std::move(default_strength)) {
+  region_ = mesh::fine_region(default_mesh, tips_radius(spec.geometry), {}, spec.numerics.adaptive_band, 0);
   working_ = std::make_shared<const mesh::AdaptiveMesh>(
       mesh::make_adaptive_mesh(default_mesh, region_, spec.geometry, spec.mesh, {.rate = spec.numerics.adaptive_rate}));
   index_working_mesh();

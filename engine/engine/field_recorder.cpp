@@ -5,15 +5,20 @@
 
 namespace sdgfrac {
 
-FieldSnapshot field_snapshot(const sdg::ElastodynamicsRun& run, const fracture::CrackInterface& cracks, double t) {
+FieldSnapshot field_snapshot(const mesh::Mesh& mesh, const sdg::FrontSolution& front, const sdg::ElasticMedium& medium,
+                             fracture::CrackNetwork network, double t) {
   FieldSnapshot s;
   s.time = t;
-  s.fields = sdg::front_fields(run.mesh(), run.front(), run.medium());
-  fracture::CrackNetwork net = cracks.network();  // on a flat front every crack point is at t
-  s.crack_edges = std::move(net.edges);
-  s.crack_damage = std::move(net.damage);
-  s.crack_opening = std::move(net.opening);
+  s.fields = sdg::front_fields(mesh, front, medium);
+  s.crack_edges = std::move(network.edges);
+  s.crack_damage = std::move(network.damage);
+  s.crack_opening = std::move(network.opening);
   return s;
+}
+
+FieldSnapshot field_snapshot(const sdg::ElastodynamicsRun& run, const fracture::CrackInterface& cracks, double t) {
+  // On a flat front every crack point is at t.
+  return field_snapshot(run.mesh(), run.front(), run.medium(), cracks.network(), t);
 }
 
 FieldRecorder::FieldRecorder(const fracture::CrackInterface& cracks, std::vector<double> times)

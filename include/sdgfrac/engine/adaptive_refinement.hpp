@@ -67,7 +67,6 @@ class AdaptiveRefinement {
   const RealisationSpec* spec_;
   const mesh::Mesh* default_;
   std::vector<double> default_strength_;
-  double nucleation_radius_;
   std::vector<char> region_;
   std::shared_ptr<const mesh::AdaptiveMesh> working_;
   int remeshes_ = 0;

@@ -11,6 +11,10 @@
 
 namespace sdgfrac {
 
+/// The snapshot of a flat front at time t on `mesh`, with the crack network
+/// then (its vertex pairs in `mesh`'s numbers).
+FieldSnapshot field_snapshot(const mesh::Mesh& mesh, const sdg::FrontSolution& front, const sdg::ElasticMedium& medium,
+                             fracture::CrackNetwork network, double t);
 /// The snapshot of the run's current flat front at time t, with the cracks' state.
 FieldSnapshot field_snapshot(const sdg::ElastodynamicsRun& run, const fracture::CrackInterface& cracks, double t);
 

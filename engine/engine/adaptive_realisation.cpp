@@ -116,16 +116,18 @@ class AdaptiveCheck final : public sdg::FlatFrontObserver {
       snapshot(run, t);
     if (action_ != Action::none) return;
     const fracture::CrackSet& set = segment_->stage->cracks.crack_set();
+    const fracture::ShearCriterion criterion = fracture::shear_criterion(spec_->damage);
     if (set.crack_count() != checked_cracks_) {
       for (int e : set.crack_edges())
         if (!set.is_perforation(e) && !refinement_->allowed_crack(e)) {
+          // Redo from the last check, on a mesh that takes in what this front grew.
           action_ = Action::redo;
+          needed_ = refinement_->needed(set, refinement_->indicated(run.front(), criterion));
           return;
         }
       checked_cracks_ = set.crack_count();
     }
     if (!std::binary_search(check_times_.begin(), check_times_.end(), t)) return;
-    const fracture::ShearCriterion criterion = fracture::shear_criterion(spec_->damage);
     needed_ = refinement_->needed(set, refinement_->indicated(run.front(), criterion));
     if (needed_ != refinement_->region()) {
       action_ = Action::remesh;
@@ -234,10 +236,7 @@ bool run_adaptive_realisation(const RealisationSpec& spec, RealisationResult& re
       from = check.next();
       refinement.refine(check.needed());
     } else {
-      const fracture::ShearCriterion criterion = fracture::shear_criterion(spec.damage);
-      std::vector<char> region =
-          refinement.needed(segment.stage->cracks.crack_set(), refinement.indicated(run->front(), criterion));
-      if (!refinement.refine(std::move(region)))
+      if (!refinement.refine(check.needed()))
         throw std::runtime_error(
             "adaptive mesh: a crack left the default mesh's region and refining did not take it in");
       from = check.last();

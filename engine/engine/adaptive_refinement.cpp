@@ -2,12 +2,12 @@
 #include "sdgfrac/engine/adaptive_refinement.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <utility>
 
 #include "sdgfrac/fracture/crack_growth.hpp"
 #include "sdgfrac/fracture/nucleation.hpp"
+#include "sdgfrac/statics/triangle_locator.hpp"
 
 namespace sdgfrac {
 
@@ -16,18 +16,6 @@ namespace {
 /// The perforation tips' circle (the wall's when there are no perforations).
 double tips_radius(const mesh::WellboreGeometry& g) {
   return g.wellbore_radius + (g.perforation_count > 0 ? g.perforation_length : 0.0);
-}
-
-/// Barycentric coordinates of x in triangle t.
-Eigen::Vector3d barycentric(const mesh::Mesh& m, int t, const mesh::Point& x) {
-  const auto& tri = m.triangles[static_cast<std::size_t>(t)];
-  const mesh::Point& a = m.vertices[static_cast<std::size_t>(tri[0])];
-  const mesh::Point& b = m.vertices[static_cast<std::size_t>(tri[1])];
-  const mesh::Point& c = m.vertices[static_cast<std::size_t>(tri[2])];
-  const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-  const double l1 = ((x - a).x() * (c - a).y() - (x - a).y() * (c - a).x()) / area2;
-  const double l2 = ((b - a).x() * (x - a).y() - (b - a).y() * (x - a).x()) / area2;
-  return {1 - l1 - l2, l1, l2};
 }
 
 }  // namespace
@@ -142,38 +130,11 @@ void AdaptiveRefinement::index_working_mesh() {
   }
   // Probes of the indicator: the default vertices the working mesh does not have, located in it.
   probes_.clear();
-  double h = 0;  // bucket size: the longest working edge
-  for (const mesh::Edge& e : w.edges)
-    h = std::max(
-        h, (w.vertices[static_cast<std::size_t>(e.vertices[1])] - w.vertices[static_cast<std::size_t>(e.vertices[0])])
-               .norm());
-  const double half = spec_->geometry.domain_size / 2;
-  const int cells = std::max(1, std::min(512, static_cast<int>(std::ceil(2 * half / h))));
-  const double size = 2 * half / cells;
-  std::vector<std::vector<int>> bucket(static_cast<std::size_t>(cells) * static_cast<std::size_t>(cells));
-  auto cell = [&](double x) { return std::clamp(static_cast<int>(std::floor((x + half) / size)), 0, cells - 1); };
-  for (std::size_t t = 0; t < w.triangle_count(); ++t) {
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (int v : w.triangles[t]) {
-      const mesh::Point& p = w.vertices[static_cast<std::size_t>(v)];
-      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
-    }
-    for (int i = cell(x0); i <= cell(x1); ++i)
-      for (int j = cell(y0); j <= cell(y1); ++j)
-        bucket[static_cast<std::size_t>(i) * static_cast<std::size_t>(cells) + static_cast<std::size_t>(j)].push_back(
-            static_cast<int>(t));
-  }
+  const statics::TriangleLocator locator(w);
   for (std::size_t v = 0; v < d.vertex_count(); ++v) {
     if (working_vertex_[v] >= 0 || (d.vertex_tags[v] & mesh::vertex_outer_boundary)) continue;
-    const mesh::Point& x = d.vertices[v];
-    Probe best{static_cast<int>(v), -1, {}};
-    double best_min = -1e300;  // the triangle with the largest smallest barycentric coordinate
-    for (int t : bucket[static_cast<std::size_t>(cell(x.x())) * static_cast<std::size_t>(cells) +
-                        static_cast<std::size_t>(cell(x.y()))]) {
-      const Eigen::Vector3d l = barycentric(w, t, x);
-      if (l.minCoeff() > best_min) best_min = l.minCoeff(), best.triangle = t, best.barycentric = l;
-    }
-    if (best.triangle >= 0) probes_.push_back(best);
+    const statics::MeshLocation at = locator.locate(d.vertices[v]);
+    if (at.triangle >= 0) probes_.push_back({static_cast<int>(v), at.triangle, at.barycentric});
   }
 }
 

@@ -67,6 +67,7 @@ class AdaptiveCheck final : public sdg::FlatFrontObserver {
                 std::vector<double> snapshot_times)
       : spec_(&spec),
         refinement_(&refinement),
+        criterion_(fracture::shear_criterion(spec.damage)),
         check_times_(std::move(check_times)),
         snapshot_times_(std::move(snapshot_times)) {}
 
@@ -116,19 +117,18 @@ class AdaptiveCheck final : public sdg::FlatFrontObserver {
       snapshot(run, t);
     if (action_ != Action::none) return;
     const fracture::CrackSet& set = segment_->stage->cracks.crack_set();
-    const fracture::ShearCriterion criterion = fracture::shear_criterion(spec_->damage);
     if (set.crack_count() != checked_cracks_) {
       for (int e : set.crack_edges())
         if (!set.is_perforation(e) && !refinement_->allowed_crack(e)) {
           // Redo from the last check, on a mesh that takes in what this front grew.
           action_ = Action::redo;
-          needed_ = refinement_->needed(set, refinement_->indicated(run.front(), criterion));
+          needed_ = refinement_->needed(set, refinement_->indicated(run.front(), criterion_));
           return;
         }
       checked_cracks_ = set.crack_count();
     }
     if (!std::binary_search(check_times_.begin(), check_times_.end(), t)) return;
-    needed_ = refinement_->needed(set, refinement_->indicated(run.front(), criterion));
+    needed_ = refinement_->needed(set, refinement_->indicated(run.front(), criterion_));
     if (needed_ != refinement_->region()) {
       action_ = Action::remesh;
       next_ = record(run, t);
@@ -142,6 +142,7 @@ class AdaptiveCheck final : public sdg::FlatFrontObserver {
  private:
   const RealisationSpec* spec_;
   AdaptiveRefinement* refinement_;
+  fracture::ShearCriterion criterion_;  ///< of the refinement indicator
   std::vector<double> check_times_, snapshot_times_;
   Segment* segment_ = nullptr;
   EnergyWatch* watch_ = nullptr;
@@ -172,14 +173,9 @@ bool run_adaptive_realisation(const RealisationSpec& spec, RealisationResult& re
         spec, *quasi_static,
         predict_first_nucleation(*quasi_static, segment.stage->cracks.state().vertex_strength(), spec));
     apply_quasi_static_start(plan, *quasi_static, spec, segment.stage->setup, segment.stage->cracks.state());
-    m.quasi_static_start = plan.used ? 1 : 0;
-    m.start_time = plan.start_time;
-    m.start_pressure = plan.start_pressure;
-    m.predicted_nucleation_pressure = plan.nucleation_pressure;
-    m.predicted_nucleation_vertex =
-        plan.nucleation_vertex >= 0 ? segment.working->default_vertex[static_cast<std::size_t>(plan.nucleation_vertex)]
-                                    : -1;
-    result.quasi_static_note = plan.note;
+    record_quasi_static_start(plan, result);
+    if (plan.nucleation_vertex >= 0)  // in the default mesh's numbers
+      m.predicted_nucleation_vertex = segment.working->default_vertex[static_cast<std::size_t>(plan.nucleation_vertex)];
   }
   const double start_time = segment.stage->setup.start_time;
   segment.stop_rules =
@@ -282,14 +278,8 @@ bool run_adaptive_realisation(const RealisationSpec& spec, RealisationResult& re
   m.stop_reason =
       static_cast<int>(run->ended_by_stop_rule() ? segment.stop_rules->record().reason : StopReason::end_time);
   const RealisationStage& stage = *segment.stage;
-  const sdg::FrontEnergy final_energy = run->energy();
-  m.kinetic_energy = final_energy.kinetic;
-  m.strain_energy = final_energy.strain - initial.strain;
-  m.input_work = watch.work_offset + run->boundary_work() + stage.cracks.state().fluid_work();
-  m.dissipated_energy = stage.cracks.state().dissipated_energy();
-  // The transfers' change of K + U is the mesh's, not the body's: it closes the balance.
-  const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy) + m.remesh_energy;
-  m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
+  // The transfers' change of K + U (m.remesh_energy) is the mesh's, not the body's: it closes the balance.
+  watch.finish(*run, m);
 
   result.energy_history = std::move(watch.history);
   result.field_snapshots = std::move(check.snapshots());

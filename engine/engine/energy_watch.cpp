@@ -25,6 +25,17 @@ void EnergyWatch::flat_front(const sdg::ElastodynamicsRun& run, double t) {
   if (jump) jump->on_flat_front(run, t);
 }
 
+sdg::FrontEnergy EnergyWatch::finish(const sdg::ElastodynamicsRun& run, Metrics& m) const {
+  const sdg::FrontEnergy final_energy = run.energy();
+  m.kinetic_energy = final_energy.kinetic;
+  m.strain_energy = final_energy.strain - initial_strain;
+  m.input_work = work_offset + run.boundary_work() + cracks->fluid_work();
+  m.dissipated_energy = cracks->dissipated_energy();
+  const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy) + m.remesh_energy;
+  m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
+  return final_energy;
+}
+
 std::vector<double> recording_times(const RealisationSpec& spec, double start_time, const StopRules& stop_rules) {
   std::vector<double> flat_times = spec.output.snapshot_times;
   const double interval = spec.output.energy_interval > 0 ? spec.output.energy_interval : spec.numerics.end_time / 40;

@@ -364,4 +364,14 @@ void apply_quasi_static_start(const QuasiStaticRecord& plan, const QuasiStaticFi
   });
 }
 
+void record_quasi_static_start(const QuasiStaticRecord& plan, RealisationResult& result) {
+  Metrics& m = result.metrics;
+  m.quasi_static_start = plan.used ? 1 : 0;
+  m.start_time = plan.start_time;
+  m.start_pressure = plan.start_pressure;
+  m.predicted_nucleation_pressure = plan.nucleation_pressure;
+  m.predicted_nucleation_vertex = plan.nucleation_vertex;
+  result.quasi_static_note = plan.note;
+}
+
 }  // namespace sdgfrac

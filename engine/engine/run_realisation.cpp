@@ -84,13 +84,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
     const QuasiStaticRecord plan = plan_quasi_static_start(
         spec, *quasi_static, predict_first_nucleation(*quasi_static, result.vertex_strength, spec));
     apply_quasi_static_start(plan, *quasi_static, spec, setup, cracks.state());
-    Metrics& m = result.metrics;
-    m.quasi_static_start = plan.used ? 1 : 0;
-    m.start_time = plan.start_time;
-    m.start_pressure = plan.start_pressure;
-    m.predicted_nucleation_pressure = plan.nucleation_pressure;
-    m.predicted_nucleation_vertex = plan.nucleation_vertex;
-    result.quasi_static_note = plan.note;
+    record_quasi_static_start(plan, result);
   }
   const double start_time = setup.start_time;
   // Stop rules (stop_rules.hpp), checked on flat fronts.
@@ -157,13 +151,7 @@ RealisationResult run_realisation(const RealisationSpec& spec, Observer* observe
   m.quiet_jumps = jump.jumps();
   m.jumped_time = jump.jumped_time();
   result.jump_decisions = jump.decisions();
-  const sdg::FrontEnergy final_energy = run->energy();
-  m.kinetic_energy = final_energy.kinetic;
-  m.strain_energy = final_energy.strain - initial.strain;
-  m.input_work = watch.work_offset + run->boundary_work() + cracks.state().fluid_work();
-  m.dissipated_energy = cracks.state().dissipated_energy();
-  const double balance = m.input_work - (m.kinetic_energy + m.strain_energy + m.dissipated_energy);
-  m.energy_balance_error = std::abs(m.input_work) > 0 ? std::abs(balance) / std::abs(m.input_work) : not_computed;
+  const sdg::FrontEnergy final_energy = watch.finish(*run, m);
   if (spec.numerics.energy_audit) {
     EnergyAudit& a = result.energy_audit;
     a.computed = true;

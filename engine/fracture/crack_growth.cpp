@@ -46,7 +46,7 @@ void CrackGrowth::restore(const std::vector<std::pair<int, double>>& made_at,
   deferred_.store(deferred);
 }
 
-double CrackGrowth::made_time(int edge) const {
+double CrackGrowth::made_at(int edge) const {
   const double t = made_at_[static_cast<std::size_t>(edge)];
   return std::isfinite(t) ? t : set().created(edge);  // a crack added by someone else
 }
@@ -55,14 +55,14 @@ CrackArrival CrackGrowth::arrival_from_edges(int vertex) const {
   const mesh::Mesh& m = cracks_->mesh();
   const std::vector<int> edges = set().crack_edges_at(vertex);
   CrackArrival a;
-  for (int e : edges) a.time = std::min(a.time, made_time(e));
+  for (int e : edges) a.time = std::min(a.time, made_at(e));
   if (!std::isfinite(a.time)) return a;
   // Forward: the way the crack came, from the far ends of the edges that
   // brought it (made first) to V. Later edges out of V do not change it.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int count = 0;
   for (int e : edges) {
-    if (made_time(e) != a.time) continue;
+    if (made_at(e) != a.time) continue;
     const auto& v = m.edges[e].vertices;
     sum += (m.vertices[vertex] - m.vertices[v[0] == vertex ? v[1] : v[0]]).normalized();
     ++count;
@@ -87,7 +87,7 @@ double CrackGrowth::arrival_seen_from(int vertex, int w) const {
     for (int j = m.vertex_edge_offset[w]; j < m.vertex_edge_offset[w + 1]; ++j) {
       const int e = m.vertex_edges[j];
       const auto& ev = m.edges[e].vertices;
-      if ((ev[0] == x || ev[1] == x) && set().is_crack(e)) t = std::min(t, made_time(e));
+      if ((ev[0] == x || ev[1] == x) && set().is_crack(e)) t = std::min(t, made_at(e));
     }
   }
   return t;

@@ -27,6 +27,11 @@ struct EnergyWatch : sdg::FlatFrontObserver {
   /// The energy sample of the run's flat front t (also a jump's landing).
   void record(const sdg::ElastodynamicsRun& run, double t);
   void flat_front(const sdg::ElastodynamicsRun& run, double t) override;
+  /// The energy metrics at the end of `run`, the last segment: K, U (relative
+  /// to the initial state), the input work, D and the balance error, with
+  /// m.remesh_energy (the front transfers' change of K + U, 0 on one mesh)
+  /// closing the balance. Returns the final front's energy.
+  sdg::FrontEnergy finish(const sdg::ElastodynamicsRun& run, Metrics& m) const;
 };
 
 /// The flat fronts in (start_time, end_time) of the output and the stop

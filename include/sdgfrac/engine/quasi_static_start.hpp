@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "sdgfrac/engine/realisation.hpp"
 #include "sdgfrac/engine/realisation_spec.hpp"
 #include "sdgfrac/fracture/crack_interface_state.hpp"
 #include "sdgfrac/mesh/mesh.hpp"
@@ -149,5 +150,9 @@ QuasiStaticRecord plan_quasi_static_start(const RealisationSpec& spec, const Qua
 /// perforation points from the static jump at t_0. `field` must outlive the run.
 void apply_quasi_static_start(const QuasiStaticRecord& plan, const QuasiStaticField& field, const RealisationSpec& spec,
                               sdg::RunSetup& setup, fracture::InterfaceState& cracks);
+
+/// The plan's record in the result: the start's metrics (the predicted vertex
+/// in the field's mesh's numbers) and its note.
+void record_quasi_static_start(const QuasiStaticRecord& plan, RealisationResult& result);
 
 }  // namespace sdgfrac

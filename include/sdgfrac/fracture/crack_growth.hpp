@@ -113,7 +113,7 @@ class CrackGrowth {
   const CrackArrival& arrival(int vertex) const { return arrival_.at(static_cast<std::size_t>(vertex)); }
   /// When a crack edge was made (t_top of the tent that made it; its
   /// creation time for an initial crack).
-  double made_at(int edge) const { return made_time(edge); }
+  double made_at(int edge) const;
 
   /// The record of a run on another mesh carried over (crack_transfer.hpp),
   /// in this mesh's numbers: making times per crack edge made by growth,
@@ -125,7 +125,6 @@ class CrackGrowth {
 
  private:
   const CrackSet& set() const { return cracks_->crack_set(); }
-  double made_time(int edge) const;  // of a crack edge
   /// The edge a request at V would take, and the crack vertex it extends
   /// (from = -1: a nucleus on no crack) with the time the crack got there;
   /// nullopt when a crack edge of V serves the request or no edge may take it.
